@@ -1,0 +1,66 @@
+//! Integration failures. Each carries the time and the last good state.
+
+/// Why an integration could not continue.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum OdeError {
+    /// The step size the error control asks for is below what floating point can resolve at `time`.
+    #[error("step size underflow at t = {time} s (step {step:e} s)")]
+    StepSizeTooSmall {
+        /// Time of the last good state, in the system's time unit.
+        time: f64,
+        /// The step size that was refused.
+        step: f64,
+        /// The last good state.
+        state: Vec<f64>,
+    },
+    /// The right-hand side produced a non-finite value that no step reduction could avoid.
+    #[error("non-finite state or derivative near t = {time} s")]
+    NonFiniteState {
+        /// Time of the last good state.
+        time: f64,
+        /// The last good state.
+        state: Vec<f64>,
+    },
+    /// More internal steps than [`crate::Options::max_steps`] allows.
+    #[error("more than {max_steps} steps taken by t = {time} s")]
+    TooManySteps {
+        /// Time of the last good state.
+        time: f64,
+        /// The limit that was reached.
+        max_steps: u64,
+        /// The last good state.
+        state: Vec<f64>,
+    },
+    /// An option or the initial state is unusable.
+    #[error("invalid integrator option `{field}` = {value}: {allowed}")]
+    InvalidOption {
+        /// Name of the option.
+        field: &'static str,
+        /// The value given, as text.
+        value: String,
+        /// What is allowed.
+        allowed: &'static str,
+    },
+}
+
+impl OdeError {
+    /// Time of the last good state (for [`OdeError::InvalidOption`], `NaN`).
+    pub fn time(&self) -> f64 {
+        match self {
+            Self::StepSizeTooSmall { time, .. }
+            | Self::NonFiniteState { time, .. }
+            | Self::TooManySteps { time, .. } => *time,
+            Self::InvalidOption { .. } => f64::NAN,
+        }
+    }
+
+    /// The last good state, where there is one.
+    pub fn last_state(&self) -> Option<&[f64]> {
+        match self {
+            Self::StepSizeTooSmall { state, .. }
+            | Self::NonFiniteState { state, .. }
+            | Self::TooManySteps { state, .. } => Some(state),
+            Self::InvalidOption { .. } => None,
+        }
+    }
+}

@@ -1,0 +1,373 @@
+//! The stepping loop: internal steps, event location on the dense output, restarts.
+
+use crate::events::{crossing, illinois, Direction};
+use crate::methods::{AnyMethod, StepMethod};
+use crate::{Method, OdeError, OdeSystem, Options, Stats};
+
+/// A located sign change of switching function `index`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Event {
+    /// Event time (the first time resolved past the sign change, to the event tolerance).
+    pub t: f64,
+    /// Which switching function changed sign.
+    pub index: usize,
+    /// Direction of the change.
+    pub direction: Direction,
+}
+
+/// Why [`Integrator::step`] returned.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepOutcome {
+    /// An internal step was accepted; the integrator is at its end time.
+    Step {
+        /// End time of the step.
+        t: f64,
+    },
+    /// An event was located; the integrator is at the event time, inside the current step.
+    /// Call [`Integrator::step`] to go on, or [`Integrator::restart`] after changing the system.
+    Event(Event),
+    /// The requested stop time was reached exactly.
+    Stopped {
+        /// The stop time.
+        t: f64,
+    },
+}
+
+/// An integrator for one system, advanced by the caller one step at a time.
+pub struct Integrator {
+    method: AnyMethod,
+    opts: Options,
+    stats: Stats,
+    n_events: usize,
+    /// Current time: the end of the step, or an event inside it.
+    t: f64,
+    y: Vec<f64>,
+    /// Switching functions at the current time.
+    g: Vec<f64>,
+    g_trial: Vec<f64>,
+    /// Sample times and switching values of the step being scanned (reused buffers).
+    sample_t: Vec<f64>,
+    sample_g: Vec<f64>,
+    /// Whether the current step still has unscanned time after `t`.
+    window_open: bool,
+    y_tmp: Vec<f64>,
+}
+
+impl Integrator {
+    /// Starts `method` on `sys` from `y0` at `t0`.
+    pub fn new<S: OdeSystem + ?Sized>(
+        sys: &S,
+        method: Method,
+        opts: Options,
+        t0: f64,
+        y0: &[f64],
+    ) -> Result<Self, OdeError> {
+        let n = sys.dimension();
+        opts.validate(n, method)?;
+        if y0.len() != n {
+            return Err(OdeError::InvalidOption {
+                field: "y0",
+                value: format!("{} components", y0.len()),
+                allowed: "one value per state component",
+            });
+        }
+        if !t0.is_finite() || y0.iter().any(|v| !v.is_finite()) {
+            return Err(OdeError::InvalidOption {
+                field: "y0",
+                value: format!("t0 = {t0}, y0 = {y0:?}"),
+                allowed: "finite initial time and state",
+            });
+        }
+        let m = sys.event_count();
+        let opts_samples = opts.event_samples;
+        let mut me = Self {
+            method: AnyMethod::new(method, n),
+            opts,
+            stats: Stats::default(),
+            n_events: m,
+            t: t0,
+            y: y0.to_vec(),
+            g: vec![0.0; m],
+            g_trial: vec![0.0; m],
+            sample_t: Vec::with_capacity(opts_samples + 3),
+            sample_g: Vec::with_capacity((opts_samples + 3) * m),
+            window_open: false,
+            y_tmp: vec![0.0; n],
+        };
+        me.method.reset(sys, t0, y0, &me.opts, &mut me.stats);
+        sys.switching(t0, y0, &mut me.g);
+        Ok(me)
+    }
+
+    /// Current time.
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// Current state.
+    pub fn y(&self) -> &[f64] {
+        &self.y
+    }
+
+    /// Switching-function values at the current time.
+    pub fn switching_values(&self) -> &[f64] {
+        &self.g
+    }
+
+    /// Time span of the dense output now available: the last accepted step.
+    pub fn window(&self) -> (f64, f64) {
+        self.method.window()
+    }
+
+    /// Dense output at `t` within [`Integrator::window`], written into `out`.
+    pub fn dense(&self, t: f64, out: &mut [f64]) {
+        self.method.interpolate(t, out);
+    }
+
+    /// Step statistics so far.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// The options in force.
+    pub fn options(&self) -> &Options {
+        &self.opts
+    }
+
+    /// Restarts from state `y` at time `t`, typically the located state of an event after the
+    /// caller changed its system. One-step methods keep their step size; the Adams method
+    /// rebuilds its history.
+    pub fn restart<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, y: &[f64]) {
+        self.t = t;
+        self.y.copy_from_slice(y);
+        self.method.reset(sys, t, y, &self.opts, &mut self.stats);
+        sys.switching(t, y, &mut self.g);
+        self.window_open = false;
+        self.stats.restarts += 1;
+    }
+
+    /// Advances to the next accepted step end, located event or `t_stop`, whichever comes
+    /// first, and says which.
+    pub fn step<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        t_stop: f64,
+    ) -> Result<StepOutcome, OdeError> {
+        if !self.window_open {
+            if self.t >= t_stop {
+                return Ok(StepOutcome::Stopped { t: self.t });
+            }
+            self.method
+                .advance(sys, t_stop, &self.opts, &mut self.stats)?;
+            self.window_open = true;
+        }
+        let (t0, t1) = self.method.window();
+        if self.n_events > 0 {
+            if let Some(event) = self.scan_events(sys, t1 - t0) {
+                self.stats.events += 1;
+                return Ok(StepOutcome::Event(event));
+            }
+        }
+        self.window_open = false;
+        self.t = t1;
+        self.y.copy_from_slice(self.method.state());
+        if self.n_events > 0 {
+            sys.switching(self.t, &self.y, &mut self.g);
+        }
+        Ok(if t1 >= t_stop {
+            StepOutcome::Stopped { t: t1 }
+        } else {
+            StepOutcome::Step { t: t1 }
+        })
+    }
+
+    /// Looks for the earliest sign change in (t, window end]. Each switching function is
+    /// sampled at `event_samples` points plus two points close to the ends (which give the
+    /// slope there). A sign change between samples is refined by the Illinois method; a sample
+    /// nearer zero than both neighbours, with all three of one sign, marks an excursion towards
+    /// zero that may hide a pair of sign changes, and a golden-section search for the extremum
+    /// decides. On success moves the current time to the event.
+    fn scan_events<S: OdeSystem + ?Sized>(&mut self, sys: &S, step: f64) -> Option<Event> {
+        let (_, t1) = self.method.window();
+        let m = self.opts.event_samples;
+        let ne = self.n_events;
+        let span = t1 - self.t;
+        if span <= 0.0 {
+            return None;
+        }
+        let tol = (self.opts.event_time_tol * step.abs()).max(4.0 * f64::EPSILON * t1.abs());
+        let delta = 1e-3 * span / m as f64;
+        // Sample times: t, t + delta, interior points, t1 - delta, t1.
+        self.sample_t.clear();
+        self.sample_t.push(self.t);
+        self.sample_t.push(self.t + delta);
+        for j in 1..m {
+            self.sample_t.push(self.t + span * j as f64 / m as f64);
+        }
+        self.sample_t.push(t1 - delta);
+        self.sample_t.push(t1);
+        let count = self.sample_t.len();
+        self.sample_g.resize(count * ne, 0.0);
+        self.sample_g[..ne].copy_from_slice(&self.g);
+        for k in 1..count {
+            let tk = self.sample_t[k];
+            let gk = &mut self.sample_g[k * ne..(k + 1) * ne];
+            if k == count - 1 {
+                sys.switching(tk, self.method.state(), gk);
+            } else {
+                self.method.interpolate(tk, &mut self.y_tmp);
+                sys.switching(tk, &self.y_tmp, gk);
+            }
+        }
+        let mut best: Option<Event> = None;
+        for i in 0..ne {
+            if let Some(event) = self.first_root(sys, i, tol, best.map(|b| b.t)) {
+                if best.is_none_or(|b| event.t < b.t) {
+                    best = Some(event);
+                }
+            }
+        }
+        let event = best?;
+        self.t = event.t;
+        self.method.interpolate(event.t, &mut self.y);
+        sys.switching(event.t, &self.y, &mut self.g);
+        // The located function is past its sign change by construction; pin its sign so that
+        // round-off at the root cannot report it twice.
+        let i = event.index;
+        let before = self.sample_g[i];
+        let g_before = if before == 0.0 { self.g[i] } else { before };
+        if crossing(g_before, self.g[i]).is_none() {
+            self.g[i] = 0.0;
+        }
+        Some(event)
+    }
+
+    /// Earliest root of switching function `i` among the current samples, if any comes before
+    /// `not_after`.
+    fn first_root<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        i: usize,
+        tol: f64,
+        not_after: Option<f64>,
+    ) -> Option<Event> {
+        let ne = self.n_events;
+        let count = self.sample_t.len();
+        for k in 1..count {
+            let (ta, tb) = (self.sample_t[k - 1], self.sample_t[k]);
+            if not_after.is_some_and(|t| ta > t) {
+                return None;
+            }
+            let (ga, gb) = (self.sample_g[(k - 1) * ne + i], self.sample_g[k * ne + i]);
+            if let Some(direction) = crossing(ga, gb) {
+                let t = self.refine(sys, i, (ta, ga), (tb, gb), tol);
+                return Some(Event {
+                    t,
+                    index: i,
+                    direction,
+                });
+            }
+            if k + 1 < count {
+                let gc = self.sample_g[(k + 1) * ne + i];
+                let same_sign =
+                    (ga > 0.0 && gb > 0.0 && gc > 0.0) || (ga < 0.0 && gb < 0.0 && gc < 0.0);
+                if same_sign && gb.abs() < ga.abs() && gb.abs() <= gc.abs() {
+                    let tc = self.sample_t[k + 1];
+                    if let Some((t_ext, g_ext)) =
+                        self.hidden_crossing(sys, i, [ta, tb, tc], gb, tol)
+                    {
+                        let direction = crossing(ga, g_ext)?;
+                        let t = self.refine(sys, i, (ta, ga), (t_ext, g_ext), tol);
+                        return Some(Event {
+                            t,
+                            index: i,
+                            direction,
+                        });
+                    }
+                }
+            }
+        }
+        None
+    }
+
+    /// Value of switching function `i` on the dense output at `t`.
+    fn g_dense<S: OdeSystem + ?Sized>(&mut self, sys: &S, i: usize, t: f64) -> f64 {
+        self.method.interpolate(t, &mut self.y_tmp);
+        sys.switching(t, &self.y_tmp, &mut self.g_trial);
+        self.g_trial[i]
+    }
+
+    /// Golden-section search of the bracket `a < b < c` (|g(b)| below both ends, same sign) for
+    /// a point where `g` has reached zero or changed sign. Returns that point and its value.
+    fn hidden_crossing<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        i: usize,
+        [mut a, mut b, mut c]: [f64; 3],
+        gb: f64,
+        tol: f64,
+    ) -> Option<(f64, f64)> {
+        const GOLD: f64 = 0.381_966_011_250_105_1;
+        let sign = gb.signum();
+        let mut fb = sign * gb;
+        for _ in 0..100 {
+            if c - a <= tol.max(1e-9 * (c - a).abs().max(f64::MIN_POSITIVE)) {
+                break;
+            }
+            let x = if b - a > c - b {
+                b - GOLD * (b - a)
+            } else {
+                b + GOLD * (c - b)
+            };
+            let gx = self.g_dense(sys, i, x);
+            let fx = sign * gx;
+            if fx <= 0.0 {
+                return Some((x, gx));
+            }
+            if fx < fb {
+                if x < b {
+                    c = b;
+                } else {
+                    a = b;
+                }
+                b = x;
+                fb = fx;
+            } else if x < b {
+                a = x;
+            } else {
+                c = x;
+            }
+            if c - a <= 4.0 * f64::EPSILON * b.abs() {
+                break;
+            }
+        }
+        None
+    }
+
+    /// Illinois refinement of a sign change of function `i` between `a` and `b`.
+    fn refine<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        i: usize,
+        (ta, ga): (f64, f64),
+        (tb, gb): (f64, f64),
+        tol: f64,
+    ) -> f64 {
+        if gb == 0.0 {
+            return tb;
+        }
+        let (method, y_tmp, g_tmp) = (&self.method, &mut self.y_tmp, &mut self.g_trial);
+        illinois(
+            |t| {
+                method.interpolate(t, y_tmp);
+                sys.switching(t, y_tmp, g_tmp);
+                g_tmp[i]
+            },
+            ta,
+            ga,
+            tb,
+            gb,
+            tol,
+        )
+    }
+}

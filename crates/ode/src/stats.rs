@@ -1,0 +1,16 @@
+//! Counts of what the integrator did.
+
+/// Step statistics, cumulative over the life of an [`crate::Integrator`].
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// Accepted internal steps.
+    pub accepted: u64,
+    /// Rejected step attempts (error too large or non-finite trial state).
+    pub rejected: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_calls: u64,
+    /// Events located.
+    pub events: u64,
+    /// Restarts requested by the caller.
+    pub restarts: u64,
+}

@@ -1,0 +1,21 @@
+//! The system trait the integrators solve.
+
+/// A first-order system `dy/dt = f(t, y)` with optional switching functions.
+///
+/// Implementations must not allocate in [`OdeSystem::rhs`]: it is called millions of times.
+pub trait OdeSystem {
+    /// Number of state components.
+    fn dimension(&self) -> usize;
+
+    /// Writes `f(t, y)` into `dydt` (both of length [`OdeSystem::dimension`]).
+    fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]);
+
+    /// Number of switching functions (default: none).
+    fn event_count(&self) -> usize {
+        0
+    }
+
+    /// Writes the switching functions `g_i(t, y)` into `g` (length [`OdeSystem::event_count`]).
+    /// A change of sign of `g_i` along the solution is an event.
+    fn switching(&self, _t: f64, _y: &[f64], _g: &mut [f64]) {}
+}

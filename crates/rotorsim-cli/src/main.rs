@@ -1,0 +1,2 @@
+//! rotorsim binary.
+fn main() {}
