@@ -1,2 +1,211 @@
-//! rotorsim binary.
-fn main() {}
+//! The `rotorsim` command: run cases, list the built-in ones, print and check case files.
+
+mod progress;
+
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+use rotorsim::case::{self, Case, CaseError, CaseFile};
+use rotorsim::output::{prepare_dir, FileSink};
+use rotorsim::simulate::{self, RunControl};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Transient torsional-lateral dynamics of unbalanced rotors with rotor-to-stator rub.
+#[derive(Parser)]
+#[command(name = "rotorsim", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a case (default: the paper's fig9 case) and write its results.
+    Run(RunArgs),
+    /// List the built-in cases.
+    Cases,
+    /// Case-file helpers.
+    Case {
+        /// Print a complete, commented case file with every field, its unit and its default.
+        #[arg(long)]
+        print_default: bool,
+    },
+    /// Validate a case file (and overrides) without running it.
+    Check {
+        /// The case file.
+        case: PathBuf,
+        /// Override a field: dotted key into the case schema, TOML value (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+    },
+}
+
+#[derive(clap::Args, Default)]
+struct RunArgs {
+    /// Case file (TOML). Without it, the built-in default (fig9) runs.
+    case: Option<PathBuf>,
+    /// Run a built-in case by name (see `rotorsim cases`).
+    #[arg(long, conflicts_with = "case")]
+    paper_case: Option<String>,
+    /// Output directory (default: out/<case name>).
+    #[arg(short = 'o', long)]
+    out: Option<PathBuf>,
+    /// Override a field: dotted key into the case schema, TOML value (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// No progress bar, no summary on stdout.
+    #[arg(short, long)]
+    quiet: bool,
+    /// Overwrite a directory that holds another case's results.
+    #[arg(long)]
+    force: bool,
+    /// Stop after this much wall-clock time (s).
+    #[arg(long)]
+    max_wall_s: Option<f64>,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
+        Command::Run(args) => run(args),
+        Command::Cases => {
+            for (name, what) in case::PAPER_CASES {
+                println!("{name:26} {what}");
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Case { print_default } => {
+            if print_default {
+                print!("{}", case::default_case_template());
+                Ok(ExitCode::SUCCESS)
+            } else {
+                eprintln!("rotorsim case: say what to do, e.g. `rotorsim case --print-default`");
+                Ok(ExitCode::from(2))
+            }
+        }
+        Command::Check { case, sets } => check(&case, &sets),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Loads the case named by the arguments, applies overrides and validates it.
+fn load(
+    case_path: Option<&PathBuf>,
+    paper: Option<&str>,
+    sets: &[String],
+) -> Result<Case, CaseError> {
+    let (file, source): (CaseFile, String) = match (case_path, paper) {
+        (Some(p), _) => (case::load_case_file(p)?, p.display().to_string()),
+        (None, Some(name)) => match case::paper_case(name) {
+            Some(c) => (c, format!("built-in case {name}")),
+            None => {
+                let names: Vec<&str> = case::PAPER_CASES.iter().map(|c| c.0).collect();
+                return Err(CaseError::Invalid {
+                    file: "command line".into(),
+                    field: "--paper-case".into(),
+                    value: name.into(),
+                    allowed: format!("one of {}", names.join(", ")),
+                });
+            }
+        },
+        (None, None) => (CaseFile::default(), "built-in default case".into()),
+    };
+    let file = case::apply_overrides(&file, sets, &source)?;
+    Case::from_file(&file, &source)
+}
+
+fn check(path: &PathBuf, sets: &[String]) -> anyhow::Result<ExitCode> {
+    match load(Some(path), None, sets) {
+        Ok(case) => {
+            for w in &case.warnings {
+                eprintln!("warning: {w}");
+            }
+            println!("{}: case `{}` is valid", path.display(), case.name);
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(2))
+        }
+    }
+}
+
+fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
+    let case = match load(args.case.as_ref(), args.paper_case.as_deref(), &args.sets) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    if let Some(m) = args.max_wall_s {
+        if !(m.is_finite() && m > 0.0) {
+            eprintln!("error: --max-wall-s = {m}: must be a finite number of seconds > 0");
+            return Ok(ExitCode::from(2));
+        }
+    }
+    for w in &case.warnings {
+        eprintln!("warning: {w}");
+    }
+    let dir = args
+        .out
+        .unwrap_or_else(|| PathBuf::from("out").join(&case.name));
+    prepare_dir(&dir, &case.name, args.force)?;
+    let mut sink = FileSink::create(&dir)?;
+    let mut bar = progress::Bar::new(args.quiet, case.solver.end_time_s);
+    let mut report = |p: simulate::Progress| bar.update(p);
+    let control = RunControl {
+        max_wall_s: args.max_wall_s,
+        interrupt: None,
+        progress: Some(&mut report),
+    };
+    let result = simulate::run(&case, &mut sink, control)
+        .with_context(|| format!("writing results to {}", dir.display()))?;
+    bar.finish();
+    let case_toml = toml::to_string(&case.file).context("serialising the case")?;
+    sink.finish(&result.summary, &case_toml)?;
+    let s = &result.summary;
+    if !args.quiet {
+        println!("case      {}", s.case);
+        println!("outcome   {}", s.outcome_description);
+        println!(
+            "R_max     {:.4e} m at t = {:.4} s ({:.1} rpm)",
+            s.r_max_m, s.t_at_r_max_s, s.speed_at_r_max_rpm
+        );
+        println!(
+            "contacts  {} ({:.4e} s in contact)",
+            s.contact_count, s.contact_time_s
+        );
+        println!("psi_max   {:.4e} rad", s.psi_max_abs_rad);
+        println!(
+            "speed     {:.1} rpm at t = {:.4} s",
+            s.final_speed_rpm, s.stop_time_s
+        );
+        println!(
+            "energy    motor work {:.6e} J, residual {:.3e} J",
+            s.energy.motor_work_j, s.energy.residual_j
+        );
+        println!(
+            "solver    {} rtol {:e}: {} steps, {} rejected, {} rhs calls, {} events, {:.3} s",
+            s.solver.method,
+            s.solver.rtol,
+            s.solver.steps,
+            s.solver.rejected,
+            s.solver.rhs_calls,
+            s.solver.events,
+            s.wall_time_s
+        );
+        println!("results   {}", dir.display());
+    }
+    Ok(if s.outcome_detail.is_failure() {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
+}

@@ -1,1 +1,16 @@
-//! rotorsim library.
+//! rotorsim: transient torsional-lateral dynamics of unbalanced rotors with rotor-to-stator
+//! rub, during start-up through a critical speed.
+//!
+//! Data flow: case file ([`case::CaseFile`]) -> validated [`case::Case`] ->
+//! [`model::RotorSystem`] -> [`simulate::run`] (driver loop with contact switching, stop rules
+//! and energy audit over the `ode` integrators) -> time series, contact log and
+//! [`simulate::Summary`].
+
+pub mod case;
+pub mod model;
+pub mod output;
+pub mod simulate;
+pub mod units;
+
+/// The program version, recorded in every summary.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

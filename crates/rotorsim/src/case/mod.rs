@@ -1,0 +1,20 @@
+//! Case files: the schema a user writes ([`CaseFile`]), the built-in paper cases, `--set`
+//! overrides, and validation into a checked [`Case`] in SI units.
+
+mod error;
+mod load;
+mod paper_cases;
+mod schema;
+mod template;
+mod validate;
+
+pub use error::CaseError;
+pub use load::{apply_overrides, load_case_file, parse_case_text};
+pub use paper_cases::{paper_case, PAPER_CASES};
+pub use schema::{
+    BearingSection, CaseFile, CrossCouplingSetting, CrossCouplingTable, DriveProfile, DriveSection,
+    FormulationName, MethodName, ModelName, RotorSection, SolverSection, StatorSection,
+    StopSection, TorsionalStiffness, TunedToLateral,
+};
+pub use template::default_case_template;
+pub use validate::{Case, SolverSettings, StopRules};

@@ -1,0 +1,306 @@
+//! The case-file schema: what a user writes, with every field's unit in its name and its
+//! default (Table 1 of the paper, the fig9 case) in `Default`.
+
+use serde::{Deserialize, Serialize};
+
+/// A whole case file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    /// Case name, used for the output directory.
+    pub name: String,
+    /// Which degrees of freedom: `lateral-torsional` (theta, psi, X, Y) or `lateral` (theta, X, Y).
+    #[serde(default)]
+    pub model: ModelName,
+    /// `paper` (linearised A(psi), the default) or `exact-rotation` (erratum 6).
+    #[serde(default)]
+    pub formulation: FormulationName,
+    /// Rotor data (Table 1).
+    #[serde(default)]
+    pub rotor: RotorSection,
+    /// The stator; omit the table for a run without rub.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stator: Option<StatorSection>,
+    /// Bearing cross-coupling.
+    #[serde(default)]
+    pub bearing: BearingSection,
+    /// The motor drive.
+    #[serde(default)]
+    pub drive: DriveSection,
+    /// Integration settings.
+    #[serde(default)]
+    pub solver: SolverSection,
+    /// Rules that end a run early.
+    #[serde(default)]
+    pub stop: StopSection,
+}
+
+/// Model choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelName {
+    /// theta, psi, X, Y.
+    #[default]
+    LateralTorsional,
+    /// theta, X, Y.
+    Lateral,
+}
+
+/// Formulation of the unbalance rotation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FormulationName {
+    /// The paper's eq (10)-(21).
+    #[default]
+    Paper,
+    /// Exact rotation A(theta + psi).
+    ExactRotation,
+}
+
+/// Rotor data.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RotorSection {
+    /// Modal disk mass M (kg).
+    pub disk_mass_kg: f64,
+    /// Disk polar moment of inertia J_D (kg m^2).
+    pub disk_inertia_kg_m2: f64,
+    /// Motor polar moment of inertia J_M (kg m^2).
+    pub motor_inertia_kg_m2: f64,
+    /// Disk outer radius R_D (m).
+    pub disk_radius_m: f64,
+    /// Unbalance mass m_u (kg).
+    pub unbalance_mass_kg: f64,
+    /// Unbalance position (e_x, e_y) in the disk frame (m).
+    pub unbalance_eccentricity_m: [f64; 2],
+    /// Lateral shaft stiffness k = k_XX = k_YY (N/m).
+    pub lateral_stiffness_n_per_m: f64,
+    /// Lateral modal damping ratio zeta_l (-).
+    pub lateral_damping_ratio: f64,
+    /// Torsional stiffness k_T (N m/rad), or `"tuned-to-lateral"` for omega_T = omega_L.
+    pub torsional_stiffness_nm_per_rad: TorsionalStiffness,
+    /// Torsional modal damping ratio zeta_T (-).
+    pub torsional_damping_ratio: f64,
+}
+
+impl Default for RotorSection {
+    fn default() -> Self {
+        Self {
+            disk_mass_kg: 16.47,
+            disk_inertia_kg_m2: 0.1861,
+            motor_inertia_kg_m2: 0.36,
+            disk_radius_m: 0.15,
+            unbalance_mass_kg: 1e-4,
+            unbalance_eccentricity_m: [0.15, 0.0],
+            lateral_stiffness_n_per_m: 5e5,
+            lateral_damping_ratio: 0.0175,
+            torsional_stiffness_nm_per_rad: TorsionalStiffness::Value(25e3),
+            torsional_damping_ratio: 1.23e-3,
+        }
+    }
+}
+
+/// Torsional stiffness: a number (N m/rad) or the tuning omega_T = omega_L.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum TorsionalStiffness {
+    /// k_T in N m/rad.
+    Value(f64),
+    /// k_T = omega_L^2 J_red.
+    Tuned(TunedToLateral),
+}
+
+/// The keyword `"tuned-to-lateral"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TunedToLateral {
+    /// omega_T = omega_L.
+    TunedToLateral,
+}
+
+/// The stator.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StatorSection {
+    /// Radial clearance Delta (m).
+    pub clearance_m: f64,
+    /// Radial contact stiffness k_s (N/m).
+    pub stiffness_n_per_m: f64,
+    /// Sliding friction coefficient (-).
+    pub friction_coefficient: f64,
+}
+
+impl Default for StatorSection {
+    fn default() -> Self {
+        Self {
+            clearance_m: 1.7e-5,
+            stiffness_n_per_m: 5e8,
+            friction_coefficient: 0.2,
+        }
+    }
+}
+
+/// Bearing settings.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BearingSection {
+    /// `false`, `true` (Tam et al.: lambda 0.125, m_f 4.6 kg) or `{ lambda, fluid_mass_kg }`.
+    pub cross_coupling: CrossCouplingSetting,
+}
+
+/// Cross-coupling: off, Tam's values, or given values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum CrossCouplingSetting {
+    /// `false`: none; `true`: lambda 0.125, m_f 4.6 kg.
+    Switch(bool),
+    /// Given values.
+    Values(CrossCouplingTable),
+}
+
+impl Default for CrossCouplingSetting {
+    fn default() -> Self {
+        Self::Switch(false)
+    }
+}
+
+/// Tam et al. coefficients.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CrossCouplingTable {
+    /// Average circumferential fluid velocity ratio lambda (-).
+    pub lambda: f64,
+    /// Fluid inertia m_f (kg).
+    pub fluid_mass_kg: f64,
+}
+
+/// Drive profile.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DriveProfile {
+    /// Torque by inverse dynamics of a constant-acceleration speed ramp.
+    #[default]
+    Ramp,
+    /// Torque by inverse dynamics of a cycloidal speed ramp.
+    Cycloid,
+    /// A constant torque `torque_nm`.
+    ConstantTorque,
+    /// theta(t) prescribed: a linear speed ramp from `initial_speed_rpm` to `target_speed_rpm`.
+    PrescribedSpeed,
+}
+
+/// The motor drive.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DriveSection {
+    /// `ramp`, `cycloid`, `constant-torque` or `prescribed-speed`.
+    pub profile: DriveProfile,
+    /// Speed at the end of the ramp (rpm).
+    pub target_speed_rpm: f64,
+    /// Speed at t = 0 (rpm).
+    pub initial_speed_rpm: f64,
+    /// Duration of the speed ramp (s).
+    pub ramp_time_s: f64,
+    /// Motor torque for `constant-torque` (N m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub torque_nm: Option<f64>,
+}
+
+impl Default for DriveSection {
+    fn default() -> Self {
+        Self {
+            profile: DriveProfile::Ramp,
+            target_speed_rpm: 10_000.0,
+            initial_speed_rpm: 0.0,
+            ramp_time_s: 20.0,
+            torque_nm: None,
+        }
+    }
+}
+
+/// Integration method names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MethodName {
+    /// Dormand-Prince 8(5,3).
+    #[default]
+    Dop853,
+    /// Dormand-Prince 5(4).
+    Dopri5,
+    /// Adams-Bashforth-Moulton PECE.
+    Abm,
+    /// Classical RK4 at `fixed_step_s`.
+    Rk4,
+}
+
+/// Integration settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SolverSection {
+    /// `dop853`, `dopri5`, `abm` or `rk4`.
+    pub method: MethodName,
+    /// Relative tolerance (-).
+    pub rtol: f64,
+    /// Recording interval of the time series (s).
+    pub output_step_s: f64,
+    /// Simulated time (s).
+    pub end_time_s: f64,
+    /// Largest internal step (s); unlimited when absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_step_s: Option<f64>,
+    /// Fixed step for `rk4` (s).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fixed_step_s: Option<f64>,
+    /// Samples of each switching function inside every step (event search).
+    pub event_samples: usize,
+}
+
+impl Default for SolverSection {
+    fn default() -> Self {
+        Self {
+            method: MethodName::Dop853,
+            rtol: 1e-9,
+            output_step_s: 1e-3,
+            end_time_s: 20.0,
+            max_step_s: None,
+            fixed_step_s: None,
+            event_samples: 4,
+        }
+    }
+}
+
+/// Rules that end a run before its end time.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StopSection {
+    /// Stop when R exceeds this multiple of the clearance (-).
+    pub runaway_clearance_multiple: f64,
+    /// Stop when the contact stays closed with backward whirl for this long (s).
+    pub dry_whip_contact_s: f64,
+}
+
+impl Default for StopSection {
+    fn default() -> Self {
+        Self {
+            runaway_clearance_multiple: 3.0,
+            dry_whip_contact_s: 0.02,
+        }
+    }
+}
+
+impl Default for CaseFile {
+    /// The paper's fig9 case: lateral-torsional, k_T = 25 kN m/rad, clearance 1.7e-5 m.
+    fn default() -> Self {
+        Self {
+            name: "fig9-torsion-stiff-rub".into(),
+            model: ModelName::LateralTorsional,
+            formulation: FormulationName::Paper,
+            rotor: RotorSection::default(),
+            stator: Some(StatorSection::default()),
+            bearing: BearingSection::default(),
+            drive: DriveSection::default(),
+            solver: SolverSection::default(),
+            stop: StopSection::default(),
+        }
+    }
+}

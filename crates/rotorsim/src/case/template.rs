@@ -1,0 +1,55 @@
+//! The complete, commented default case file printed by `rotorsim case --print-default`.
+
+/// Every field with its unit and its default (Table 1 of the paper; the fig9 case).
+/// A test checks that it parses to `CaseFile::default()`.
+pub fn default_case_template() -> &'static str {
+    r#"# rotorsim case file. Every field is optional except `name`; the values below are the
+# defaults (Table 1 of the paper, its Fig. 9 case). Units are in the field names.
+name = "fig9-torsion-stiff-rub"
+model = "lateral-torsional"          # "lateral-torsional" (theta, psi, X, Y) or "lateral" (theta, X, Y)
+formulation = "paper"                # "paper" (linearised A(psi), eq 10-21) or "exact-rotation"
+
+[rotor]
+disk_mass_kg = 16.47                 # modal disk mass M
+disk_inertia_kg_m2 = 0.1861          # disk polar moment of inertia J_D
+motor_inertia_kg_m2 = 0.36           # motor polar moment of inertia J_M
+disk_radius_m = 0.15                 # disk radius R_D: lever arm of the rub friction torque
+unbalance_mass_kg = 1e-4             # unbalance mass m_u
+unbalance_eccentricity_m = [0.15, 0.0]   # unbalance position (e_x, e_y) in the disk frame
+lateral_stiffness_n_per_m = 5e5      # k = k_XX = k_YY
+lateral_damping_ratio = 0.0175       # zeta_l: C = 2 zeta_l sqrt(k (M + m_u)), in [0, 1)
+torsional_stiffness_nm_per_rad = 25e3    # k_T, or "tuned-to-lateral" for omega_T = omega_L
+torsional_damping_ratio = 1.23e-3    # zeta_T: C_psipsi = 2 zeta_T sqrt(k_T J_red), in [0, 1)
+
+[stator]                             # omit this table for a run without rub
+clearance_m = 1.7e-5                 # radial clearance Delta, > 0
+stiffness_n_per_m = 5e8              # contact stiffness k_s
+friction_coefficient = 0.2           # Coulomb sliding friction, in [0, 2]
+
+[bearing]
+cross_coupling = false               # false, true (Tam et al.: lambda 0.125, m_f 4.6 kg)
+                                     # or { lambda = 0.125, fluid_mass_kg = 4.6 }
+
+[drive]
+profile = "ramp"                     # "ramp" | "cycloid": torque by inverse dynamics of the
+                                     # speed profile; "constant-torque" (needs torque_nm);
+                                     # "prescribed-speed": theta(t) prescribed, linear ramp
+target_speed_rpm = 10000.0           # speed at the end of the ramp
+initial_speed_rpm = 0.0              # speed at t = 0
+ramp_time_s = 20.0                   # duration of the speed ramp
+# torque_nm = 1.0                    # motor torque for "constant-torque"
+
+[solver]
+method = "dop853"                    # "dop853" | "dopri5" | "abm" (Adams PECE) | "rk4"
+rtol = 1e-9                          # relative tolerance, in (0, 0.1)
+output_step_s = 1e-3                 # recording interval of timeseries.csv
+end_time_s = 20.0                    # simulated time
+# max_step_s = 1e-4                  # largest internal step (default: unlimited)
+# fixed_step_s = 1e-6                # step for "rk4" (required there)
+event_samples = 4                    # samples of each switching function per step
+
+[stop]
+runaway_clearance_multiple = 3.0     # stop when R > this multiple of the clearance
+dry_whip_contact_s = 0.02            # stop after this long in contact with backward whirl
+"#
+}

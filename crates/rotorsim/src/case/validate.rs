@@ -1,0 +1,428 @@
+//! Validation: a [`CaseFile`] becomes a [`Case`] (checked, in SI) or a [`CaseError`] naming
+//! the field, the value and what is allowed.
+
+use super::error::CaseError;
+use super::schema::{
+    CaseFile, CrossCouplingSetting, DriveProfile, FormulationName, MethodName, ModelName,
+    TorsionalStiffness,
+};
+use crate::model::{
+    state, CrossCoupling, Drive, EquationsOfMotion, Formulation, ModelKind, RotorParameters,
+    SpeedProfile, Stator,
+};
+use crate::units::rpm_to_rad_s;
+
+/// Integration settings, checked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolverSettings {
+    /// Method.
+    pub method: ode::Method,
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Recording interval (s).
+    pub output_step_s: f64,
+    /// Simulated time (s).
+    pub end_time_s: f64,
+    /// Largest internal step (s).
+    pub max_step_s: Option<f64>,
+    /// Fixed step (s), for RK4.
+    pub fixed_step_s: Option<f64>,
+    /// Samples per step in the event search.
+    pub event_samples: usize,
+}
+
+/// Stop rules, checked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StopRules {
+    /// Runaway radius as a multiple of the clearance.
+    pub runaway_clearance_multiple: f64,
+    /// Duration of closed contact with backward whirl that ends the run (s).
+    pub dry_whip_contact_s: f64,
+}
+
+/// A case ready to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Case name.
+    pub name: String,
+    /// Where it came from (file name or `built-in case`).
+    pub source: String,
+    /// Equations of motion: rotor and drive.
+    pub eom: EquationsOfMotion,
+    /// Integration settings.
+    pub solver: SolverSettings,
+    /// Stop rules.
+    pub stop: StopRules,
+    /// Legal but suspicious choices, in words.
+    pub warnings: Vec<String>,
+    /// The case file it was built from (written back with the results).
+    pub file: CaseFile,
+}
+
+struct Check<'a> {
+    file: &'a str,
+}
+
+impl Check<'_> {
+    fn fail<T>(
+        &self,
+        field: &str,
+        value: impl std::fmt::Display,
+        allowed: &str,
+    ) -> Result<T, CaseError> {
+        Err(CaseError::Invalid {
+            file: self.file.into(),
+            field: field.into(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        })
+    }
+    fn positive(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            self.fail(field, v, &format!("must be a finite number > 0 ({unit})"))
+        }
+    }
+    fn non_negative(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
+        if v.is_finite() && v >= 0.0 {
+            Ok(v)
+        } else {
+            self.fail(field, v, &format!("must be a finite number >= 0 ({unit})"))
+        }
+    }
+    fn within(
+        &self,
+        field: &str,
+        v: f64,
+        lo: f64,
+        hi: f64,
+        lo_open: bool,
+        hi_open: bool,
+    ) -> Result<f64, CaseError> {
+        let lo_ok = if lo_open { v > lo } else { v >= lo };
+        let hi_ok = if hi_open { v < hi } else { v <= hi };
+        if v.is_finite() && lo_ok && hi_ok {
+            Ok(v)
+        } else {
+            let (l, r) = (
+                if lo_open { "(" } else { "[" },
+                if hi_open { ")" } else { "]" },
+            );
+            self.fail(field, v, &format!("must lie in {l}{lo}, {hi}{r}"))
+        }
+    }
+    fn finite(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            self.fail(field, v, &format!("must be a finite number ({unit})"))
+        }
+    }
+}
+
+impl Case {
+    /// Checks `file` (read from `source`) and converts it to SI.
+    pub fn from_file(cf: &CaseFile, source: &str) -> Result<Self, CaseError> {
+        let c = Check { file: source };
+        let name_ok = !cf.name.is_empty()
+            && cf.name.len() <= 100
+            && cf
+                .name
+                .chars()
+                .all(|ch| ch.is_ascii_alphanumeric() || "-_.".contains(ch))
+            && !cf.name.starts_with('.');
+        if !name_ok {
+            return c.fail("name", format!("{:?}", cf.name), "must be 1-100 characters of letters, digits, '-', '_' or '.', not starting with '.'");
+        }
+        let r = &cf.rotor;
+        let disk_mass = c.positive("rotor.disk_mass_kg", r.disk_mass_kg, "kg")?;
+        let j_d = c.positive("rotor.disk_inertia_kg_m2", r.disk_inertia_kg_m2, "kg m^2")?;
+        let j_m = c.positive("rotor.motor_inertia_kg_m2", r.motor_inertia_kg_m2, "kg m^2")?;
+        let r_d = c.positive("rotor.disk_radius_m", r.disk_radius_m, "m")?;
+        let m_u = c.non_negative("rotor.unbalance_mass_kg", r.unbalance_mass_kg, "kg")?;
+        let ex = c.finite(
+            "rotor.unbalance_eccentricity_m[0]",
+            r.unbalance_eccentricity_m[0],
+            "m",
+        )?;
+        let ey = c.finite(
+            "rotor.unbalance_eccentricity_m[1]",
+            r.unbalance_eccentricity_m[1],
+            "m",
+        )?;
+        let k = c.positive(
+            "rotor.lateral_stiffness_n_per_m",
+            r.lateral_stiffness_n_per_m,
+            "N/m",
+        )?;
+        let zeta_l = c.within(
+            "rotor.lateral_damping_ratio",
+            r.lateral_damping_ratio,
+            0.0,
+            1.0,
+            false,
+            true,
+        )?;
+        let zeta_t = c.within(
+            "rotor.torsional_damping_ratio",
+            r.torsional_damping_ratio,
+            0.0,
+            1.0,
+            false,
+            true,
+        )?;
+        let lateral_mass = disk_mass + m_u;
+        let e2 = ex * ex + ey * ey;
+        let j_red = crate::model::reduced_inertia(j_m, j_d + m_u * e2);
+        let k_t = match r.torsional_stiffness_nm_per_rad {
+            TorsionalStiffness::Value(v) => {
+                c.positive("rotor.torsional_stiffness_nm_per_rad", v, "N m/rad")?
+            }
+            TorsionalStiffness::Tuned(_) => k / lateral_mass * j_red,
+        };
+        let stator = match &cf.stator {
+            None => None,
+            Some(s) => Some(Stator {
+                clearance_m: c.positive("stator.clearance_m", s.clearance_m, "m")?,
+                stiffness_n_per_m: c.positive(
+                    "stator.stiffness_n_per_m",
+                    s.stiffness_n_per_m,
+                    "N/m",
+                )?,
+                friction_coefficient: c.within(
+                    "stator.friction_coefficient",
+                    s.friction_coefficient,
+                    0.0,
+                    2.0,
+                    false,
+                    false,
+                )?,
+            }),
+        };
+        let cross_coupling = match &cf.bearing.cross_coupling {
+            CrossCouplingSetting::Switch(false) => None,
+            CrossCouplingSetting::Switch(true) => Some(CrossCoupling {
+                lambda: 0.125,
+                fluid_mass_kg: 4.6,
+            }),
+            CrossCouplingSetting::Values(v) => Some(CrossCoupling {
+                lambda: c.within(
+                    "bearing.cross_coupling.lambda",
+                    v.lambda,
+                    0.0,
+                    1.0,
+                    false,
+                    false,
+                )?,
+                fluid_mass_kg: c.non_negative(
+                    "bearing.cross_coupling.fluid_mass_kg",
+                    v.fluid_mass_kg,
+                    "kg",
+                )?,
+            }),
+        };
+        let params = RotorParameters {
+            kind: match cf.model {
+                ModelName::LateralTorsional => ModelKind::LateralTorsional,
+                ModelName::Lateral => ModelKind::Lateral,
+            },
+            formulation: match cf.formulation {
+                FormulationName::Paper => Formulation::Paper,
+                FormulationName::ExactRotation => Formulation::ExactRotation,
+            },
+            disk_mass_kg: disk_mass,
+            disk_inertia_kg_m2: j_d,
+            motor_inertia_kg_m2: j_m,
+            disk_radius_m: r_d,
+            unbalance_mass_kg: m_u,
+            eccentricity_m: [ex, ey],
+            lateral_stiffness_n_per_m: k,
+            lateral_damping_n_s_per_m: crate::model::lateral_damping(zeta_l, k, lateral_mass),
+            torsional_stiffness_nm_per_rad: k_t,
+            torsional_damping_nm_s_per_rad: crate::model::torsional_damping(zeta_t, k_t, j_red),
+            stator,
+            cross_coupling,
+        };
+        let drive = Self::drive(&c, cf, params.rigid_inertia_kg_m2())?;
+        let s = &cf.solver;
+        let end = c.positive("solver.end_time_s", s.end_time_s, "s")?;
+        let rtol = c.within("solver.rtol", s.rtol, 0.0, 0.1, true, true)?;
+        let dt = c.positive("solver.output_step_s", s.output_step_s, "s")?;
+        if dt > end {
+            return c.fail(
+                "solver.output_step_s",
+                dt,
+                &format!("must not exceed solver.end_time_s = {end} s"),
+            );
+        }
+        if end / dt > 1e9 {
+            return c.fail(
+                "solver.output_step_s",
+                dt,
+                "gives more than 1e9 output rows; use a coarser step",
+            );
+        }
+        let max_step = match s.max_step_s {
+            Some(h) => Some(c.positive("solver.max_step_s", h, "s")?),
+            None => None,
+        };
+        let fixed_step = match s.fixed_step_s {
+            Some(h) => Some(c.positive("solver.fixed_step_s", h, "s")?),
+            None if s.method == MethodName::Rk4 => {
+                return c.fail(
+                    "solver.fixed_step_s",
+                    "none",
+                    "must be given (s > 0) for method = \"rk4\"",
+                );
+            }
+            None => None,
+        };
+        if !(1..=64).contains(&s.event_samples) {
+            return c.fail(
+                "solver.event_samples",
+                s.event_samples,
+                "must lie in [1, 64]",
+            );
+        }
+        let stop = StopRules {
+            runaway_clearance_multiple: c.within(
+                "stop.runaway_clearance_multiple",
+                cf.stop.runaway_clearance_multiple,
+                1.0,
+                1e6,
+                true,
+                false,
+            )?,
+            dry_whip_contact_s: c.positive(
+                "stop.dry_whip_contact_s",
+                cf.stop.dry_whip_contact_s,
+                "s",
+            )?,
+        };
+        let mut warnings = Vec::new();
+        if let Some(st) = &params.stator {
+            if st.stiffness_n_per_m < k {
+                warnings.push(format!(
+                    "stator.stiffness_n_per_m = {} is below the shaft stiffness {k} N/m: the rotor will sink deep into the stator",
+                    st.stiffness_n_per_m
+                ));
+            }
+            let contact_period =
+                2.0 * std::f64::consts::PI * (lateral_mass / (k + st.stiffness_n_per_m)).sqrt();
+            if dt > contact_period {
+                warnings.push(format!(
+                    "solver.output_step_s = {dt} s is coarser than the contact period {contact_period:.3e} s: contacts fall between recorded points (the summary's extremes are still exact)"
+                ));
+            }
+        }
+        Ok(Self {
+            name: cf.name.clone(),
+            source: source.into(),
+            eom: EquationsOfMotion { params, drive },
+            solver: SolverSettings {
+                method: match s.method {
+                    MethodName::Dop853 => ode::Method::Dop853,
+                    MethodName::Dopri5 => ode::Method::Dopri5,
+                    MethodName::Abm => ode::Method::AdamsPece,
+                    MethodName::Rk4 => ode::Method::Rk4,
+                },
+                rtol,
+                output_step_s: dt,
+                end_time_s: end,
+                max_step_s: max_step,
+                fixed_step_s: fixed_step,
+                event_samples: s.event_samples,
+            },
+            stop,
+            warnings,
+            file: cf.clone(),
+        })
+    }
+
+    fn drive(c: &Check<'_>, cf: &CaseFile, rigid_inertia: f64) -> Result<Drive, CaseError> {
+        let d = &cf.drive;
+        let target = c.non_negative("drive.target_speed_rpm", d.target_speed_rpm, "rpm")?;
+        let initial = c.non_negative("drive.initial_speed_rpm", d.initial_speed_rpm, "rpm")?;
+        let (w0, w1) = (rpm_to_rad_s(initial), rpm_to_rad_s(target));
+        Ok(match d.profile {
+            DriveProfile::Ramp | DriveProfile::Cycloid => {
+                let ramp = c.positive("drive.ramp_time_s", d.ramp_time_s, "s")?;
+                let profile = if d.profile == DriveProfile::Ramp {
+                    SpeedProfile::Ramp {
+                        initial_rad_s: w0,
+                        target_rad_s: w1,
+                        ramp_time_s: ramp,
+                    }
+                } else {
+                    SpeedProfile::Cycloid {
+                        initial_rad_s: w0,
+                        target_rad_s: w1,
+                        ramp_time_s: ramp,
+                    }
+                };
+                Drive::InverseDynamics {
+                    profile,
+                    rigid_inertia_kg_m2: rigid_inertia,
+                }
+            }
+            DriveProfile::PrescribedSpeed => {
+                let ramp = c.non_negative("drive.ramp_time_s", d.ramp_time_s, "s")?;
+                Drive::PrescribedSpeed {
+                    profile: SpeedProfile::Ramp {
+                        initial_rad_s: if ramp > 0.0 { w0 } else { w1 },
+                        target_rad_s: w1,
+                        ramp_time_s: ramp,
+                    },
+                }
+            }
+            DriveProfile::ConstantTorque => match d.torque_nm {
+                Some(t) => Drive::ConstantTorque {
+                    torque_nm: c.finite("drive.torque_nm", t, "N m")?,
+                },
+                None => {
+                    return c.fail(
+                        "drive.torque_nm",
+                        "none",
+                        "must be given (N m) for profile = \"constant-torque\"",
+                    )
+                }
+            },
+        })
+    }
+
+    /// Integrator options: the case's tolerance, and absolute tolerances of rtol times the
+    /// physical scale of each state component (1e-6 m for X and Y, 1e-6 rad for psi, their
+    /// rates at the natural frequencies, 1 rad and 1 rad/s for the rotation, 1e-6 J for the
+    /// energy audit).
+    pub fn ode_options(&self) -> ode::Options {
+        let p = &self.eom.params;
+        let rtol = self.solver.rtol;
+        let (length, angle, energy) = (1e-6, 1e-6, 1e-6);
+        let w_l = p.lateral_natural_frequency_rad_s();
+        let w_t = p.torsional_natural_frequency_rad_s().max(w_l);
+        let mut atol = vec![0.0; state::LEN];
+        atol[state::THETA] = 1.0;
+        atol[state::PSI] = angle;
+        atol[state::X] = length;
+        atol[state::Y] = length;
+        atol[state::THETA_DOT] = 1.0;
+        atol[state::PSI_DOT] = angle * w_t;
+        atol[state::X_DOT] = length * w_l;
+        atol[state::Y_DOT] = length * w_l;
+        for i in state::MOTOR_WORK..state::LEN {
+            atol[i] = energy;
+        }
+        for a in &mut atol {
+            *a *= rtol;
+        }
+        ode::Options {
+            rtol,
+            atol: ode::AbsTol::PerComponent(atol),
+            max_step: self.solver.max_step_s.unwrap_or(f64::INFINITY),
+            fixed_step: self.solver.fixed_step_s,
+            event_samples: self.solver.event_samples,
+            ..ode::Options::default()
+        }
+    }
+}

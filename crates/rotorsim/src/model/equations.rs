@@ -1,0 +1,280 @@
+//! Eq (10)-(21): mass matrix, speed-dependent torsional stiffness, nonlinear inertial vector,
+//! generalised forces, and their solution for the accelerations.
+
+use super::drive::Drive;
+use super::parameters::{ModelKind, RotorParameters};
+use super::rub::ContactForce;
+
+/// How the torsional rotation of the unbalance is written (erratum 6 of CONVENTIONS.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Formulation {
+    /// The paper's linearised A(psi) of eq (4), with the "softening" k_T - m_u e^2 theta'^2,
+    /// Q_theta and the (1 + psi^2) in m_thetatheta. The default.
+    #[default]
+    Paper,
+    /// An exact rotation A(theta + psi): the softening and Q_theta vanish and the unbalance
+    /// force carries (theta' + psi')^2.
+    ExactRotation,
+}
+
+/// Index of each generalised coordinate in `q = [theta, psi, X, Y]`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dof {
+    /// Rigid-body rotation theta (rad).
+    Theta = 0,
+    /// Torsional deformation psi (rad).
+    Psi = 1,
+    /// Lateral deflection X (m).
+    X = 2,
+    /// Lateral deflection Y (m).
+    Y = 3,
+}
+
+/// The forces that act at one instant, besides the accelerations they produce.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct GeneralizedForces {
+    /// Accelerations q'' = [theta'', psi'', X'', Y''].
+    pub accelerations: [f64; 4],
+    /// Motor torque (N m): the drive's, or for a prescribed rotation the torque it takes.
+    pub motor_torque_nm: f64,
+    /// Rub contact forces (zero when the contact is open).
+    pub contact: ContactForce,
+    /// Cross-coupled stiffness k_XY = -k_YX (N/m) at this speed.
+    pub cross_stiffness_n_per_m: f64,
+}
+
+/// The equations of motion of one rotor with one drive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EquationsOfMotion {
+    /// Physical parameters.
+    pub params: RotorParameters,
+    /// The drive.
+    pub drive: Drive,
+}
+
+impl EquationsOfMotion {
+    /// Which coordinates are degrees of freedom (the others are prescribed).
+    #[inline]
+    pub fn active_dofs(&self) -> [bool; 4] {
+        [
+            !matches!(self.drive, Drive::PrescribedSpeed { .. }),
+            self.params.kind == ModelKind::LateralTorsional,
+            true,
+            true,
+        ]
+    }
+
+    /// Mass matrix M(q) of eq (11)-(17) (or its exact-rotation counterpart), symmetric.
+    pub fn mass_matrix(&self, theta: f64, psi: f64) -> [[f64; 4]; 4] {
+        let p = &self.params;
+        let mu_ = p.unbalance_mass_kg;
+        let [ex, ey] = p.eccentricity_m;
+        let e2 = p.eccentricity_sq();
+        let j_dp = p.disk_inertia_kg_m2 + mu_ * e2;
+        let (m_tt, m_tx, m_ty, m_px, m_py) = match p.formulation {
+            super::Formulation::Paper => {
+                let (s, c) = theta.sin_cos();
+                let a = ex - psi * ey;
+                let b = ex * psi + ey;
+                (
+                    p.motor_inertia_kg_m2 + p.disk_inertia_kg_m2 + mu_ * e2 * (1.0 + psi * psi),
+                    -mu_ * (a * s + b * c),
+                    mu_ * (a * c - b * s),
+                    -mu_ * (ex * s + ey * c),
+                    mu_ * (ex * c - ey * s),
+                )
+            }
+            super::Formulation::ExactRotation => {
+                let (s, c) = (theta + psi).sin_cos();
+                let mx = -mu_ * (ex * s + ey * c);
+                let my = mu_ * (ex * c - ey * s);
+                (p.motor_inertia_kg_m2 + j_dp, mx, my, mx, my)
+            }
+        };
+        let m_l = p.lateral_mass_kg();
+        [
+            [m_tt, j_dp, m_tx, m_ty],
+            [j_dp, j_dp, m_px, m_py],
+            [m_tx, m_px, m_l, 0.0],
+            [m_ty, m_py, 0.0, m_l],
+        ]
+    }
+
+    /// Kinetic energy 0.5 q'^T M(q) q' (eq 8) (J).
+    pub fn kinetic_energy_j(&self, q: &[f64; 4], qd: &[f64; 4]) -> f64 {
+        let m = self.mass_matrix(q[0], q[1]);
+        let mut t = 0.0;
+        for i in 0..4 {
+            for j in 0..4 {
+                t += qd[i] * m[i][j] * qd[j];
+            }
+        }
+        0.5 * t
+    }
+
+    /// Shaft strain energy of eq (9) (J).
+    pub fn strain_energy_j(&self, q: &[f64; 4]) -> f64 {
+        let p = &self.params;
+        0.5 * p.lateral_stiffness_n_per_m * (q[2] * q[2] + q[3] * q[3])
+            + 0.5 * p.torsional_stiffness_nm_per_rad * q[1] * q[1]
+    }
+
+    /// Right-hand side of eq (10) without the inertia term: F - C q' - K q - Q, for the
+    /// contact forces `contact` and motor torque `motor` (0 for a prescribed rotation).
+    pub fn force_vector(
+        &self,
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        motor_torque_nm: f64,
+        contact: &ContactForce,
+    ) -> ([f64; 4], f64) {
+        let p = &self.params;
+        let [theta, psi, x, y] = *q;
+        let [w, psid, xd, yd] = *qd;
+        let mu_ = p.unbalance_mass_kg;
+        let [ex, ey] = p.eccentricity_m;
+        let e2 = p.eccentricity_sq();
+        let (q_theta, k_psipsi, q_x, q_y) = match p.formulation {
+            super::Formulation::Paper => {
+                let (s, c) = theta.sin_cos();
+                let a = ex - psi * ey;
+                let b = ex * psi + ey;
+                (
+                    2.0 * mu_ * e2 * psi * psid * w,
+                    p.torsional_stiffness_nm_per_rad - mu_ * e2 * w * w,
+                    2.0 * mu_ * w * psid * (ey * s - ex * c) - mu_ * w * w * (a * c - b * s),
+                    -2.0 * mu_ * w * psid * (ex * s + ey * c) - mu_ * w * w * (a * s + b * c),
+                )
+            }
+            super::Formulation::ExactRotation => {
+                let (s, c) = (theta + psi).sin_cos();
+                let wd = w + psid;
+                (
+                    0.0,
+                    p.torsional_stiffness_nm_per_rad,
+                    -mu_ * wd * wd * (ex * c - ey * s),
+                    -mu_ * wd * wd * (ex * s + ey * c),
+                )
+            }
+        };
+        let (k_xy, c_xy) = match &p.cross_coupling {
+            Some(cc) => (
+                cc.stiffness_n_per_m(p.lateral_damping_n_s_per_m, w),
+                cc.damping_n_s_per_m(w),
+            ),
+            None => (0.0, 0.0),
+        };
+        let k = p.lateral_stiffness_n_per_m;
+        let c = p.lateral_damping_n_s_per_m;
+        let t_f = contact.friction_torque_nm;
+        (
+            [
+                motor_torque_nm + t_f - q_theta,
+                t_f - p.torsional_damping_nm_s_per_rad * psid - k_psipsi * psi,
+                contact.fx_n - c * xd - c_xy * yd - k * x - k_xy * y - q_x,
+                contact.fy_n + c_xy * xd - c * yd + k_xy * x - k * y - q_y,
+            ],
+            k_xy,
+        )
+    }
+
+    /// Accelerations and forces at time `t` for state (q, q'), with the contact `closed` or not.
+    /// Prescribed coordinates take the drive's acceleration (theta) or stay at rest (psi in the
+    /// lateral model); the others solve M_aa q''_a = b_a - M_ap q''_p by Cholesky.
+    pub fn evaluate(&self, t: f64, q: &[f64; 4], qd: &[f64; 4], closed: bool) -> GeneralizedForces {
+        let p = &self.params;
+        let contact = match (&p.stator, closed) {
+            (Some(stator), true) => {
+                let r = q[2].hypot(q[3]);
+                ContactForce::closed(stator, p.disk_radius_m, q[2], q[3], r)
+            }
+            _ => ContactForce::default(),
+        };
+        let motor = self.drive.motor_torque_nm(t);
+        let (b, k_xy) = self.force_vector(q, qd, motor.unwrap_or(0.0), &contact);
+        let m = self.mass_matrix(q[0], q[1]);
+        let active = self.active_dofs();
+        let mut qdd = [0.0; 4];
+        if let Drive::PrescribedSpeed { profile } = &self.drive {
+            qdd[0] = profile.acceleration_rad_s2(t);
+        }
+        // Compact the active rows and columns.
+        let mut idx = [0usize; 4];
+        let mut na = 0;
+        for (i, &a) in active.iter().enumerate() {
+            if a {
+                idx[na] = i;
+                na += 1;
+            }
+        }
+        let mut a = [[0.0; 4]; 4];
+        let mut rhs = [0.0; 4];
+        for r in 0..na {
+            let i = idx[r];
+            rhs[r] = b[i];
+            for j in 0..4 {
+                if !active[j] {
+                    rhs[r] -= m[i][j] * qdd[j];
+                }
+            }
+            for s in 0..na {
+                a[r][s] = m[i][idx[s]];
+            }
+        }
+        let sol = cholesky_solve(&mut a, &rhs, na);
+        for r in 0..na {
+            qdd[idx[r]] = sol[r];
+        }
+        let motor_torque_nm = match motor {
+            Some(tm) => tm,
+            None => {
+                // theta row of eq (10): M_theta . q'' + Q_theta = T_motor + T_F.
+                let row: f64 = (0..4).map(|j| m[0][j] * qdd[j]).sum();
+                row - b[0]
+            }
+        };
+        GeneralizedForces {
+            accelerations: qdd,
+            motor_torque_nm,
+            contact,
+            cross_stiffness_n_per_m: k_xy,
+        }
+    }
+}
+
+/// Solves the leading `n x n` block of the symmetric positive definite `a` for `b` by Cholesky
+/// factorisation in place.
+#[inline]
+fn cholesky_solve(a: &mut [[f64; 4]; 4], b: &[f64; 4], n: usize) -> [f64; 4] {
+    for j in 0..n {
+        let mut d = a[j][j];
+        for k in 0..j {
+            d -= a[j][k] * a[j][k];
+        }
+        let d = d.sqrt();
+        a[j][j] = d;
+        for i in (j + 1)..n {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= a[i][k] * a[j][k];
+            }
+            a[i][j] = s / d;
+        }
+    }
+    let mut x = [0.0; 4];
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= a[i][k] * x[k];
+        }
+        x[i] = s / a[i][i];
+    }
+    for i in (0..n).rev() {
+        let mut s = x[i];
+        for k in (i + 1)..n {
+            s -= a[k][i] * x[k];
+        }
+        x[i] = s / a[i][i];
+    }
+    x
+}

@@ -1,0 +1,23 @@
+//! The rotor model of the paper: a Jeffcott disk on a massless shaft, driven by a motor through
+//! a torsionally flexible connection, with unbalance, elastic rub contact and fluid-film
+//! bearing cross-coupling.
+//!
+//! Generalised coordinates `q = [theta, psi, X, Y]`: rigid-body rotation (rad), torsional
+//! deformation (rad), lateral deflections of the disk centre (m). The equations of motion are
+//! eq (10)-(21) of the paper, `M(q) q'' + C q' + K(theta') q + Q(q, q') = F`.
+
+mod bearing;
+mod drive;
+mod equations;
+mod parameters;
+mod rub;
+mod system;
+
+pub use bearing::CrossCoupling;
+pub use drive::{Drive, SpeedProfile};
+pub use equations::{Dof, EquationsOfMotion, Formulation, GeneralizedForces};
+pub(crate) use parameters::{lateral_damping, reduced_inertia, torsional_damping};
+pub use parameters::{ModelKind, RotorParameters, Stator};
+pub use rub::ContactForce;
+pub(crate) use system::coordinates as system_coordinates;
+pub use system::{state, RotorSystem, SwitchingFunction};

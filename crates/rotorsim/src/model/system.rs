@@ -1,0 +1,161 @@
+//! The rotor as a first-order system for the integrators, with the energy audit integrated
+//! alongside the state.
+
+use super::equations::{EquationsOfMotion, GeneralizedForces};
+use super::rub::ContactForce;
+use ode::OdeSystem;
+
+/// Layout of the state vector.
+pub mod state {
+    /// Rigid-body rotation theta (rad).
+    pub const THETA: usize = 0;
+    /// Torsional deformation psi (rad).
+    pub const PSI: usize = 1;
+    /// Lateral deflection X (m).
+    pub const X: usize = 2;
+    /// Lateral deflection Y (m).
+    pub const Y: usize = 3;
+    /// Rotor speed theta' (rad/s).
+    pub const THETA_DOT: usize = 4;
+    /// Torsional rate psi' (rad/s).
+    pub const PSI_DOT: usize = 5;
+    /// Lateral velocity X' (m/s).
+    pub const X_DOT: usize = 6;
+    /// Lateral velocity Y' (m/s).
+    pub const Y_DOT: usize = 7;
+    /// Work done by the motor (J).
+    pub const MOTOR_WORK: usize = 8;
+    /// Energy dissipated by the direct bearing damping (J, >= 0).
+    pub const BEARING_DISSIPATION: usize = 9;
+    /// Energy dissipated by the torsional damping (J, >= 0).
+    pub const TORSIONAL_DISSIPATION: usize = 10;
+    /// Work done on the rotor by the bearing cross-coupled stiffness (J).
+    pub const CROSS_COUPLING_WORK: usize = 11;
+    /// Work done on the rotor by rub friction (J, <= 0 while the rim slides forward).
+    pub const FRICTION_WORK: usize = 12;
+    /// Length of the state vector.
+    pub const LEN: usize = 13;
+}
+
+/// The switching functions whose sign changes the driver watches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SwitchingFunction {
+    /// R - Delta: contact onset (rising) and release (falling).
+    Contact = 0,
+    /// X X' + Y Y' = R R': a local maximum of R where it falls through zero.
+    RadiusRate = 1,
+    /// psi': a local extremum of the torsional deflection.
+    TorsionRate = 2,
+    /// R - (runaway multiple) Delta: the elastic contact model is no longer credible.
+    Runaway = 3,
+}
+
+impl SwitchingFunction {
+    /// The function with index `i`.
+    pub fn from_index(i: usize) -> Option<Self> {
+        [
+            Self::Contact,
+            Self::RadiusRate,
+            Self::TorsionRate,
+            Self::Runaway,
+        ]
+        .get(i)
+        .copied()
+    }
+}
+
+/// The rotor as an [`OdeSystem`]. `contact_closed` is the contact mode, switched by the driver
+/// at every located onset and release, so that no step straddles a change of the force law.
+#[derive(Debug, Clone)]
+pub struct RotorSystem {
+    /// Equations of motion.
+    pub eom: EquationsOfMotion,
+    /// Whether the rub contact is closed.
+    pub contact_closed: bool,
+    /// Runaway radius as a multiple of the clearance.
+    pub runaway_clearance_multiple: f64,
+}
+
+/// Splits a state vector into q and q'.
+#[inline]
+pub(crate) fn coordinates(y: &[f64]) -> ([f64; 4], [f64; 4]) {
+    ([y[0], y[1], y[2], y[3]], [y[4], y[5], y[6], y[7]])
+}
+
+impl RotorSystem {
+    /// Forces and accelerations at (t, y) in the current contact mode.
+    #[inline]
+    pub fn forces(&self, t: f64, y: &[f64]) -> GeneralizedForces {
+        let (q, qd) = coordinates(y);
+        self.eom.evaluate(t, &q, &qd, self.contact_closed)
+    }
+
+    /// Mechanical energy T + V (+ contact strain energy when closed) at state `y` (J).
+    pub fn mechanical_energy_j(&self, y: &[f64]) -> f64 {
+        let (q, qd) = coordinates(y);
+        let mut e = self.eom.kinetic_energy_j(&q, &qd) + self.eom.strain_energy_j(&q);
+        if let (Some(stator), true) = (&self.eom.params.stator, self.contact_closed) {
+            e += ContactForce::strain_energy_j(stator, q[2].hypot(q[3]));
+        }
+        e
+    }
+
+    /// Initial state: at rest laterally and torsionally, spinning at the drive's initial speed.
+    pub fn initial_state(&self) -> [f64; state::LEN] {
+        let mut y = [0.0; state::LEN];
+        y[state::THETA_DOT] = self.eom.drive.initial_speed_rad_s();
+        y
+    }
+}
+
+impl OdeSystem for RotorSystem {
+    fn dimension(&self) -> usize {
+        state::LEN
+    }
+
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        let f = self.forces(t, y);
+        let p = &self.eom.params;
+        let (q, qd) = coordinates(y);
+        d[..4].copy_from_slice(&qd);
+        d[4..8].copy_from_slice(&f.accelerations);
+        let [w, psid, xd, yd] = qd;
+        let [_, _, x, yy] = q;
+        d[state::MOTOR_WORK] = f.motor_torque_nm * w;
+        d[state::BEARING_DISSIPATION] = p.lateral_damping_n_s_per_m * (xd * xd + yd * yd);
+        d[state::TORSIONAL_DISSIPATION] = p.torsional_damping_nm_s_per_rad * psid * psid;
+        d[state::CROSS_COUPLING_WORK] = f.cross_stiffness_n_per_m * (x * yd - yy * xd);
+        // Friction part of the contact force, mu F_N (Y, -X) / R, and the torque on the disk.
+        let friction_power = match &p.stator {
+            Some(stator) if self.contact_closed => {
+                let r = x.hypot(yy);
+                let ft = stator.friction_coefficient * f.contact.normal_n / r;
+                ft * (yy * xd - x * yd) + f.contact.friction_torque_nm * (w + psid)
+            }
+            _ => 0.0,
+        };
+        d[state::FRICTION_WORK] = friction_power;
+    }
+
+    fn event_count(&self) -> usize {
+        4
+    }
+
+    #[inline]
+    fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
+        let r = y[state::X].hypot(y[state::Y]);
+        let (contact, runaway) = match &self.eom.params.stator {
+            Some(s) => (
+                r - s.clearance_m,
+                r - self.runaway_clearance_multiple * s.clearance_m,
+            ),
+            None => (-1.0, -1.0),
+        };
+        g[SwitchingFunction::Contact as usize] = contact;
+        g[SwitchingFunction::RadiusRate as usize] =
+            y[state::X] * y[state::X_DOT] + y[state::Y] * y[state::Y_DOT];
+        g[SwitchingFunction::TorsionRate as usize] = y[state::PSI_DOT];
+        g[SwitchingFunction::Runaway as usize] = runaway;
+    }
+}

@@ -1,0 +1,150 @@
+//! What the driver records: grid samples and contacts, handed to a sink as they happen.
+
+use serde::Serialize;
+
+/// One row of the time series, on the output grid.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time (s).
+    pub t_s: f64,
+    /// Rotation theta (rad).
+    pub theta_rad: f64,
+    /// Rotor speed theta' (rpm).
+    pub speed_rpm: f64,
+    /// Torsional deflection psi (rad).
+    pub psi_rad: f64,
+    /// Torsional rate psi' (rad/s).
+    pub psi_dot_rad_s: f64,
+    /// Deflection X (m).
+    pub x_m: f64,
+    /// Deflection Y (m).
+    pub y_m: f64,
+    /// Velocity X' (m/s).
+    pub x_dot_m_s: f64,
+    /// Velocity Y' (m/s).
+    pub y_dot_m_s: f64,
+    /// Radial deflection R (m).
+    pub r_m: f64,
+    /// Whether the rub contact is closed.
+    pub in_contact: bool,
+    /// Normal contact force (N).
+    pub normal_force_n: f64,
+    /// Motor torque (N m).
+    pub motor_torque_nm: f64,
+    /// Rub friction torque on the disk (N m).
+    pub friction_torque_nm: f64,
+}
+
+impl Sample {
+    /// CSV header, in field order.
+    pub const CSV_HEADER: &'static str = "t_s,theta_rad,speed_rpm,psi_rad,psi_dot_rad_s,x_m,y_m,x_dot_m_s,y_dot_m_s,r_m,in_contact,normal_force_n,motor_torque_nm,friction_torque_nm";
+
+    /// The row as CSV (shortest round-trip formatting of every number, exponent form).
+    pub fn csv_row(&self) -> String {
+        format!(
+            "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e}",
+            self.t_s,
+            self.theta_rad,
+            self.speed_rpm,
+            self.psi_rad,
+            self.psi_dot_rad_s,
+            self.x_m,
+            self.y_m,
+            self.x_dot_m_s,
+            self.y_dot_m_s,
+            self.r_m,
+            u8::from(self.in_contact),
+            self.normal_force_n,
+            self.motor_torque_nm,
+            self.friction_torque_nm
+        )
+    }
+}
+
+/// Whirl direction: the sign of X Y' - Y X'.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Whirl {
+    /// In the direction of rotation.
+    Forward,
+    /// Against the direction of rotation.
+    Backward,
+}
+
+impl Whirl {
+    /// Direction from the state.
+    pub fn of(x: f64, y: f64, x_dot: f64, y_dot: f64) -> Self {
+        if x * y_dot - y * x_dot >= 0.0 {
+            Self::Forward
+        } else {
+            Self::Backward
+        }
+    }
+}
+
+/// One closed contact, from onset to release (both located as events).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ContactRecord {
+    /// Onset time (s).
+    pub start_s: f64,
+    /// Release time (s); the stop time if the run ended in contact.
+    pub end_s: f64,
+    /// Rotor speed at onset (rpm).
+    pub speed_rpm: f64,
+    /// Largest penetration R - Delta (m).
+    pub max_penetration_m: f64,
+    /// Largest normal force (N).
+    pub max_normal_force_n: f64,
+    /// Whirl direction at the deepest penetration.
+    pub whirl: Whirl,
+}
+
+impl ContactRecord {
+    /// CSV header.
+    pub const CSV_HEADER: &'static str =
+        "start_s,end_s,speed_rpm,max_penetration_m,max_normal_force_n,whirl";
+
+    /// The row as CSV.
+    pub fn csv_row(&self) -> String {
+        format!(
+            "{},{},{:e},{:e},{:e},{}",
+            self.start_s,
+            self.end_s,
+            self.speed_rpm,
+            self.max_penetration_m,
+            self.max_normal_force_n,
+            match self.whirl {
+                Whirl::Forward => "forward",
+                Whirl::Backward => "backward",
+            }
+        )
+    }
+}
+
+/// Where recorded data goes as it is produced (a file writer, memory, ...).
+pub trait RecordSink {
+    /// A grid sample.
+    fn sample(&mut self, s: &Sample) -> std::io::Result<()>;
+    /// A finished contact.
+    fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()>;
+}
+
+/// Keeps everything in memory (tests, analyses of short runs).
+#[derive(Debug, Default, Clone)]
+pub struct MemorySink {
+    /// Grid samples.
+    pub samples: Vec<Sample>,
+    /// Contacts.
+    pub contacts: Vec<ContactRecord>,
+}
+
+impl RecordSink for MemorySink {
+    fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
+        self.samples.push(*s);
+        Ok(())
+    }
+    fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()> {
+        self.contacts.push(*c);
+        Ok(())
+    }
+}
