@@ -102,7 +102,7 @@ impl Default for RotorSection {
 
 /// Torsional stiffness: a number (N m/rad) or the tuning omega_T = omega_L.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
+#[serde(untagged, try_from = "toml::Value")]
 pub enum TorsionalStiffness {
     /// k_T in N m/rad.
     Value(f64),
@@ -150,7 +150,7 @@ pub struct BearingSection {
 
 /// Cross-coupling: off, Tam's values, or given values.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
+#[serde(untagged, try_from = "toml::Value")]
 pub enum CrossCouplingSetting {
     /// `false`: none; `true`: lambda 0.125, m_f 4.6 kg.
     Switch(bool),
@@ -301,6 +301,37 @@ impl Default for CaseFile {
             drive: DriveSection::default(),
             solver: SolverSection::default(),
             stop: StopSection::default(),
+        }
+    }
+}
+
+impl TryFrom<toml::Value> for TorsionalStiffness {
+    type Error = String;
+    fn try_from(v: toml::Value) -> Result<Self, String> {
+        match v {
+            toml::Value::Float(x) => Ok(Self::Value(x)),
+            toml::Value::Integer(i) => Ok(Self::Value(i as f64)),
+            toml::Value::String(s) if s == "tuned-to-lateral" => {
+                Ok(Self::Tuned(TunedToLateral::TunedToLateral))
+            }
+            other => Err(format!(
+                "expected a number (N m/rad) or \"tuned-to-lateral\", found {other}"
+            )),
+        }
+    }
+}
+
+impl TryFrom<toml::Value> for CrossCouplingSetting {
+    type Error = String;
+    fn try_from(v: toml::Value) -> Result<Self, String> {
+        match v {
+            toml::Value::Boolean(b) => Ok(Self::Switch(b)),
+            toml::Value::Table(t) => CrossCouplingTable::deserialize(toml::Value::Table(t))
+                .map(Self::Values)
+                .map_err(|e| e.to_string()),
+            other => Err(format!(
+                "expected false, true or {{ lambda = 0.125, fluid_mass_kg = 4.6 }}, found {other}"
+            )),
         }
     }
 }

@@ -379,6 +379,7 @@ impl Case {
             DriveProfile::ConstantTorque => match d.torque_nm {
                 Some(t) => Drive::ConstantTorque {
                     torque_nm: c.finite("drive.torque_nm", t, "N m")?,
+                    initial_rad_s: w0,
                 },
                 None => {
                     return c.fail(

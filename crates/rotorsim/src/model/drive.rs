@@ -104,10 +104,12 @@ pub enum Drive {
         /// Rigid-rotor inertia J_M + J_D + m_u e^2 (kg m^2).
         rigid_inertia_kg_m2: f64,
     },
-    /// A constant motor torque (N m).
+    /// A constant motor torque (N m), from an initial speed.
     ConstantTorque {
         /// The torque (N m).
         torque_nm: f64,
+        /// Speed at t = 0 (rad/s).
+        initial_rad_s: f64,
     },
     /// theta(t) prescribed (theta is not a degree of freedom); the motor supplies whatever
     /// torque that takes.
@@ -126,7 +128,7 @@ impl Drive {
                 profile,
                 rigid_inertia_kg_m2,
             } => Some(rigid_inertia_kg_m2 * profile.acceleration_rad_s2(t)),
-            Self::ConstantTorque { torque_nm } => Some(*torque_nm),
+            Self::ConstantTorque { torque_nm, .. } => Some(*torque_nm),
             Self::PrescribedSpeed { .. } => None,
         }
     }
@@ -151,7 +153,7 @@ impl Drive {
             Self::InverseDynamics { profile, .. } | Self::PrescribedSpeed { profile } => {
                 profile.speed_rad_s(0.0)
             }
-            Self::ConstantTorque { .. } => 0.0,
+            Self::ConstantTorque { initial_rad_s, .. } => *initial_rad_s,
         }
     }
 }
