@@ -267,7 +267,7 @@ impl Integrator {
                     direction,
                 });
             }
-            if k + 1 < count {
+            if k + 1 < count && sys.search_hidden_crossings(i) {
                 let gc = self.sample_g[(k + 1) * ne + i];
                 let same_sign =
                     (ga > 0.0 && gb > 0.0 && gc > 0.0) || (ga < 0.0 && gb < 0.0 && gc < 0.0);

@@ -18,4 +18,11 @@ pub trait OdeSystem {
     /// Writes the switching functions `g_i(t, y)` into `g` (length [`OdeSystem::event_count`]).
     /// A change of sign of `g_i` along the solution is an event.
     fn switching(&self, _t: f64, _y: &[f64], _g: &mut [f64]) {}
+
+    /// Whether to search between samples for a pair of sign changes of `g_index` that leaves
+    /// no trace at the samples (default: yes). Switching functions whose hidden pairs do not
+    /// matter can opt out to save the golden-section searches.
+    fn search_hidden_crossings(&self, _index: usize) -> bool {
+        true
+    }
 }

@@ -22,6 +22,8 @@ pub(crate) struct Dop853 {
     /// Dense-output coefficients F0..F6, 7 blocks of `n`.
     dense: Vec<f64>,
     ytmp: Vec<f64>,
+    err5: Vec<f64>,
+    err3: Vec<f64>,
 }
 
 impl Dop853 {
@@ -36,6 +38,8 @@ impl Dop853 {
             k: vec![0.0; STAGES_DENSE * n],
             dense: vec![0.0; 7 * n],
             ytmp: vec![0.0; n],
+            err5: vec![0.0; n],
+            err3: vec![0.0; n],
         }
     }
 
@@ -63,17 +67,26 @@ impl Dop853 {
             return f64::NAN;
         }
         // Hairer's combined 5th/3rd-order estimate, robust when the 5th-order one is tiny.
+        // The stage sums run along the state (contiguous), one stage at a time.
+        let (e5, e3) = (&mut self.err5, &mut self.err3);
+        e5.fill(0.0);
+        e3.fill(0.0);
+        for j in 0..=STAGES {
+            let kj = &self.k[j * n..(j + 1) * n];
+            let (c5, c3) = (E5[j], E3[j]);
+            if c5 != 0.0 || c3 != 0.0 {
+                for ((a5, a3), &kv) in e5.iter_mut().zip(e3.iter_mut()).zip(kj) {
+                    *a5 += c5 * kv;
+                    *a3 += c3 * kv;
+                }
+            }
+        }
         let (mut err5, mut err3) = (0.0, 0.0);
         for i in 0..n {
             let sc = opts.atol.get(i) + opts.rtol * self.y0[i].abs().max(self.y1[i].abs());
-            let (mut e5, mut e3) = (0.0, 0.0);
-            for j in 0..=STAGES {
-                let kj = self.k[j * n + i];
-                e5 += E5[j] * kj;
-                e3 += E3[j] * kj;
-            }
-            err5 += (e5 / sc).powi(2);
-            err3 += (e3 / sc).powi(2);
+            let inv = 1.0 / sc;
+            err5 += (e5[i] * inv).powi(2);
+            err3 += (e3[i] * inv).powi(2);
         }
         let deno = err5 + 0.01 * err3;
         let deno = if deno > 0.0 { deno } else { 1.0 };
@@ -89,23 +102,24 @@ impl Dop853 {
             sys.rhs(self.t0 + C[s] * h, &self.ytmp, &mut rest[..n]);
         }
         stats.rhs_calls += (STAGES_DENSE - STAGES - 1) as u64;
-        let k = &self.k;
+        let (k, d) = (&self.k, &mut self.dense);
         for i in 0..n {
             let dy = self.y1[i] - self.y0[i];
-            let f_old = k[i];
-            let f_new = k[STAGES * n + i];
-            let bspl = h * f_old - dy;
-            self.dense[i] = dy;
-            self.dense[n + i] = bspl;
-            self.dense[2 * n + i] = dy - h * f_new - bspl;
-            for (r, d_row) in D.iter().enumerate() {
-                let mut sum = 0.0;
-                for (j, &d) in d_row.iter().enumerate() {
-                    if d != 0.0 {
-                        sum += d * k[j * n + i];
+            let bspl = h * k[i] - dy;
+            d[i] = dy;
+            d[n + i] = bspl;
+            d[2 * n + i] = dy - h * k[STAGES * n + i] - bspl;
+        }
+        for (r, d_row) in D.iter().enumerate() {
+            let out = &mut d[(3 + r) * n..(4 + r) * n];
+            out.fill(0.0);
+            for (j, &c) in d_row.iter().enumerate() {
+                if c != 0.0 {
+                    let hc = h * c;
+                    for (o, &kv) in out.iter_mut().zip(&k[j * n..(j + 1) * n]) {
+                        *o += hc * kv;
                     }
                 }
-                self.dense[(3 + r) * n + i] = h * sum;
             }
         }
     }

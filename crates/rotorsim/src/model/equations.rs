@@ -66,14 +66,29 @@ impl EquationsOfMotion {
 
     /// Mass matrix M(q) of eq (11)-(17) (or its exact-rotation counterpart), symmetric.
     pub fn mass_matrix(&self, theta: f64, psi: f64) -> [[f64; 4]; 4] {
+        self.mass_matrix_with(psi, self.unbalance_angle(theta, psi).sin_cos())
+    }
+
+    /// The angle whose sine and cosine place the unbalance: theta for the paper's
+    /// formulation, theta + psi for the exact rotation.
+    #[inline]
+    fn unbalance_angle(&self, theta: f64, psi: f64) -> f64 {
+        match self.params.formulation {
+            Formulation::Paper => theta,
+            Formulation::ExactRotation => theta + psi,
+        }
+    }
+
+    /// Mass matrix from psi and the sine and cosine of [`Self::unbalance_angle`].
+    #[inline]
+    fn mass_matrix_with(&self, psi: f64, (s, c): (f64, f64)) -> [[f64; 4]; 4] {
         let p = &self.params;
         let mu_ = p.unbalance_mass_kg;
         let [ex, ey] = p.eccentricity_m;
         let e2 = p.eccentricity_sq();
         let j_dp = p.disk_inertia_kg_m2 + mu_ * e2;
         let (m_tt, m_tx, m_ty, m_px, m_py) = match p.formulation {
-            super::Formulation::Paper => {
-                let (s, c) = theta.sin_cos();
+            Formulation::Paper => {
                 let a = ex - psi * ey;
                 let b = ex * psi + ey;
                 (
@@ -84,8 +99,7 @@ impl EquationsOfMotion {
                     mu_ * (ex * c - ey * s),
                 )
             }
-            super::Formulation::ExactRotation => {
-                let (s, c) = (theta + psi).sin_cos();
+            Formulation::ExactRotation => {
                 let mx = -mu_ * (ex * s + ey * c);
                 let my = mu_ * (ex * c - ey * s);
                 (p.motor_inertia_kg_m2 + j_dp, mx, my, mx, my)
@@ -128,15 +142,27 @@ impl EquationsOfMotion {
         motor_torque_nm: f64,
         contact: &ContactForce,
     ) -> ([f64; 4], f64) {
+        let sc = self.unbalance_angle(q[0], q[1]).sin_cos();
+        self.force_vector_with(q, qd, motor_torque_nm, contact, sc)
+    }
+
+    #[inline]
+    fn force_vector_with(
+        &self,
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        motor_torque_nm: f64,
+        contact: &ContactForce,
+        (s, c): (f64, f64),
+    ) -> ([f64; 4], f64) {
         let p = &self.params;
-        let [theta, psi, x, y] = *q;
+        let [_, psi, x, y] = *q;
         let [w, psid, xd, yd] = *qd;
         let mu_ = p.unbalance_mass_kg;
         let [ex, ey] = p.eccentricity_m;
         let e2 = p.eccentricity_sq();
         let (q_theta, k_psipsi, q_x, q_y) = match p.formulation {
-            super::Formulation::Paper => {
-                let (s, c) = theta.sin_cos();
+            Formulation::Paper => {
                 let a = ex - psi * ey;
                 let b = ex * psi + ey;
                 (
@@ -146,8 +172,7 @@ impl EquationsOfMotion {
                     -2.0 * mu_ * w * psid * (ex * s + ey * c) - mu_ * w * w * (a * s + b * c),
                 )
             }
-            super::Formulation::ExactRotation => {
-                let (s, c) = (theta + psi).sin_cos();
+            Formulation::ExactRotation => {
                 let wd = w + psid;
                 (
                     0.0,
@@ -179,52 +204,52 @@ impl EquationsOfMotion {
     }
 
     /// Accelerations and forces at time `t` for state (q, q'), with the contact `closed` or not.
+    ///
     /// Prescribed coordinates take the drive's acceleration (theta) or stay at rest (psi in the
-    /// lateral model); the others solve M_aa q''_a = b_a - M_ap q''_p by Cholesky.
+    /// lateral model). The lateral block of M is (M + m_u) I, so the free rotational
+    /// coordinates solve the Schur complement (A - B B^T / m_l) q''_r = b_r - B b_l / m_l (at most
+    /// 2 x 2, positive definite), and then q''_l = (b_l - B^T q''_r) / m_l.
+    #[inline]
     pub fn evaluate(&self, t: f64, q: &[f64; 4], qd: &[f64; 4], closed: bool) -> GeneralizedForces {
         let p = &self.params;
         let contact = match (&p.stator, closed) {
             (Some(stator), true) => {
-                let r = q[2].hypot(q[3]);
+                let r = (q[2] * q[2] + q[3] * q[3]).sqrt();
                 ContactForce::closed(stator, p.disk_radius_m, q[2], q[3], r)
             }
             _ => ContactForce::default(),
         };
         let motor = self.drive.motor_torque_nm(t);
-        let (b, k_xy) = self.force_vector(q, qd, motor.unwrap_or(0.0), &contact);
-        let m = self.mass_matrix(q[0], q[1]);
-        let active = self.active_dofs();
+        let sc = self.unbalance_angle(q[0], q[1]).sin_cos();
+        let (b, k_xy) = self.force_vector_with(q, qd, motor.unwrap_or(0.0), &contact, sc);
+        let m = self.mass_matrix_with(q[1], sc);
+        let [theta_free, psi_free, _, _] = self.active_dofs();
         let mut qdd = [0.0; 4];
         if let Drive::PrescribedSpeed { profile } = &self.drive {
             qdd[0] = profile.acceleration_rad_s2(t);
         }
-        // Compact the active rows and columns.
-        let mut idx = [0usize; 4];
-        let mut na = 0;
-        for (i, &a) in active.iter().enumerate() {
-            if a {
-                idx[na] = i;
-                na += 1;
+        let inv_ml = 1.0 / m[2][2];
+        // Lateral right-hand sides with the prescribed rotational accelerations moved over.
+        let bl = [b[2] - m[2][0] * qdd[0], b[3] - m[3][0] * qdd[0]];
+        // Schur complement entries S_ij = A_ij - (B_i . B_j) / m_l for rotational rows i, j.
+        let s_ij = |i: usize, j: usize| m[i][j] - (m[i][2] * m[j][2] + m[i][3] * m[j][3]) * inv_ml;
+        let r_i = |i: usize, bi: f64| bi - (m[i][2] * bl[0] + m[i][3] * bl[1]) * inv_ml;
+        match (theta_free, psi_free) {
+            (true, true) => {
+                let (s00, s01, s11) = (s_ij(0, 0), s_ij(0, 1), s_ij(1, 1));
+                let (r0, r1) = (r_i(0, b[0]), r_i(1, b[1]));
+                let det = s00 * s11 - s01 * s01;
+                qdd[0] = (s11 * r0 - s01 * r1) / det;
+                qdd[1] = (s00 * r1 - s01 * r0) / det;
             }
+            (true, false) => qdd[0] = r_i(0, b[0]) / s_ij(0, 0),
+            (false, true) => qdd[1] = (r_i(1, b[1] - m[1][0] * qdd[0])) / s_ij(1, 1),
+            (false, false) => {}
         }
-        let mut a = [[0.0; 4]; 4];
-        let mut rhs = [0.0; 4];
-        for r in 0..na {
-            let i = idx[r];
-            rhs[r] = b[i];
-            for j in 0..4 {
-                if !active[j] {
-                    rhs[r] -= m[i][j] * qdd[j];
-                }
-            }
-            for s in 0..na {
-                a[r][s] = m[i][idx[s]];
-            }
-        }
-        let sol = cholesky_solve(&mut a, &rhs, na);
-        for r in 0..na {
-            qdd[idx[r]] = sol[r];
-        }
+        qdd[2] =
+            (bl[0] - m[2][1] * qdd[1] - if theta_free { m[2][0] * qdd[0] } else { 0.0 }) * inv_ml;
+        qdd[3] =
+            (bl[1] - m[3][1] * qdd[1] - if theta_free { m[3][0] * qdd[0] } else { 0.0 }) * inv_ml;
         let motor_torque_nm = match motor {
             Some(tm) => tm,
             None => {
@@ -240,41 +265,4 @@ impl EquationsOfMotion {
             cross_stiffness_n_per_m: k_xy,
         }
     }
-}
-
-/// Solves the leading `n x n` block of the symmetric positive definite `a` for `b` by Cholesky
-/// factorisation in place.
-#[inline]
-fn cholesky_solve(a: &mut [[f64; 4]; 4], b: &[f64; 4], n: usize) -> [f64; 4] {
-    for j in 0..n {
-        let mut d = a[j][j];
-        for k in 0..j {
-            d -= a[j][k] * a[j][k];
-        }
-        let d = d.sqrt();
-        a[j][j] = d;
-        for i in (j + 1)..n {
-            let mut s = a[i][j];
-            for k in 0..j {
-                s -= a[i][k] * a[j][k];
-            }
-            a[i][j] = s / d;
-        }
-    }
-    let mut x = [0.0; 4];
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[i][k] * x[k];
-        }
-        x[i] = s / a[i][i];
-    }
-    for i in (0..n).rev() {
-        let mut s = x[i];
-        for k in (i + 1)..n {
-            s -= a[k][i] * x[k];
-        }
-        x[i] = s / a[i][i];
-    }
-    x
 }

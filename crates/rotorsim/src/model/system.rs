@@ -129,7 +129,7 @@ impl OdeSystem for RotorSystem {
         // Friction part of the contact force, mu F_N (Y, -X) / R, and the torque on the disk.
         let friction_power = match &p.stator {
             Some(stator) if self.contact_closed => {
-                let r = x.hypot(yy);
+                let r = (x * x + yy * yy).sqrt();
                 let ft = stator.friction_coefficient * f.contact.normal_n / r;
                 ft * (yy * xd - x * yd) + f.contact.friction_torque_nm * (w + psid)
             }
@@ -142,9 +142,18 @@ impl OdeSystem for RotorSystem {
         4
     }
 
+    /// A contact that opens and closes between two samples is physics that must not be
+    /// lost; a pair of extrema of R or psi hidden between samples is only a wiggle.
+    fn search_hidden_crossings(&self, index: usize) -> bool {
+        matches!(
+            SwitchingFunction::from_index(index),
+            Some(SwitchingFunction::Contact | SwitchingFunction::Runaway)
+        )
+    }
+
     #[inline]
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
-        let r = y[state::X].hypot(y[state::Y]);
+        let r = (y[state::X] * y[state::X] + y[state::Y] * y[state::Y]).sqrt();
         let (contact, runaway) = match &self.eom.params.stator {
             Some(s) => (
                 r - s.clearance_m,
