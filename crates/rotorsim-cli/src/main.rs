@@ -22,6 +22,16 @@ struct Cli {
 enum Command {
     /// Run a case (default: the paper's fig9 case) and write its results.
     Run(RunArgs),
+    /// Run the paper's seven cases, plot them in its figure layout, and write a comparison
+    /// report (report.md, report.html).
+    Paper {
+        /// Report directory.
+        #[arg(short = 'o', long, default_value = "out/paper")]
+        out: PathBuf,
+        /// Shorten every run to this simulated time (s), for a quick look.
+        #[arg(long)]
+        end_time_s: Option<f64>,
+    },
     /// List the built-in cases.
     Cases,
     /// Case-file helpers.
@@ -68,6 +78,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         Command::Run(args) => run(args),
+        Command::Paper { out, end_time_s } => paper(out, end_time_s),
         Command::Cases => {
             for (name, what) in case::PAPER_CASES {
                 println!("{name:26} {what}");
@@ -208,4 +219,28 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     } else {
         ExitCode::SUCCESS
     })
+}
+
+fn paper(out: PathBuf, end_time_s: Option<f64>) -> anyhow::Result<ExitCode> {
+    if let Some(t) = end_time_s {
+        if !(t.is_finite() && t > 0.0) {
+            eprintln!("error: --end-time-s = {t}: must be a finite number of seconds > 0");
+            return Ok(ExitCode::from(2));
+        }
+    }
+    let started = std::time::Instant::now();
+    let opts = rotorsim_report::paper::PaperOptions {
+        out_dir: out,
+        end_time_s,
+        ..Default::default()
+    };
+    let summary = rotorsim_report::paper::run_paper(&opts)?;
+    println!(
+        "wrote {} and {} ({} figures, PNG and SVG) in {:.2} s",
+        summary.markdown.display(),
+        summary.html.display(),
+        summary.figures.len(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(ExitCode::SUCCESS)
 }

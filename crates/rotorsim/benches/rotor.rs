@@ -33,10 +33,10 @@ fn main() {
         "bench",
     )
     .expect("valid");
-    let sys = RotorSystem {
-        eom: case.eom.clone(),
-        contact_closed: true,
-        runaway_clearance_multiple: 3.0,
+    let sys = {
+        let mut s = RotorSystem::new(case.eom.clone(), 3.0);
+        s.contact_closed = true;
+        s
     };
     let mut y = [0.0; state::LEN];
     y[state::THETA] = std::env::var("BENCH_THETA")

@@ -22,10 +22,10 @@ fn system(case_name: &str, formulation: Formulation) -> RotorSystem {
     // A heavy unbalance so that the coupling terms are not negligible.
     case.eom.params.unbalance_mass_kg = 0.5;
     case.eom.params.eccentricity_m = [0.12, 0.05];
-    RotorSystem {
-        eom: case.eom,
-        contact_closed: true,
-        runaway_clearance_multiple: 3.0,
+    {
+        let mut s = RotorSystem::new(case.eom, 3.0);
+        s.contact_closed = true;
+        s
     }
 }
 
@@ -119,7 +119,11 @@ fn eq10_residual(sys: &RotorSystem, t: f64, y: &[f64], qdd: &[f64]) -> [f64; 4] 
     let mu = st.friction_coefficient;
     let (f_x, f_y) = (fs * (-x + mu * yy), fs * (-mu * x - yy));
     let t_f = -p.disk_radius_m * mu * st.stiffness_n_per_m * (r - st.clearance_m);
-    let t_m = sys.eom.drive.motor_torque_nm(t).expect("torque drive");
+    let t_m = sys
+        .eom
+        .drive
+        .motor_torque_nm(t, sys.drive_phase)
+        .expect("torque drive");
     let k = p.lateral_stiffness_n_per_m;
     [
         m_tt * qdd[0] + m_tp * qdd[1] + m_tx * qdd[2] + m_ty * qdd[3] + q_t - (t_m + t_f),
@@ -159,7 +163,11 @@ fn state_derivative_satisfies_eq10_term_by_term() {
         // Scale: the largest force or torque term in each row.
         let f = sys.forces(t, &y);
         let scale = [
-            sys.eom.drive.motor_torque_nm(t).unwrap_or(1.0).abs()
+            sys.eom
+                .drive
+                .motor_torque_nm(t, sys.drive_phase)
+                .unwrap_or(1.0)
+                .abs()
                 + f.contact.friction_torque_nm.abs()
                 + 1.0,
             sys.eom.params.torsional_stiffness_nm_per_rad * y[state::PSI].abs() + 1.0,

@@ -46,11 +46,7 @@ fn free_rotor_file(rpm: f64) -> CaseFile {
 #[test]
 fn free_rotor_conserves_energy_of_eq8_and_eq9() {
     let case = Case::from_file(&free_rotor_file(3000.0), "test").expect("valid");
-    let sys = RotorSystem {
-        eom: case.eom.clone(),
-        contact_closed: false,
-        runaway_clearance_multiple: 3.0,
-    };
+    let sys = RotorSystem::new(case.eom.clone(), 3.0);
     // Start off-centre, twisted and moving, so that every energy term is exercised.
     let mut y0 = sys.initial_state();
     y0[state::X] = 2e-5;
@@ -99,12 +95,7 @@ fn frictionless_undamped_rub_conserves_energy_including_contact_strain() {
         s.contact_count
     );
     let p = &case.eom.params;
-    let y0 = RotorSystem {
-        eom: case.eom.clone(),
-        contact_closed: false,
-        runaway_clearance_multiple: 3.0,
-    }
-    .initial_state();
+    let y0 = RotorSystem::new(case.eom.clone(), 3.0).initial_state();
     let e0 = paper_energy(p, &y0);
     let y = &s.final_state;
     let r = y[state::X].hypot(y[state::Y]);
@@ -250,6 +241,39 @@ fn ode_options_are_valid_for_every_paper_case() {
         assert!(
             opts.validate(state::LEN, case.solver.method).is_ok(),
             "{name}"
+        );
+    }
+}
+
+#[test]
+fn ramp_ending_exactly_at_the_end_time_completes_at_tight_tolerance() {
+    // The torque jumps to zero at the end of the ramp; evaluating the last stage on the far
+    // side of the jump made every step fail its error test there (step-size underflow).
+    for end in [2.0, 3.0] {
+        let mut f = paper_case("fig8-torsion-stiff").expect("case");
+        f.drive.ramp_time_s = 2.0;
+        f.drive.target_speed_rpm = 1000.0;
+        f.solver.end_time_s = end;
+        f.solver.rtol = 1e-11;
+        let case = Case::from_file(&f, "test").expect("valid");
+        let s = simulate::run(&case, &mut MemorySink::default(), RunControl::default())
+            .expect("run")
+            .summary;
+        assert_eq!(
+            s.outcome, "completed",
+            "end {end}: {}",
+            s.outcome_description
+        );
+        // Impulse and momentum: the theta row carries only the motor torque, so the angular
+        // momentum p_theta = M_theta . q' at the end equals the torque's impulse
+        // J_rb Omega_max, and stays so after the ramp (zero torque).
+        let y = &s.final_state;
+        let m = case.eom.mass_matrix(y[state::THETA], y[state::PSI]);
+        let p_theta: f64 = (0..4).map(|j| m[0][j] * y[4 + j]).sum();
+        let impulse = case.eom.params.rigid_inertia_kg_m2() * rpm_to_rad_s(1000.0);
+        assert!(
+            (p_theta - impulse).abs() < 1e-9 * impulse,
+            "end {end}: p_theta {p_theta} vs impulse {impulse}"
         );
     }
 }

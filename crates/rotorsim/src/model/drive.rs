@@ -73,6 +73,29 @@ impl SpeedProfile {
         }
     }
 
+    /// Acceleration on one side of the ramp's end: on the ramp the ramp's value even at its end
+    /// point (the left limit), after it zero. A step that ends at the ramp's end thus sees one
+    /// smooth right-hand side.
+    pub fn acceleration_in(&self, t: f64, phase: DrivePhase) -> f64 {
+        let (w0, w1, ramp) = self.parts();
+        match (phase, self) {
+            (DrivePhase::Hold, _) => 0.0,
+            (DrivePhase::Ramp, Self::Ramp { .. }) => (w1 - w0) / ramp,
+            (DrivePhase::Ramp, Self::Cycloid { .. }) => {
+                (w1 - w0) / ramp * (1.0 - (2.0 * PI * t.min(ramp) / ramp).cos())
+            }
+        }
+    }
+
+    /// The phase the profile is in at `t` (the ramp includes its start, not its end).
+    pub fn phase_at(&self, t: f64) -> DrivePhase {
+        if t < self.ramp_time_s() {
+            DrivePhase::Ramp
+        } else {
+            DrivePhase::Hold
+        }
+    }
+
     /// Reference angle, the integral of the speed from 0 (rad).
     pub fn angle_rad(&self, t: f64) -> f64 {
         let (w0, w1, ramp) = self.parts();
@@ -91,6 +114,17 @@ impl SpeedProfile {
             on_ramp(t)
         }
     }
+}
+
+/// Which side of the ramp's end an evaluation belongs to; the driver switches it at the end
+/// of the ramp, where the acceleration jumps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DrivePhase {
+    /// On the speed ramp.
+    #[default]
+    Ramp,
+    /// After it, at constant reference speed.
+    Hold,
 }
 
 /// How the rotor is driven.
@@ -120,14 +154,15 @@ pub enum Drive {
 }
 
 impl Drive {
-    /// Motor torque for the torque-driven drives (N m); `None` for a prescribed rotation.
+    /// Motor torque for the torque-driven drives (N m) in `phase`; `None` for a prescribed
+    /// rotation.
     #[inline]
-    pub fn motor_torque_nm(&self, t: f64) -> Option<f64> {
+    pub fn motor_torque_nm(&self, t: f64, phase: DrivePhase) -> Option<f64> {
         match self {
             Self::InverseDynamics {
                 profile,
                 rigid_inertia_kg_m2,
-            } => Some(rigid_inertia_kg_m2 * profile.acceleration_rad_s2(t)),
+            } => Some(rigid_inertia_kg_m2 * profile.acceleration_in(t, phase)),
             Self::ConstantTorque { torque_nm, .. } => Some(*torque_nm),
             Self::PrescribedSpeed { .. } => None,
         }
@@ -144,6 +179,16 @@ impl Drive {
                 profile: p @ SpeedProfile::Ramp { .. },
             } if p.ramp_time_s() > 0.0 => vec![p.ramp_time_s()],
             _ => Vec::new(),
+        }
+    }
+
+    /// The phase at `t` (constant torque is always in `Hold`).
+    pub fn phase_at(&self, t: f64) -> DrivePhase {
+        match self {
+            Self::InverseDynamics { profile, .. } | Self::PrescribedSpeed { profile } => {
+                profile.phase_at(t)
+            }
+            Self::ConstantTorque { .. } => DrivePhase::Hold,
         }
     }
 

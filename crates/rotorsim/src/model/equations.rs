@@ -1,7 +1,7 @@
 //! Eq (10)-(21): mass matrix, speed-dependent torsional stiffness, nonlinear inertial vector,
 //! generalised forces, and their solution for the accelerations.
 
-use super::drive::Drive;
+use super::drive::{Drive, DrivePhase};
 use super::parameters::{ModelKind, RotorParameters};
 use super::rub::ContactForce;
 
@@ -203,14 +203,22 @@ impl EquationsOfMotion {
         )
     }
 
-    /// Accelerations and forces at time `t` for state (q, q'), with the contact `closed` or not.
+    /// Accelerations and forces at time `t` for state (q, q'), with the contact `closed` or not,
+    /// in drive `phase`.
     ///
     /// Prescribed coordinates take the drive's acceleration (theta) or stay at rest (psi in the
     /// lateral model). The lateral block of M is (M + m_u) I, so the free rotational
     /// coordinates solve the Schur complement (A - B B^T / m_l) q''_r = b_r - B b_l / m_l (at most
     /// 2 x 2, positive definite), and then q''_l = (b_l - B^T q''_r) / m_l.
     #[inline]
-    pub fn evaluate(&self, t: f64, q: &[f64; 4], qd: &[f64; 4], closed: bool) -> GeneralizedForces {
+    pub fn evaluate(
+        &self,
+        t: f64,
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        closed: bool,
+        phase: DrivePhase,
+    ) -> GeneralizedForces {
         let p = &self.params;
         let contact = match (&p.stator, closed) {
             (Some(stator), true) => {
@@ -219,14 +227,14 @@ impl EquationsOfMotion {
             }
             _ => ContactForce::default(),
         };
-        let motor = self.drive.motor_torque_nm(t);
+        let motor = self.drive.motor_torque_nm(t, phase);
         let sc = self.unbalance_angle(q[0], q[1]).sin_cos();
         let (b, k_xy) = self.force_vector_with(q, qd, motor.unwrap_or(0.0), &contact, sc);
         let m = self.mass_matrix_with(q[1], sc);
         let [theta_free, psi_free, _, _] = self.active_dofs();
         let mut qdd = [0.0; 4];
         if let Drive::PrescribedSpeed { profile } = &self.drive {
-            qdd[0] = profile.acceleration_rad_s2(t);
+            qdd[0] = profile.acceleration_in(t, phase);
         }
         let inv_ml = 1.0 / m[2][2];
         // Lateral right-hand sides with the prescribed rotational accelerations moved over.

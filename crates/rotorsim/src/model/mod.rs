@@ -14,7 +14,7 @@ mod rub;
 mod system;
 
 pub use bearing::CrossCoupling;
-pub use drive::{Drive, SpeedProfile};
+pub use drive::{Drive, DrivePhase, SpeedProfile};
 pub use equations::{Dof, EquationsOfMotion, Formulation, GeneralizedForces};
 pub(crate) use parameters::{lateral_damping, reduced_inertia, torsional_damping};
 pub use parameters::{ModelKind, RotorParameters, Stator};

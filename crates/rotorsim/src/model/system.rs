@@ -1,6 +1,7 @@
 //! The rotor as a first-order system for the integrators, with the energy audit integrated
 //! alongside the state.
 
+use super::drive::DrivePhase;
 use super::equations::{EquationsOfMotion, GeneralizedForces};
 use super::rub::ContactForce;
 use ode::OdeSystem;
@@ -65,7 +66,8 @@ impl SwitchingFunction {
 }
 
 /// The rotor as an [`OdeSystem`]. `contact_closed` is the contact mode, switched by the driver
-/// at every located onset and release, so that no step straddles a change of the force law.
+/// at every located onset and release, and `drive_phase` the side of the ramp's end, so that no
+/// step straddles a change of the force law.
 #[derive(Debug, Clone)]
 pub struct RotorSystem {
     /// Equations of motion.
@@ -74,6 +76,8 @@ pub struct RotorSystem {
     pub contact_closed: bool,
     /// Runaway radius as a multiple of the clearance.
     pub runaway_clearance_multiple: f64,
+    /// Drive phase, switched by the driver at the end of the speed ramp.
+    pub drive_phase: DrivePhase,
 }
 
 /// Splits a state vector into q and q'.
@@ -83,11 +87,23 @@ pub(crate) fn coordinates(y: &[f64]) -> ([f64; 4], [f64; 4]) {
 }
 
 impl RotorSystem {
+    /// The system at t = 0: contact open, drive in its initial phase.
+    pub fn new(eom: EquationsOfMotion, runaway_clearance_multiple: f64) -> Self {
+        let drive_phase = eom.drive.phase_at(0.0);
+        Self {
+            eom,
+            contact_closed: false,
+            runaway_clearance_multiple,
+            drive_phase,
+        }
+    }
+
     /// Forces and accelerations at (t, y) in the current contact mode.
     #[inline]
     pub fn forces(&self, t: f64, y: &[f64]) -> GeneralizedForces {
         let (q, qd) = coordinates(y);
-        self.eom.evaluate(t, &q, &qd, self.contact_closed)
+        self.eom
+            .evaluate(t, &q, &qd, self.contact_closed, self.drive_phase)
     }
 
     /// Mechanical energy T + V (+ contact strain energy when closed) at state `y` (J).

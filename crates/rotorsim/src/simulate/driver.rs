@@ -97,11 +97,7 @@ pub fn run(
 ) -> std::io::Result<RunResult> {
     let started = Instant::now();
     let mut control = control;
-    let mut sys = RotorSystem {
-        eom: case.eom.clone(),
-        contact_closed: false,
-        runaway_clearance_multiple: case.stop.runaway_clearance_multiple,
-    };
+    let mut sys = RotorSystem::new(case.eom.clone(), case.stop.runaway_clearance_multiple);
     let stator = sys.eom.params.stator;
     let end = case.solver.end_time_s;
     let y0 = sys.initial_state();
@@ -228,8 +224,9 @@ pub fn run(
                 if segment + 1 == breakpoints.len() {
                     break Outcome::Completed;
                 }
-                // A drive breakpoint: the torque jumps, so restart there.
+                // The end of the speed ramp: the torque jumps, so restart there.
                 segment += 1;
+                sys.drive_phase = crate::model::DrivePhase::Hold;
                 buf.copy_from_slice(integ.y());
                 integ.restart(&sys, t, &buf);
             }

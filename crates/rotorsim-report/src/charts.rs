@@ -1,0 +1,269 @@
+//! Line charts (time histories) and orbit charts, each rendered to PNG and SVG.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// A plotting failure, with the file.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot draw {path}: {reason}")]
+pub struct PlotError {
+    /// The file being drawn.
+    pub path: String,
+    /// Why.
+    pub reason: String,
+}
+
+/// One line of a chart.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend label.
+    pub label: String,
+    /// Points (x, y) in plot units.
+    pub points: Vec<(f64, f64)>,
+    /// Colour (RGB).
+    pub color: (u8, u8, u8),
+}
+
+/// A chart of lines against a common x axis.
+#[derive(Debug, Clone)]
+pub struct LineChart {
+    /// Title.
+    pub title: String,
+    /// x-axis label with unit.
+    pub x_label: String,
+    /// y-axis label with unit.
+    pub y_label: String,
+    /// The lines.
+    pub series: Vec<Series>,
+    /// x positions marked with short red ticks on the lower axis (contact onsets).
+    pub marks_x: Vec<f64>,
+    /// Size in pixels.
+    pub size: (u32, u32),
+}
+
+/// An orbit (X against Y) on equal axes, with the clearance circle and contact points.
+#[derive(Debug, Clone)]
+pub struct OrbitChart {
+    /// Title.
+    pub title: String,
+    /// Unit label of both axes (for example "µm").
+    pub unit: String,
+    /// The orbit, in plot units.
+    pub points: Vec<(f64, f64)>,
+    /// Clearance radius, in plot units, if there is a stator.
+    pub clearance: Option<f64>,
+    /// Where contacts began, in plot units.
+    pub contacts: Vec<(f64, f64)>,
+    /// Size in pixels (square).
+    pub size: u32,
+}
+
+const BLUE: RGBColor = RGBColor(31, 119, 180);
+const CONTACT_RED: RGBColor = RGBColor(214, 39, 40);
+const STATOR_GREY: RGBColor = RGBColor(90, 90, 90);
+
+fn draw_err<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> PlotError + '_ {
+    move |e| PlotError {
+        path: path.display().to_string(),
+        reason: format!("{e:?}"),
+    }
+}
+
+/// Renders `chart` to `<stem>.png` and `<stem>.svg`; returns the two paths.
+pub fn render_line_chart(chart: &LineChart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
+    crate::font::ensure_registered();
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    {
+        let root = BitMapBackend::new(&png, chart.size).into_drawing_area();
+        draw_lines(&root, chart).map_err(draw_err(&png))?;
+        root.present().map_err(draw_err(&png))?;
+    }
+    {
+        let root = SVGBackend::new(&svg, chart.size).into_drawing_area();
+        draw_lines(&root, chart).map_err(draw_err(&svg))?;
+        root.present().map_err(draw_err(&svg))?;
+    }
+    Ok([png, svg])
+}
+
+/// Renders `chart` to `<stem>.png` and `<stem>.svg`; returns the two paths.
+pub fn render_orbit_chart(chart: &OrbitChart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
+    crate::font::ensure_registered();
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    let size = (chart.size, chart.size);
+    {
+        let root = BitMapBackend::new(&png, size).into_drawing_area();
+        draw_orbit(&root, chart).map_err(draw_err(&png))?;
+        root.present().map_err(draw_err(&png))?;
+    }
+    {
+        let root = SVGBackend::new(&svg, size).into_drawing_area();
+        draw_orbit(&root, chart).map_err(draw_err(&svg))?;
+        root.present().map_err(draw_err(&svg))?;
+    }
+    Ok([png, svg])
+}
+
+/// Range of the values with a 5% margin; a degenerate range is widened to +-1.
+fn padded(lo: f64, hi: f64) -> (f64, f64) {
+    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
+        let c = if lo.is_finite() { lo } else { 0.0 };
+        return (c - 1.0, c + 1.0);
+    }
+    let m = 0.05 * (hi - lo);
+    (lo - m, hi + m)
+}
+
+type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+fn draw_lines<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &LineChart,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let all = chart.series.iter().flat_map(|s| s.points.iter());
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y) in all {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    let (x0, x1) = padded(x0, x1);
+    let (y0, y1) = padded(y0, y1);
+    let mut ctx = ChartBuilder::on(root)
+        .caption(&chart.title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(75)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    ctx.configure_mesh()
+        .x_desc(&chart.x_label)
+        .y_desc(&chart.y_label)
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    for s in &chart.series {
+        let color = RGBColor(s.color.0, s.color.1, s.color.2);
+        ctx.draw_series(LineSeries::new(
+            s.points.iter().copied(),
+            color.stroke_width(1),
+        ))?
+        .label(s.label.clone())
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+    }
+    if !chart.marks_x.is_empty() {
+        let tick = 0.04 * (y1 - y0);
+        ctx.draw_series(chart.marks_x.iter().map(|&x| {
+            PathElement::new(vec![(x, y0), (x, y0 + tick)], CONTACT_RED.stroke_width(1))
+        }))?
+        .label("contact onset")
+        .legend(|(x, y)| {
+            PathElement::new(
+                vec![(x + 9, y - 6), (x + 9, y + 6)],
+                CONTACT_RED.stroke_width(2),
+            )
+        });
+    }
+    if chart.series.len() > 1 || !chart.marks_x.is_empty() {
+        ctx.configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .draw()?;
+    }
+    Ok(())
+}
+
+fn draw_orbit<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &OrbitChart,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let mut extent = chart
+        .points
+        .iter()
+        .fold(0.0f64, |m, &(x, y)| m.max(x.abs()).max(y.abs()));
+    if let Some(c) = chart.clearance {
+        extent = extent.max(c);
+    }
+    let extent = if extent > 0.0 && extent.is_finite() {
+        1.08 * extent
+    } else {
+        1.0
+    };
+    // Equal axes: measure the plotting area, then widen the longer side's range so that one
+    // unit spans the same number of pixels on both axes.
+    let (w, h) = {
+        let probe = ChartBuilder::on(root)
+            .caption(&chart.title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(-extent..extent, -extent..extent)?;
+        probe.plotting_area().dim_in_pixel()
+    };
+    root.fill(&WHITE)?;
+    let (w, h) = (f64::from(w.max(1)), f64::from(h.max(1)));
+    let (ex, ey) = if w >= h {
+        (extent * w / h, extent)
+    } else {
+        (extent, extent * h / w)
+    };
+    let mut ctx = ChartBuilder::on(root)
+        .caption(&chart.title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(-ex..ex, -ey..ey)?;
+    ctx.configure_mesh()
+        .x_desc(format!("X ({})", chart.unit))
+        .y_desc(format!("Y ({})", chart.unit))
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    ctx.draw_series(LineSeries::new(
+        chart.points.iter().copied(),
+        BLUE.stroke_width(1),
+    ))?
+    .label("orbit")
+    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE.stroke_width(2)));
+    if let Some(c) = chart.clearance {
+        let circle: Vec<(f64, f64)> = (0..=360)
+            .map(|i| {
+                let a = f64::from(i).to_radians();
+                (c * a.cos(), c * a.sin())
+            })
+            .collect();
+        ctx.draw_series(LineSeries::new(circle, STATOR_GREY.stroke_width(2)))?
+            .label("clearance")
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], STATOR_GREY.stroke_width(2))
+            });
+    }
+    if !chart.contacts.is_empty() {
+        ctx.draw_series(
+            chart
+                .contacts
+                .iter()
+                .map(|&p| Circle::new(p, 2, CONTACT_RED.filled())),
+        )?
+        .label("contact onset")
+        .legend(|(x, y)| Circle::new((x + 9, y), 3, CONTACT_RED.filled()));
+    }
+    ctx.configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 13))
+        .draw()?;
+    Ok(())
+}

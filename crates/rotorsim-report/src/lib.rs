@@ -1,0 +1,11 @@
+//! Plots and reports for rotorsim: time histories and orbits rendered to PNG and SVG with an
+//! embedded font (no system fonts needed), and the `rotorsim paper` comparison with the
+//! founding paper's figures 4-11.
+
+pub mod charts;
+mod doc;
+mod encode;
+mod font;
+pub mod paper;
+
+pub use charts::{render_line_chart, render_orbit_chart, LineChart, OrbitChart, PlotError, Series};

@@ -1,0 +1,204 @@
+//! `rotorsim paper`: the seven cases of the founding paper, plotted in its figure layout, and a
+//! report that sets rotorsim's numbers beside the paper's.
+
+mod claims;
+mod plots;
+mod report;
+mod runs;
+
+use rotorsim::case::{paper_case, CaseError, StatorSection, PAPER_CASES};
+use rotorsim::output::OutputError;
+use runs::{Job, RunOutput};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+/// What can stop the paper report.
+#[derive(Debug, thiserror::Error)]
+pub enum PaperError {
+    /// A built-in case failed validation (a bug, or a bad `end_time_s`).
+    #[error(transparent)]
+    Case(#[from] CaseError),
+    /// Writing run outputs failed.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+    /// Drawing a plot failed.
+    #[error(transparent)]
+    Plot(#[from] crate::charts::PlotError),
+    /// Another I/O failure.
+    #[error("cannot write {path}: {source}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+}
+
+/// Options of the paper run.
+#[derive(Debug, Clone)]
+pub struct PaperOptions {
+    /// Report directory (default `out/paper`).
+    pub out_dir: PathBuf,
+    /// Simulated time of every run (default: the cases' own 20 s); shorter for tests.
+    pub end_time_s: Option<f64>,
+    /// Factor by which the convergence reruns tighten rtol (default 100).
+    pub tighten: f64,
+}
+
+impl Default for PaperOptions {
+    fn default() -> Self {
+        Self {
+            out_dir: PathBuf::from("out/paper"),
+            end_time_s: None,
+            tighten: 100.0,
+        }
+    }
+}
+
+/// What the paper run produced.
+#[derive(Debug, Clone)]
+pub struct PaperSummary {
+    /// `report.md`.
+    pub markdown: PathBuf,
+    /// `report.html` (self-contained).
+    pub html: PathBuf,
+    /// Every PNG written (SVG beside each).
+    pub figures: Vec<PathBuf>,
+}
+
+/// The paper's clearance and the no-rub peak it was chosen against.
+const SCALED: [(&str, &str, f64, f64); 3] = [
+    ("fig6-lateral-rub", "fig5-lateral", 2.65e-5, 2.88e-5),
+    (
+        "fig9-torsion-stiff-rub",
+        "fig8-torsion-stiff",
+        1.7e-5,
+        1.88e-5,
+    ),
+    (
+        "fig11-cross-coupled-rub",
+        "fig8-torsion-stiff",
+        1.7e-5,
+        1.88e-5,
+    ),
+];
+
+fn job(
+    name: &str,
+    key: &str,
+    opts: &PaperOptions,
+    record: bool,
+    rtol_factor: f64,
+) -> Result<Job, PaperError> {
+    let mut file = paper_case(name).ok_or_else(|| CaseError::Invalid {
+        file: "built-in cases".into(),
+        field: "name".into(),
+        value: name.into(),
+        allowed: "a built-in case".into(),
+    })?;
+    if let Some(t) = opts.end_time_s {
+        file.solver.end_time_s = t;
+    }
+    file.solver.rtol /= rtol_factor;
+    Ok(Job {
+        key: key.into(),
+        file,
+        record,
+    })
+}
+
+/// Runs everything, draws the figures and writes `report.md` and `report.html`.
+pub fn run_paper(opts: &PaperOptions) -> Result<PaperSummary, PaperError> {
+    let out = &opts.out_dir;
+    std::fs::create_dir_all(out).map_err(|e| PaperError::Io {
+        path: out.display().to_string(),
+        source: e,
+    })?;
+    // Phase 1: the seven cases, and each at the tighter tolerance.
+    let mut jobs = Vec::new();
+    for (name, _) in PAPER_CASES {
+        jobs.push(job(name, name, opts, true, 1.0)?);
+        jobs.push(job(
+            name,
+            &format!("{name}-tight"),
+            opts,
+            false,
+            opts.tighten,
+        )?);
+    }
+    let mut runs: HashMap<String, RunOutput> = runs::run_all(&jobs, out)?
+        .into_iter()
+        .map(|r| (r.key.clone(), r))
+        .collect();
+    // Phase 2: the rub cases with the clearance in the paper's ratio to rotorsim's no-rub peak.
+    let mut jobs = Vec::new();
+    for (rub, no_rub, clearance, peak) in SCALED {
+        let scaled = clearance / peak * runs[no_rub].summary.r_max_m;
+        for (suffix, factor, record) in [
+            ("-scaled", 1.0, true),
+            ("-scaled-tight", opts.tighten, false),
+        ] {
+            let mut j = job(rub, &format!("{rub}{suffix}"), opts, record, factor)?;
+            let stator = j.file.stator.get_or_insert_with(StatorSection::default);
+            stator.clearance_m = scaled;
+            jobs.push(j);
+        }
+    }
+    runs.extend(
+        runs::run_all(&jobs, out)?
+            .into_iter()
+            .map(|r| (r.key.clone(), r)),
+    );
+    // Figures, case by case (in parallel: each writes its own directory).
+    let figure_of = |name: &str| {
+        name.split('-').next().map_or(String::new(), |f| {
+            format!("Fig. {}", f.trim_start_matches("fig"))
+        })
+    };
+    let recorded: Vec<&RunOutput> = {
+        let mut keys: Vec<&String> = runs.keys().filter(|k| !k.ends_with("-tight")).collect();
+        keys.sort_by_key(|k| order_key(k));
+        keys.into_iter().map(|k| &runs[k]).collect()
+    };
+    use rayon::prelude::*;
+    let per_case: Vec<(String, plots::Figures)> = recorded
+        .par_iter()
+        .map(|r| plots::case_figures(r, &figure_of(&r.key), out).map(|f| (r.key.clone(), f)))
+        .collect::<Result<_, _>>()?;
+    let drive = plots::drive_figures(
+        &runs["fig8-torsion-stiff"],
+        &runs["fig9-torsion-stiff-rub"],
+        out,
+    )?;
+    let blocks = report::build(&runs, &drive, &per_case, opts);
+    let markdown = out.join("report.md");
+    let html = out.join("report.html");
+    let write = |p: &Path, text: &str| {
+        rotorsim::output::write_atomic(p, text.as_bytes()).map_err(PaperError::from)
+    };
+    write(&markdown, &crate::doc::to_markdown(&blocks))?;
+    write(
+        &html,
+        &crate::doc::to_html(&blocks, "rotorsim and the paper's figures 4-11", out),
+    )?;
+    let mut figures: Vec<PathBuf> = drive.iter().map(|f| out.join(&f.0)).collect();
+    for (_, figs) in &per_case {
+        figures.extend(figs.iter().map(|f| out.join(&f.0)));
+    }
+    Ok(PaperSummary {
+        markdown,
+        html,
+        figures,
+    })
+}
+
+/// Sorts fig5 .. fig11 numerically, scaled variants after their case.
+fn order_key(key: &str) -> (u32, bool) {
+    let n = key
+        .trim_start_matches("fig")
+        .split('-')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(99);
+    (n, key.ends_with("-scaled"))
+}

@@ -1,0 +1,65 @@
+//! `rotorsim paper` on a shortened end time produces every plot and the report, and the
+//! report's table holds the paper's figures and rotorsim's.
+
+use rotorsim_report::paper::{run_paper, PaperOptions};
+
+#[test]
+fn shortened_paper_run_writes_every_figure_and_the_report() {
+    let dir = std::env::temp_dir().join(format!("rotorsim-paper-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let opts = PaperOptions {
+        out_dir: dir.clone(),
+        end_time_s: Some(4.0),
+        ..PaperOptions::default()
+    };
+    let summary = run_paper(&opts).expect("paper run");
+    // Fig. 4 (2 panels) + lateral cases (a, b) + lateral-torsional cases (a, b, c):
+    // fig5, fig6, fig6-scaled: 3 x 2; fig7..fig11 and two scaled: 7 x 3.
+    assert_eq!(summary.figures.len(), 2 + 3 * 2 + 7 * 3);
+    for png in &summary.figures {
+        let bytes = std::fs::read(png).expect("figure written");
+        assert!(
+            bytes.starts_with(b"\x89PNG\r\n\x1a\n") && bytes.len() > 5000,
+            "{}",
+            png.display()
+        );
+        assert!(
+            png.with_extension("svg").exists(),
+            "{} has no SVG",
+            png.display()
+        );
+    }
+    let md = std::fs::read_to_string(&summary.markdown).expect("report.md");
+    for needle in [
+        "1663.8 rpm",
+        "2.88e-5 m",
+        "1.88e-5 m",
+        "2.65e-5 m",
+        "1.7e-5 m",
+        "-scaled",
+        "Errata",
+        "Convergence",
+    ] {
+        assert!(md.contains(needle), "report.md lacks {needle:?}");
+    }
+    let html = std::fs::read_to_string(&summary.html).expect("report.html");
+    assert!(
+        html.contains("data:image/png;base64,") && !html.contains("(image "),
+        "images not embedded"
+    );
+    assert!(
+        !html.contains("http://") && !html.contains("https://"),
+        "the report must not need the network"
+    );
+    for case in [
+        "fig5-lateral",
+        "fig9-torsion-stiff-rub",
+        "fig11-cross-coupled-rub-scaled",
+    ] {
+        assert!(
+            dir.join(case).join("summary.json").exists(),
+            "{case} results"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
