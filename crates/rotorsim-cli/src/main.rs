@@ -9,6 +9,7 @@ use rotorsim::output::{prepare_dir, FileSink};
 use rotorsim::simulate::{self, RunControl};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 /// Transient torsional-lateral dynamics of unbalanced rotors with rotor-to-stator rub.
 #[derive(Parser)]
@@ -167,13 +168,21 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let dir = args
         .out
         .unwrap_or_else(|| PathBuf::from("out").join(&case.name));
-    prepare_dir(&dir, &case.name, args.force)?;
+    match prepare_dir(&dir, &case.name, args.force) {
+        Ok(()) => {}
+        Err(e @ rotorsim::output::OutputError::OtherCase { .. }) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+        Err(e) => return Err(e.into()),
+    }
     let mut sink = FileSink::create(&dir)?;
     let mut bar = progress::Bar::new(args.quiet, case.solver.end_time_s);
     let mut report = |p: simulate::Progress| bar.update(p);
+    let interrupted = interrupt_flag();
     let control = RunControl {
         max_wall_s: args.max_wall_s,
-        interrupt: None,
+        interrupt: Some(interrupted),
         progress: Some(&mut report),
     };
     let result = simulate::run(&case, &mut sink, control)
@@ -216,9 +225,31 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     }
     Ok(if s.outcome_detail.is_failure() {
         ExitCode::from(1)
+    } else if matches!(s.outcome_detail, simulate::Outcome::Interrupted { .. }) {
+        ExitCode::from(130)
     } else {
         ExitCode::SUCCESS
     })
+}
+
+/// A flag raised by the first SIGINT or SIGTERM: the run finishes its current step and writes
+/// a valid partial result marked `interrupted`. A second signal exits at once (status 130);
+/// files still open then carry only their temporary names, never a final one.
+fn interrupt_flag() -> &'static AtomicBool {
+    static FLAG: AtomicBool = AtomicBool::new(false);
+    static COUNT: AtomicUsize = AtomicUsize::new(0);
+    let installed = ctrlc::set_handler(|| {
+        if COUNT.fetch_add(1, Ordering::SeqCst) >= 1 {
+            std::process::exit(130);
+        }
+        FLAG.store(true, Ordering::SeqCst);
+    });
+    if let Err(e) = installed {
+        eprintln!(
+            "warning: cannot handle interruption signals ({e}); Ctrl-C will end the run at once"
+        );
+    }
+    &FLAG
 }
 
 fn paper(out: PathBuf, end_time_s: Option<f64>) -> anyhow::Result<ExitCode> {

@@ -198,6 +198,16 @@ impl StepMethod for Dop853 {
         self.t1 = if taken.landed { t_limit } else { t0 + taken.h };
         let used = taken.h;
         self.build_dense(sys, used, stats);
+        if !all_finite(&self.dense) {
+            // The accepted end state is finite but the interpolant is not (an extra stage
+            // overflowed): give up at the step's start rather than hand out non-finite values.
+            self.y1.copy_from_slice(&self.y0);
+            self.t1 = t0;
+            return Err(OdeError::NonFiniteState {
+                time: t0,
+                state: self.y0.clone(),
+            });
+        }
         Ok(())
     }
 

@@ -253,6 +253,8 @@ pub struct SolverSection {
     pub fixed_step_s: Option<f64>,
     /// Samples of each switching function inside every step (event search).
     pub event_samples: usize,
+    /// Largest number of internal steps before the run stops as a solver failure.
+    pub max_steps: u64,
 }
 
 impl Default for SolverSection {
@@ -265,6 +267,7 @@ impl Default for SolverSection {
             max_step_s: None,
             fixed_step_s: None,
             event_samples: 4,
+            max_steps: 100_000_000,
         }
     }
 }

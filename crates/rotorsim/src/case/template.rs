@@ -47,6 +47,7 @@ end_time_s = 20.0                    # simulated time
 # max_step_s = 1e-4                  # largest internal step (default: unlimited)
 # fixed_step_s = 1e-6                # step for "rk4" (required there)
 event_samples = 4                    # samples of each switching function per step
+max_steps = 100000000                # internal steps before the run stops as a solver failure
 
 [stop]
 runaway_clearance_multiple = 3.0     # stop when R > this multiple of the clearance

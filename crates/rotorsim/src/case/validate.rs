@@ -29,6 +29,8 @@ pub struct SolverSettings {
     pub fixed_step_s: Option<f64>,
     /// Samples per step in the event search.
     pub event_samples: usize,
+    /// Largest number of internal steps.
+    pub max_steps: u64,
 }
 
 /// Stop rules, checked.
@@ -268,6 +270,16 @@ impl Case {
             None => None,
         };
         let fixed_step = match s.fixed_step_s {
+            Some(_) if s.method != MethodName::Rk4 => {
+                return c.fail("solver.fixed_step_s", s.fixed_step_s.unwrap_or_default(), "is only for method = \"rk4\"; the adaptive methods choose their own steps (limit them with solver.max_step_s)");
+            }
+            Some(h) if h > end => {
+                return c.fail(
+                    "solver.fixed_step_s",
+                    h,
+                    &format!("must not exceed solver.end_time_s = {end} s"),
+                );
+            }
             Some(h) => Some(c.positive("solver.fixed_step_s", h, "s")?),
             None if s.method == MethodName::Rk4 => {
                 return c.fail(
@@ -278,6 +290,9 @@ impl Case {
             }
             None => None,
         };
+        if s.max_steps == 0 {
+            return c.fail("solver.max_steps", 0, "must be at least 1");
+        }
         if !(1..=64).contains(&s.event_samples) {
             return c.fail(
                 "solver.event_samples",
@@ -333,6 +348,7 @@ impl Case {
                 max_step_s: max_step,
                 fixed_step_s: fixed_step,
                 event_samples: s.event_samples,
+                max_steps: s.max_steps,
             },
             stop,
             warnings,
@@ -423,6 +439,7 @@ impl Case {
             max_step: self.solver.max_step_s.unwrap_or(f64::INFINITY),
             fixed_step: self.solver.fixed_step_s,
             event_samples: self.solver.event_samples,
+            max_steps: self.solver.max_steps,
             ..ode::Options::default()
         }
     }

@@ -147,10 +147,23 @@ pub fn run(
     let outcome = loop {
         let t_stop = breakpoints[segment];
         let step = integ.step(&sys, t_stop);
-        // Grid rows up to the current time, from the dense output of the current mode.
+        // Grid rows up to the current time, from the dense output of the current mode. A
+        // non-finite value is never written: the run stops before it.
+        let mut non_finite = None;
         while let Some(tg) = grid.next_up_to(integ.t()) {
             integ.dense(tg, &mut buf);
-            sink.sample(&sample(&sys, tg, &buf))?;
+            let row = sample(&sys, tg, &buf);
+            if !row.is_finite() {
+                non_finite = Some(tg);
+                break;
+            }
+            sink.sample(&row)?;
+        }
+        if let Some(tg) = non_finite {
+            break Outcome::SolverFailure {
+                time_s: tg,
+                reason: format!("the solution became non-finite near t = {tg} s"),
+            };
         }
         let step = match step {
             Ok(s) => s,

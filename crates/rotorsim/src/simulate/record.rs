@@ -39,6 +39,27 @@ impl Sample {
     /// CSV header, in field order.
     pub const CSV_HEADER: &'static str = "t_s,theta_rad,speed_rpm,psi_rad,psi_dot_rad_s,x_m,y_m,x_dot_m_s,y_dot_m_s,r_m,in_contact,normal_force_n,motor_torque_nm,friction_torque_nm";
 
+    /// Whether every number in the row is finite.
+    pub fn is_finite(&self) -> bool {
+        [
+            self.t_s,
+            self.theta_rad,
+            self.speed_rpm,
+            self.psi_rad,
+            self.psi_dot_rad_s,
+            self.x_m,
+            self.y_m,
+            self.x_dot_m_s,
+            self.y_dot_m_s,
+            self.r_m,
+            self.normal_force_n,
+            self.motor_torque_nm,
+            self.friction_torque_nm,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+    }
+
     /// The row as CSV (shortest round-trip formatting of every number, exponent form).
     pub fn csv_row(&self) -> String {
         format!(

@@ -1,0 +1,229 @@
+//! The `rotorsim` binary end to end: exit statuses, partial results on faults and on
+//! interruption, and refusal to overwrite another case's results.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+}
+
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rotorsim-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn summary(dir: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
+    serde_json::from_str(&text).expect("valid JSON")
+}
+
+/// Rows of timeseries.csv, each checked to have every column and only finite numbers.
+fn rows(dir: &Path) -> Vec<Vec<f64>> {
+    let text = std::fs::read_to_string(dir.join("timeseries.csv")).expect("timeseries.csv");
+    let mut lines = text.lines();
+    let header = lines.next().expect("header");
+    let columns = header.split(',').count();
+    assert_eq!(columns, 14);
+    assert!(text.ends_with('\n'), "last row incomplete");
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().expect("number")).collect();
+            assert_eq!(v.len(), columns, "short row {l:?}");
+            assert!(v.iter().all(|x| x.is_finite()), "non-finite row {l:?}");
+            v
+        })
+        .collect()
+}
+
+#[test]
+fn bad_override_exits_2_with_one_line() {
+    let out = bin()
+        .args(["run", "--quiet", "--set", "stator.clearance_m=0"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("stator.clearance_m") && err.contains("> 0"),
+        "{err}"
+    );
+}
+
+#[test]
+fn forced_solver_failure_exits_1_and_keeps_finite_data() {
+    let dir = temp("failure");
+    // An absurdly stiff stator with a small step budget: the contact needs more steps than
+    // allowed, and the run must stop cleanly with what it computed.
+    let out = bin()
+        .args(["run", "--quiet", "-o"])
+        .arg(&dir)
+        .args([
+            "--set",
+            "stator.stiffness_n_per_m=1e16",
+            "--set",
+            "solver.max_steps=12000",
+            "--set",
+            "solver.end_time_s=6",
+        ])
+        .output()
+        .expect("runs");
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s = summary(&dir);
+    assert_eq!(s["outcome"], "solver-failure");
+    assert!(
+        s["outcome_description"]
+            .as_str()
+            .unwrap_or("")
+            .contains("steps"),
+        "{}",
+        s["outcome_description"]
+    );
+    let stop = s["stop_time_s"].as_f64().expect("stop time");
+    let data = rows(&dir);
+    let last = data.last().expect("rows")[0];
+    assert!(
+        last <= stop && stop - last < 1e-3 + 1e-12,
+        "last row {last} vs stop {stop}"
+    );
+    assert!(s["final_state"]
+        .as_array()
+        .expect("state")
+        .iter()
+        .all(|v| v.as_f64().is_some_and(f64::is_finite)));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn wall_clock_limit_stops_with_partial_results() {
+    let dir = temp("wall");
+    let out = bin()
+        .args([
+            "run",
+            "--quiet",
+            "--paper-case",
+            "fig8-torsion-stiff",
+            "--max-wall-s",
+            "0.3",
+            "-o",
+        ])
+        .arg(&dir)
+        .args([
+            "--set",
+            "solver.end_time_s=2000",
+            "--set",
+            "drive.ramp_time_s=2000",
+        ])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(1));
+    let s = summary(&dir);
+    assert_eq!(s["outcome"], "wall-clock-limit");
+    let stop = s["stop_time_s"].as_f64().expect("stop");
+    let last = rows(&dir).last().expect("rows")[0];
+    assert!(last <= stop && stop - last < 1e-3 + 1e-12);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn sigint_finishes_the_step_and_writes_a_consistent_partial_result() {
+    let dir = temp("sigint");
+    let mut child = bin()
+        .args(["run", "--quiet", "--paper-case", "fig8-torsion-stiff", "-o"])
+        .arg(&dir)
+        .args([
+            "--set",
+            "solver.end_time_s=5000",
+            "--set",
+            "drive.ramp_time_s=5000",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starts");
+    // Wait until the run is streaming rows.
+    let started = Instant::now();
+    let tmp = dir.join("timeseries.csv.tmp");
+    while std::fs::metadata(&tmp).map_or(0, |m| m.len()) < 200_000 {
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "the run never started writing"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert!(
+        !dir.join("timeseries.csv").exists(),
+        "no final name before the run ends"
+    );
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill");
+    assert!(killed.success());
+    let status = child.wait().expect("exits");
+    assert_eq!(status.code(), Some(130));
+    let s = summary(&dir);
+    assert_eq!(s["outcome"], "interrupted");
+    let stop = s["stop_time_s"].as_f64().expect("stop");
+    assert!(stop > 0.0 && stop < 5000.0);
+    let data = rows(&dir);
+    let last = data.last().expect("rows")[0];
+    assert!(
+        last <= stop && stop - last < 1e-3 + 1e-12,
+        "last row {last} vs stop {stop}"
+    );
+    assert_eq!(s["samples"].as_u64(), Some(data.len() as u64));
+    assert!(!tmp.exists(), "temporary file left behind");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn refuses_to_overwrite_another_cases_results_without_force() {
+    let dir = temp("overwrite");
+    let ok = bin()
+        .args(["run", "--quiet", "--set", "solver.end_time_s=0.1", "-o"])
+        .arg(&dir)
+        .status()
+        .expect("runs");
+    assert!(ok.success());
+    let out = bin()
+        .args([
+            "run",
+            "--quiet",
+            "--paper-case",
+            "fig5-lateral",
+            "--set",
+            "solver.end_time_s=0.1",
+            "-o",
+        ])
+        .arg(&dir)
+        .output()
+        .expect("runs");
+    assert_ne!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--force"));
+    let forced = bin()
+        .args([
+            "run",
+            "--quiet",
+            "--force",
+            "--paper-case",
+            "fig5-lateral",
+            "--set",
+            "solver.end_time_s=0.1",
+            "-o",
+        ])
+        .arg(&dir)
+        .status()
+        .expect("runs");
+    assert!(forced.success());
+    assert_eq!(summary(&dir)["case"], "fig5-lateral");
+    let _ = std::fs::remove_dir_all(&dir);
+}
