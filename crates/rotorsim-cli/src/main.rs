@@ -33,6 +33,16 @@ enum Command {
         #[arg(long)]
         end_time_s: Option<f64>,
     },
+    /// Run the verification suite and write verification.md (exit 1 if a check fails).
+    Verify {
+        /// Output directory.
+        #[arg(short = 'o', long, default_value = "out/verify")]
+        out: PathBuf,
+        /// Also compare with the independent Python model (validation/run.sh: creates its own
+        /// venv with numpy and scipy on first use; about a minute).
+        #[arg(long)]
+        python: bool,
+    },
     /// List the built-in cases.
     Cases,
     /// Case-file helpers.
@@ -80,6 +90,7 @@ fn main() -> ExitCode {
     let result = match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         Command::Run(args) => run(args),
         Command::Paper { out, end_time_s } => paper(out, end_time_s),
+        Command::Verify { out, python } => verify(&out, python),
         Command::Cases => {
             for (name, what) in case::PAPER_CASES {
                 println!("{name:26} {what}");
@@ -274,4 +285,59 @@ fn paper(out: PathBuf, end_time_s: Option<f64>) -> anyhow::Result<ExitCode> {
         started.elapsed().as_secs_f64()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+fn verify(out: &std::path::Path, python: bool) -> anyhow::Result<ExitCode> {
+    use rotorsim::verify::CheckRow;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let started = std::time::Instant::now();
+    let mut rows = rotorsim::verify::all_checks();
+    if python {
+        let script = PathBuf::from("validation/run.sh");
+        anyhow::ensure!(
+            script.exists(),
+            "validation/run.sh not found: run `rotorsim verify --python` from the repository root"
+        );
+        let py_out = out.join("python");
+        let status = std::process::Command::new("bash")
+            .arg(&script)
+            .arg(&py_out)
+            .status()
+            .context("running validation/run.sh")?;
+        anyhow::ensure!(status.success(), "validation/run.sh failed ({status})");
+        let json = std::fs::read_to_string(py_out.join("python_comparison.json"))
+            .context("reading the Python comparison")?;
+        let results: serde_json::Value =
+            serde_json::from_str(&json).context("parsing the Python comparison")?;
+        for case in ["fig5-lateral", "fig8-torsion-stiff", "fig10-cross-coupled"] {
+            let relative = results[case]["relative"].as_f64().unwrap_or(f64::NAN);
+            rows.push(CheckRow {
+                check: format!(
+                    "{case}: max |R(t)| difference on the 1 ms grid / R_max, rtol 1e-10"
+                ),
+                against:
+                    "independent Python model (Lagrange's equations of eq (8)-(9), scipy DOP853)"
+                        .into(),
+                tolerance: 1e-6,
+                measured: relative,
+                passed: relative.is_finite() && relative <= 1e-6,
+            });
+        }
+    }
+    let md = rotorsim::verify::to_markdown(&rows);
+    rotorsim::output::write_atomic(&out.join("verification.md"), md.as_bytes())?;
+    let json = serde_json::to_string_pretty(&rows).context("serialising the checks")?;
+    rotorsim::output::write_atomic(&out.join("verification.json"), json.as_bytes())?;
+    let failed = rows.iter().filter(|r| !r.passed).count();
+    println!(
+        "{} checks, {failed} failed, in {:.1} s: {}",
+        rows.len(),
+        started.elapsed().as_secs_f64(),
+        out.join("verification.md").display()
+    );
+    Ok(if failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }

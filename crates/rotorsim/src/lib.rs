@@ -11,6 +11,7 @@ pub mod model;
 pub mod output;
 pub mod simulate;
 pub mod units;
+pub mod verify;
 
 /// The program version, recorded in every summary.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

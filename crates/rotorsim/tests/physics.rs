@@ -121,34 +121,14 @@ fn frictionless_undamped_rub_conserves_energy_including_contact_strain() {
 #[test]
 fn steady_unbalance_amplitude_matches_closed_form_at_three_speeds() {
     for rpm in [1000.0, 1663.8, 3000.0] {
-        let mut f = paper_case("fig5-lateral").expect("case");
-        f.model = ModelName::Lateral;
-        f.drive.profile = DriveProfile::PrescribedSpeed;
-        f.drive.target_speed_rpm = rpm;
-        f.drive.initial_speed_rpm = rpm;
-        f.drive.ramp_time_s = 0.0;
-        f.solver.end_time_s = 8.0; // transient decays as exp(-zeta omega t): e^-24 by the end
-        let case = Case::from_file(&f, "test").expect("valid");
-        let mut sink = MemorySink::default();
-        simulate::run(&case, &mut sink, RunControl::default()).expect("run");
-        let tail: Vec<f64> = sink
-            .samples
-            .iter()
-            .filter(|s| s.t_s > 7.0)
-            .map(|s| s.r_m)
-            .collect();
-        let r = tail.iter().sum::<f64>() / tail.len() as f64;
-        let p = &case.eom.params;
-        let w = rpm_to_rad_s(rpm);
-        let m = p.lateral_mass_kg();
-        let exact = p.unbalance_mass_kg * 0.15 * w * w
-            / ((p.lateral_stiffness_n_per_m - m * w * w).powi(2)
-                + (p.lateral_damping_n_s_per_m * w).powi(2))
-            .sqrt();
+        let row = rotorsim::verify::steady_unbalance(rpm);
         // Required 0.1%; the integration gives about 1e-8.
         assert!(
-            (r - exact).abs() < 1e-6 * exact,
-            "{rpm} rpm: R = {r:e}, closed form {exact:e}"
+            row.measured < 1e-6,
+            "{}: {:e} ({})",
+            row.check,
+            row.measured,
+            row.against
         );
     }
 }
