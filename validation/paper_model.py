@@ -78,7 +78,11 @@ def dmass(q, lateral_only):
     return out
 
 
-def make_rhs(lateral_only, cross_coupled):
+def make_rhs(lateral_only, cross_coupled, stator=None):
+    """Right-hand side f(t, y, closed) of the first-order system y = (q, q').
+
+    `stator` = (clearance, contact stiffness, friction coefficient, disk radius) adds the rub
+    forces of eq (24) while `closed` is true (the caller switches it at located events)."""
     m_lat = M_DISK + M_U
     c_lat = 2 * ZETA_L * np.sqrt(K_LAT * m_lat)
     j_dp = J_D + M_U * E @ E
@@ -87,7 +91,7 @@ def make_rhs(lateral_only, cross_coupled):
     j_rb = J_M + J_D + M_U * E @ E
     torque = j_rb * OMEGA_MAX / T_RAMP
 
-    def rhs(t, y):
+    def rhs(t, y, closed=False):
         q, qd = y[:4], y[4:]
         m = mass_matrix(q, lateral_only)
         dm = dmass(q, lateral_only)
@@ -102,6 +106,15 @@ def make_rhs(lateral_only, cross_coupled):
             -c_lat * qd[2] - c_xy * qd[3] - K_LAT * q[2] - k_xy * q[3],
             +c_xy * qd[2] - c_lat * qd[3] + k_xy * q[2] - K_LAT * q[3],
         ])
+        if stator is not None and closed:
+            clearance, k_s, mu, r_d = stator
+            r = np.hypot(q[2], q[3])
+            normal = k_s * (r - clearance)
+            f[2] += normal / r * (-q[2] + mu * q[3])
+            f[3] += normal / r * (-mu * q[2] - q[3])
+            # Friction torque on the disk (angle theta + psi): both rotational rows.
+            f[0] += -r_d * mu * normal
+            f[1] += -r_d * mu * normal
         if lateral_only:
             f[1] = 0.0
             gyro[1] = 0.0

@@ -77,6 +77,8 @@ pub struct FileSink {
     dir: PathBuf,
     timeseries: BufWriter<File>,
     contacts: BufWriter<File>,
+    /// Reused row buffer.
+    line: String,
 }
 
 impl FileSink {
@@ -93,6 +95,7 @@ impl FileSink {
             dir: dir.to_path_buf(),
             timeseries: open("timeseries.csv", Sample::CSV_HEADER)?,
             contacts: open("contacts.csv", ContactRecord::CSV_HEADER)?,
+            line: String::with_capacity(256),
         })
     }
 
@@ -122,7 +125,10 @@ impl FileSink {
 
 impl RecordSink for FileSink {
     fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
-        writeln!(self.timeseries, "{}", s.csv_row())
+        self.line.clear();
+        s.write_csv(&mut self.line);
+        self.line.push('\n');
+        self.timeseries.write_all(self.line.as_bytes())
     }
     fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()> {
         writeln!(self.contacts, "{}", c.csv_row())

@@ -60,10 +60,17 @@ impl Sample {
         .all(|v| v.is_finite())
     }
 
-    /// The row as CSV (shortest round-trip formatting of every number, exponent form).
+    /// The row as CSV (shortest round-trip formatting of every number).
     pub fn csv_row(&self) -> String {
-        format!(
-            "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e}",
+        let mut out = String::with_capacity(256);
+        self.write_csv(&mut out);
+        out
+    }
+
+    /// Appends the row as CSV (no line end) to `out`.
+    pub fn write_csv(&self, out: &mut String) {
+        let mut buf = ryu::Buffer::new();
+        let values = [
             self.t_s,
             self.theta_rad,
             self.speed_rpm,
@@ -74,11 +81,22 @@ impl Sample {
             self.x_dot_m_s,
             self.y_dot_m_s,
             self.r_m,
-            u8::from(self.in_contact),
+        ];
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                out.push(',');
+            }
+            out.push_str(buf.format(*v));
+        }
+        out.push_str(if self.in_contact { ",1" } else { ",0" });
+        for v in [
             self.normal_force_n,
             self.motor_torque_nm,
-            self.friction_torque_nm
-        )
+            self.friction_torque_nm,
+        ] {
+            out.push(',');
+            out.push_str(buf.format(v));
+        }
     }
 }
 
