@@ -3,7 +3,7 @@ prescribed (ROSS cannot solve for the speed).
 
 ROSS model: a light shaft (density 1 kg/m^3) of 1 m on rigid bearings, sized for a midspan
 stiffness of 5e5 N/m, a 16.47 kg disk at midspan, a damper of 2 zeta sqrt(k m) (zeta 0.0175) at
-the disk, unbalance 1.5e-5 kg m, and ross.Rubbing at the disk (clearance 2.6e-5 m, contact
+the disk, unbalance 1.5e-5 kg m, and ross.Rubbing at the disk (clearance 2.0e-5 m, below the 2.6e-5 m steady peak, contact
 stiffness 5e8 N/m, no contact damping, friction 0.2), integrated by ROSS's Newmark scheme at
 dt = 1e-5 s (the contact period is 1.1 ms). rotorsim: the lateral model with the same data and
 the speed prescribed (drive.profile = "prescribed-speed").
@@ -25,7 +25,7 @@ import ross as rs  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 M, K, ZETA, UNB = 16.47, 5e5, 0.0175, 1.5e-5
-CLEARANCE, KS, MU = 2.6e-5, 5e8, 0.2
+CLEARANCE, KS, MU = 2.0e-5, 5e8, 0.2
 DT = 1e-5
 
 

@@ -82,11 +82,11 @@ mod tests {
     #[test]
     fn two_mass_chain_has_its_textbook_frequencies() {
         // Masses 1 and 2 joined by a spring 3, the first tied to ground by a spring 1:
-        // K = [[4, -3], [-3, 3]], M = diag(1, 2): omega^2 = (11 -+ sqrt(73)) / 4.
+        // K = [[4, -3], [-3, 3]], M = diag(1, 2): 2 l^2 - 11 l + 3 = 0, l = (11 -+ sqrt(97)) / 4.
         let k = vec![vec![4.0, -3.0], vec![-3.0, 3.0]];
         let m = vec![vec![1.0, 0.0], vec![0.0, 2.0]];
         let ev = generalized_eigenvalues(&k, &m);
-        let exact = [(11.0 - 73f64.sqrt()) / 4.0, (11.0 + 73f64.sqrt()) / 4.0];
+        let exact = [(11.0 - 97f64.sqrt()) / 4.0, (11.0 + 97f64.sqrt()) / 4.0];
         for (a, b) in ev.iter().zip(exact) {
             assert!((a - b).abs() < 1e-13, "{ev:?}");
         }
