@@ -55,7 +55,7 @@ def scipy_run(method, t_end, grid, stator=None, max_step=np.inf):
                         t_eval=grid[(grid >= t0) & (grid <= t_end)], args=(closed,),
                         events=gap if stator is not None else None)
         nfev += sol.nfev
-        if sol.t.size:
+        if np.asarray(sol.t).size:
             ts.append(sol.t)
             rs.append(np.hypot(sol.y[2], sol.y[3]))
         if sol.status == 1:

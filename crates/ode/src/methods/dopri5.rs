@@ -1,7 +1,8 @@
 //! Dormand-Prince 5(4) with Shampine's 4th-order dense output.
 
-use super::{all_finite, combine, Controller, StepMethod};
-use crate::norm::{rms_error, InitialStep};
+use super::explicit_rk::{RkState, Tableau};
+use super::{combine, Controller, StepMethod};
+use crate::norm::rms_error;
 use crate::{OdeError, OdeSystem, Options, Stats};
 
 const STAGES: usize = 6;
@@ -84,76 +85,58 @@ const P: [[f64; 4]; 7] = [
     ],
 ];
 
-/// Dormand-Prince 5(4) state: the last accepted step and its stages.
+/// Dormand-Prince 5(4): the shared Runge-Kutta state and the error buffer.
 pub(crate) struct Dopri5 {
-    n: usize,
-    t0: f64,
-    t1: f64,
-    h: f64,
-    y0: Vec<f64>,
-    y1: Vec<f64>,
-    /// Stage derivatives, 7 blocks of `n`; block 6 holds f(t1, y1) (FSAL).
-    k: Vec<f64>,
-    ytmp: Vec<f64>,
+    rk: RkState,
     err: Vec<f64>,
 }
+
+const TABLEAU: Tableau<'static> = Tableau {
+    c: &C,
+    a: &A,
+    b: &B,
+};
 
 impl Dopri5 {
     pub(crate) fn new(n: usize) -> Self {
         Self {
-            n,
-            t0: 0.0,
-            t1: 0.0,
-            h: 0.0,
-            y0: vec![0.0; n],
-            y1: vec![0.0; n],
-            k: vec![0.0; (STAGES + 1) * n],
-            ytmp: vec![0.0; n],
+            rk: RkState::new(n, STAGES + 1, STAGES, 5),
             err: vec![0.0; n],
         }
     }
 
     /// Derivative at the end of the last step.
     pub(crate) fn f_end(&self) -> &[f64] {
-        &self.k[STAGES * self.n..]
+        self.rk.f_end()
     }
 
     /// Proposed size of the next step.
     pub(crate) fn proposed_step(&self) -> f64 {
-        self.h
+        self.rk.h
     }
+}
 
-    fn trial<S: OdeSystem + ?Sized>(
-        &mut self,
-        sys: &S,
-        h: f64,
-        opts: &Options,
-        stats: &mut Stats,
-    ) -> f64 {
-        let n = self.n;
-        for s in 1..STAGES {
-            combine(&mut self.ytmp, &self.y0, h, A[s], &self.k);
-            let (_, rest) = self.k.split_at_mut(s * n);
-            sys.rhs(self.t0 + C[s] * h, &self.ytmp, &mut rest[..n]);
-        }
-        combine(&mut self.y1, &self.y0, h, &B, &self.k);
-        {
-            let (_, rest) = self.k.split_at_mut(STAGES * n);
-            sys.rhs(self.t0 + h, &self.y1, &mut rest[..n]);
-        }
-        stats.rhs_calls += STAGES as u64;
-        if !all_finite(&self.y1) || !all_finite(self.f_end()) {
-            return f64::NAN;
-        }
-        for i in 0..n {
-            let mut e = 0.0;
-            for (j, &ej) in E.iter().enumerate() {
-                e += ej * self.k[j * n + i];
-            }
-            self.err[i] = h * e;
-        }
-        rms_error(&self.err, &self.y0, &self.y1, opts.rtol, &opts.atol)
+/// A trial step of size `h`; returns its error norm (NaN if non-finite).
+fn trial<S: OdeSystem + ?Sized>(
+    rk: &mut RkState,
+    err: &mut [f64],
+    sys: &S,
+    h: f64,
+    opts: &Options,
+    stats: &mut Stats,
+) -> f64 {
+    if !rk.stages(sys, h, &TABLEAU, stats) {
+        return f64::NAN;
     }
+    let n = rk.n;
+    err.fill(0.0);
+    for (j, &ej) in E.iter().enumerate() {
+        let kj = &rk.k[j * n..(j + 1) * n];
+        for (e, &kv) in err.iter_mut().zip(kj) {
+            *e += h * ej * kv;
+        }
+    }
+    rms_error(err, &rk.y0, &rk.y1, opts.rtol, &opts.atol)
 }
 
 impl StepMethod for Dopri5 {
@@ -165,28 +148,7 @@ impl StepMethod for Dopri5 {
         opts: &Options,
         stats: &mut Stats,
     ) {
-        let n = self.n;
-        self.t0 = t;
-        self.t1 = t;
-        self.y0.copy_from_slice(y);
-        self.y1.copy_from_slice(y);
-        sys.rhs(t, y, &mut self.k[STAGES * n..]);
-        stats.rhs_calls += 1;
-        if self.h <= 0.0 {
-            self.h = opts.initial_step.unwrap_or_else(|| {
-                InitialStep {
-                    t0: t,
-                    y0: y,
-                    f0: &self.k[STAGES * n..],
-                    order: 5,
-                    rtol: opts.rtol,
-                    atol: &opts.atol,
-                    max_step: opts.max_step,
-                    direction_limit: f64::INFINITY,
-                }
-                .choose(sys, stats)
-            });
-        }
+        self.rk.reset(sys, t, y, opts, stats);
     }
 
     fn advance<S: OdeSystem + ?Sized>(
@@ -196,49 +158,35 @@ impl StepMethod for Dopri5 {
         opts: &Options,
         stats: &mut Stats,
     ) -> Result<(), OdeError> {
-        let n = self.n;
-        self.t0 = self.t1;
-        self.y0.copy_from_slice(&self.y1);
-        self.k.copy_within(STAGES * n.., 0);
         let control = Controller {
             exponent: 1.0 / 5.0,
             fac_max: 10.0,
             fac_min: 0.2,
         };
-        let mut h = self.h;
-        let t0 = self.t0;
-        let taken = control.run(t0, &mut h, t_limit, opts, stats, |h_try, stats| {
-            self.trial(sys, h_try, opts, stats)
-        });
-        match taken {
-            Ok(taken) => {
-                self.h = h;
-                self.t1 = if taken.landed { t_limit } else { t0 + taken.h };
-                Ok(())
-            }
-            Err(f) => {
-                self.y1.copy_from_slice(&self.y0);
-                self.t1 = t0;
-                Err(f.into_error(t0, &self.y0, opts))
-            }
-        }
+        let err = &mut self.err;
+        self.rk
+            .advance(t_limit, opts, stats, &control, |rk, h, stats| {
+                trial(rk, err, sys, h, opts, stats)
+            })
+            .map(|_| ())
     }
 
     fn window(&self) -> (f64, f64) {
-        (self.t0, self.t1)
+        (self.rk.t0, self.rk.t1)
     }
 
     fn state(&self) -> &[f64] {
-        &self.y1
+        &self.rk.y1
     }
 
     fn interpolate(&self, t: f64, out: &mut [f64]) {
-        let h = self.t1 - self.t0;
+        let rk = &self.rk;
+        let h = rk.t1 - rk.t0;
         if h == 0.0 {
-            out.copy_from_slice(&self.y1);
+            out.copy_from_slice(&rk.y1);
             return;
         }
-        let s = (t - self.t0) / h;
+        let s = (t - rk.t0) / h;
         let powers = [s, s * s, s * s * s, s * s * s * s];
         let mut w = [0.0; 7];
         for (j, row) in P.iter().enumerate() {
@@ -248,6 +196,6 @@ impl StepMethod for Dopri5 {
                     + row[2] * powers[2]
                     + row[3] * powers[3]);
         }
-        combine(out, &self.y0, 1.0, &w, &self.k);
+        combine(out, &rk.y0, 1.0, &w, &rk.k);
     }
 }

@@ -4,6 +4,7 @@ mod adams;
 mod dop853;
 mod dop853_tableau;
 mod dopri5;
+mod explicit_rk;
 mod rk4;
 
 pub(crate) use adams::AdamsPece;

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Reproduces every table of BENCHMARKS.md: rotorsim's own benchmarks, then the peer
+# comparisons with scipy and ROSS (each in its own venv, created on first use).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release
+cargo bench -p ode --bench jeffcott_rub
+cargo bench -p rotorsim --bench rotor
+for i in 1 2 3 4 5; do /usr/bin/time -f "paper: %e s wall, %M KB" ./target/release/rotorsim paper -o /tmp/rotorsim-paper-bench; done
+[ -x bench/.venv/bin/python ] || bench/setup_venv.sh
+bench/.venv/bin/python bench/scipy_jeffcott.py 5
+bench/.venv/bin/python bench/scipy_paper.py 3
+[ -x bench/.venv-ross/bin/python ] || bench/setup_ross_venv.sh
+bench/.venv-ross/bin/python bench/ross_jeffcott.py 1.0
