@@ -215,7 +215,10 @@ impl Integrator {
             if k == count - 1 {
                 sys.switching(tk, self.method.state(), gk);
             } else {
-                self.method.interpolate(tk, &mut self.y_tmp);
+                match sys.switching_reads() {
+                    Some(which) => self.method.interpolate_some(tk, which, &mut self.y_tmp),
+                    None => self.method.interpolate(tk, &mut self.y_tmp),
+                }
                 sys.switching(tk, &self.y_tmp, gk);
             }
         }
@@ -292,7 +295,10 @@ impl Integrator {
 
     /// Value of switching function `i` on the dense output at `t`.
     fn g_dense<S: OdeSystem + ?Sized>(&mut self, sys: &S, i: usize, t: f64) -> f64 {
-        self.method.interpolate(t, &mut self.y_tmp);
+        match sys.switching_reads() {
+            Some(which) => self.method.interpolate_some(t, which, &mut self.y_tmp),
+            None => self.method.interpolate(t, &mut self.y_tmp),
+        }
         sys.switching(t, &self.y_tmp, &mut self.g_trial);
         self.g_trial[i]
     }
@@ -357,9 +363,13 @@ impl Integrator {
             return tb;
         }
         let (method, y_tmp, g_tmp) = (&self.method, &mut self.y_tmp, &mut self.g_trial);
+        let which = sys.switching_reads();
         illinois(
             |t| {
-                method.interpolate(t, y_tmp);
+                match which {
+                    Some(w) => method.interpolate_some(t, w, y_tmp),
+                    None => method.interpolate(t, y_tmp),
+                }
                 sys.switching(t, y_tmp, g_tmp);
                 g_tmp[i]
             },

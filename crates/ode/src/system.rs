@@ -19,6 +19,20 @@ pub trait OdeSystem {
     /// A change of sign of `g_i` along the solution is an event.
     fn switching(&self, _t: f64, _y: &[f64], _g: &mut [f64]) {}
 
+    /// Number of leading components the right-hand side reads (default: all). The components
+    /// after them are quadratures, integrals of functions of the others that nothing reads
+    /// back (an energy audit, say); the Runge-Kutta methods skip them when forming the
+    /// intermediate stage states.
+    fn coupled_dimension(&self) -> usize {
+        self.dimension()
+    }
+
+    /// The components the switching functions read, if only some (default: all). The event
+    /// search then interpolates only these.
+    fn switching_reads(&self) -> Option<&[usize]> {
+        None
+    }
+
     /// Whether to search between samples for a pair of sign changes of `g_index` that leaves
     /// no trace at the samples (default: yes). Switching functions whose hidden pairs do not
     /// matter can opt out to save the golden-section searches.

@@ -84,8 +84,9 @@ fn build_dense<S: OdeSystem + ?Sized>(
     stats: &mut Stats,
 ) {
     let n = rk.n;
+    let coupled = sys.coupled_dimension().min(n);
     for s in (STAGES + 1)..STAGES_DENSE {
-        combine(&mut rk.ytmp, &rk.y0, h, A[s], &rk.k);
+        combine(&mut rk.ytmp[..coupled], &rk.y0, h, A[s], &rk.k, n);
         let (_, rest) = rk.k.split_at_mut(s * n);
         sys.rhs(rk.t0 + C[s] * h, &rk.ytmp, &mut rest[..n]);
     }
@@ -165,17 +166,31 @@ impl StepMethod for Dop853 {
     }
 
     fn interpolate(&self, t: f64, out: &mut [f64]) {
+        self.dense_at(t, 0..self.rk.n, out);
+    }
+
+    fn interpolate_some(&self, t: f64, which: &[usize], out: &mut [f64]) {
+        self.dense_at(t, which.iter().copied(), out);
+    }
+}
+
+impl Dop853 {
+    /// The 7th-order interpolant at `t` for the components `which`.
+    #[inline]
+    fn dense_at(&self, t: f64, which: impl Iterator<Item = usize>, out: &mut [f64]) {
         let rk = &self.rk;
         let n = rk.n;
         let h = rk.t1 - rk.t0;
         if h == 0.0 {
-            out.copy_from_slice(&rk.y1);
+            for i in which {
+                out[i] = rk.y1[i];
+            }
             return;
         }
         let s = (t - rk.t0) / h;
         let s1 = 1.0 - s;
         let d = &self.dense;
-        for i in 0..n {
+        for i in which {
             let inner = d[5 * n + i] + s * d[6 * n + i];
             let inner = d[4 * n + i] + s1 * inner;
             let inner = d[3 * n + i] + s * inner;

@@ -196,6 +196,6 @@ impl StepMethod for Dopri5 {
                     + row[2] * powers[2]
                     + row[3] * powers[3]);
         }
-        combine(out, &rk.y0, 1.0, &w, &rk.k);
+        combine(out, &rk.y0, 1.0, &w, &rk.k, rk.n);
     }
 }

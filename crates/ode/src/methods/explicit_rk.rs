@@ -87,6 +87,9 @@ impl RkState {
 
     /// The explicit stages 1..(b.len() - 1) of a step of size `h` from (t0, y0), the new state
     /// y1, and f(t0 + h, y1) into the FSAL block. Returns whether y1 and f(y1) are finite.
+    ///
+    /// Only the components the right-hand side reads ([`OdeSystem::coupled_dimension`]) are
+    /// formed for the intermediate stages; the quadrature components after them are not read.
     pub(crate) fn stages<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &S,
@@ -95,13 +98,14 @@ impl RkState {
         stats: &mut Stats,
     ) -> bool {
         let n = self.n;
+        let coupled = sys.coupled_dimension().min(n);
         let stages = tab.b.len();
         for s in 1..stages {
-            combine(&mut self.ytmp, &self.y0, h, tab.a[s], &self.k);
+            combine(&mut self.ytmp[..coupled], &self.y0, h, tab.a[s], &self.k, n);
             let (_, rest) = self.k.split_at_mut(s * n);
             sys.rhs(self.t0 + tab.c[s] * h, &self.ytmp, &mut rest[..n]);
         }
-        combine(&mut self.y1, &self.y0, h, tab.b, &self.k);
+        combine(&mut self.y1, &self.y0, h, tab.b, &self.k, n);
         let fsal = self.fsal;
         {
             let (_, rest) = self.k.split_at_mut(fsal * n);

@@ -39,6 +39,11 @@ pub(crate) trait StepMethod {
     fn state(&self) -> &[f64];
     /// Dense output at `t` inside [`StepMethod::window`].
     fn interpolate(&self, t: f64, out: &mut [f64]);
+    /// Dense output of the components `which` only (the others in `out` are left as they are).
+    fn interpolate_some(&self, t: f64, which: &[usize], out: &mut [f64]) {
+        let _ = which;
+        self.interpolate(t, out);
+    }
 }
 
 /// Enum dispatch over the methods (one match per call, no allocation). One per integrator, so
@@ -101,6 +106,9 @@ impl StepMethod for AnyMethod {
     }
     fn interpolate(&self, t: f64, out: &mut [f64]) {
         dispatch!(self, m => m.interpolate(t, out))
+    }
+    fn interpolate_some(&self, t: f64, which: &[usize], out: &mut [f64]) {
+        dispatch!(self, m => m.interpolate_some(t, which, out))
     }
 }
 
@@ -218,15 +226,16 @@ impl Controller {
     }
 }
 
-/// `acc = a + h * sum_j coef[j] * k[j]` over the stages in the flat array `k` (stride `n`).
+/// `acc = a + h * sum_j coef[j] * k[j]` over the stages in the flat array `k` (blocks of
+/// `stride` components), for the first `acc.len()` components.
 #[inline]
-pub(crate) fn combine(acc: &mut [f64], a: &[f64], h: f64, coef: &[f64], k: &[f64]) {
-    let n = acc.len();
-    acc.copy_from_slice(a);
+pub(crate) fn combine(acc: &mut [f64], a: &[f64], h: f64, coef: &[f64], k: &[f64], stride: usize) {
+    let m = acc.len();
+    acc.copy_from_slice(&a[..m]);
     for (j, &c) in coef.iter().enumerate() {
         if c != 0.0 {
             let hc = h * c;
-            let kj = &k[j * n..(j + 1) * n];
+            let kj = &k[j * stride..j * stride + m];
             for (x, &kv) in acc.iter_mut().zip(kj) {
                 *x += hc * kv;
             }

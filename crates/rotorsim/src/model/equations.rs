@@ -66,7 +66,7 @@ impl EquationsOfMotion {
 
     /// Mass matrix M(q) of eq (11)-(17) (or its exact-rotation counterpart), symmetric.
     pub fn mass_matrix(&self, theta: f64, psi: f64) -> [[f64; 4]; 4] {
-        self.mass_matrix_with(psi, self.unbalance_angle(theta, psi).sin_cos())
+        self.mass_matrix_with(psi, super::trig::sin_cos(self.unbalance_angle(theta, psi)))
     }
 
     /// The angle whose sine and cosine place the unbalance: theta for the paper's
@@ -142,7 +142,7 @@ impl EquationsOfMotion {
         motor_torque_nm: f64,
         contact: &ContactForce,
     ) -> ([f64; 4], f64) {
-        let sc = self.unbalance_angle(q[0], q[1]).sin_cos();
+        let sc = super::trig::sin_cos(self.unbalance_angle(q[0], q[1]));
         self.force_vector_with(q, qd, motor_torque_nm, contact, sc)
     }
 
@@ -228,7 +228,7 @@ impl EquationsOfMotion {
             _ => ContactForce::default(),
         };
         let motor = self.drive.motor_torque_nm(t, phase);
-        let sc = self.unbalance_angle(q[0], q[1]).sin_cos();
+        let sc = super::trig::sin_cos(self.unbalance_angle(q[0], q[1]));
         let (b, k_xy) = self.force_vector_with(q, qd, motor.unwrap_or(0.0), &contact, sc);
         let m = self.mass_matrix_with(q[1], sc);
         let [theta_free, psi_free, _, _] = self.active_dofs();

@@ -12,6 +12,7 @@ mod equations;
 mod parameters;
 mod rub;
 mod system;
+mod trig;
 
 pub use bearing::CrossCoupling;
 pub use drive::{Drive, DrivePhase, SpeedProfile};

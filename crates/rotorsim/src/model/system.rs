@@ -158,6 +158,21 @@ impl OdeSystem for RotorSystem {
         4
     }
 
+    /// The energy-audit integrals are quadratures: the equations of motion never read them.
+    fn coupled_dimension(&self) -> usize {
+        state::MOTOR_WORK
+    }
+
+    fn switching_reads(&self) -> Option<&[usize]> {
+        Some(&[
+            state::X,
+            state::Y,
+            state::X_DOT,
+            state::Y_DOT,
+            state::PSI_DOT,
+        ])
+    }
+
     /// A contact that opens and closes between two samples is physics that must not be
     /// lost; a pair of extrema of R or psi hidden between samples is only a wiggle.
     fn search_hidden_crossings(&self, index: usize) -> bool {
