@@ -6,6 +6,7 @@
 //! and energy audit over the `ode` integrators) -> time series, contact log and
 //! [`simulate::Summary`].
 
+pub mod analysis;
 pub mod case;
 pub mod model;
 pub mod output;

@@ -49,6 +49,9 @@ pub enum SwitchingFunction {
     TorsionRate = 2,
     /// R - (runaway multiple) Delta: the elastic contact model is no longer credible.
     Runaway = 3,
+    /// sin(theta - theta_section): the rotor passes the Poincare section angle (rising with
+    /// cos(theta - theta_section) > 0); constant -1 when no section is set.
+    PoincareSection = 4,
 }
 
 impl SwitchingFunction {
@@ -59,6 +62,7 @@ impl SwitchingFunction {
             Self::RadiusRate,
             Self::TorsionRate,
             Self::Runaway,
+            Self::PoincareSection,
         ]
         .get(i)
         .copied()
@@ -78,6 +82,8 @@ pub struct RotorSystem {
     pub runaway_clearance_multiple: f64,
     /// Drive phase, switched by the driver at the end of the speed ramp.
     pub drive_phase: DrivePhase,
+    /// Rotor angle of the Poincare section (rad), if one is wanted.
+    pub poincare_section_rad: Option<f64>,
 }
 
 /// Splits a state vector into q and q'.
@@ -95,6 +101,7 @@ impl RotorSystem {
             contact_closed: false,
             runaway_clearance_multiple,
             drive_phase,
+            poincare_section_rad: None,
         }
     }
 
@@ -155,7 +162,7 @@ impl OdeSystem for RotorSystem {
     }
 
     fn event_count(&self) -> usize {
-        4
+        5
     }
 
     /// The energy-audit integrals are quadratures: the equations of motion never read them.
@@ -165,6 +172,7 @@ impl OdeSystem for RotorSystem {
 
     fn switching_reads(&self) -> Option<&[usize]> {
         Some(&[
+            state::THETA,
             state::X,
             state::Y,
             state::X_DOT,
@@ -178,7 +186,11 @@ impl OdeSystem for RotorSystem {
     fn search_hidden_crossings(&self, index: usize) -> bool {
         matches!(
             SwitchingFunction::from_index(index),
-            Some(SwitchingFunction::Contact | SwitchingFunction::Runaway)
+            Some(
+                SwitchingFunction::Contact
+                    | SwitchingFunction::Runaway
+                    | SwitchingFunction::PoincareSection
+            )
         )
     }
 
@@ -197,5 +209,52 @@ impl OdeSystem for RotorSystem {
             y[state::X] * y[state::X_DOT] + y[state::Y] * y[state::Y_DOT];
         g[SwitchingFunction::TorsionRate as usize] = y[state::PSI_DOT];
         g[SwitchingFunction::Runaway as usize] = runaway;
+        g[SwitchingFunction::PoincareSection as usize] = match self.poincare_section_rad {
+            Some(phase) => (y[state::THETA] - phase).sin(),
+            None => -1.0,
+        };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::{paper_case, Case};
+
+    /// Bitwise equality: an unread component must leave the values exactly as they were.
+    fn same_bits(a: &[f64], b: &[f64]) -> bool {
+        a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    }
+
+    #[test]
+    fn switching_functions_read_only_the_declared_components() {
+        let case = Case::from_file(&paper_case("fig9-torsion-stiff-rub").expect("case"), "test")
+            .expect("valid");
+        let mut sys = RotorSystem::new(case.eom, 3.0);
+        sys.poincare_section_rad = Some(0.3);
+        let reads = sys.switching_reads().expect("declared").to_vec();
+        let y: Vec<f64> = (0..state::LEN).map(|i| 1e-5 * (1.0 + i as f64)).collect();
+        let mut g0 = [0.0; 5];
+        sys.switching(0.1, &y, &mut g0);
+        for i in (0..state::LEN).filter(|i| !reads.contains(i)) {
+            let mut z = y.clone();
+            z[i] += 1.0;
+            let mut g = [0.0; 5];
+            sys.switching(0.1, &z, &mut g);
+            assert!(
+                same_bits(&g, &g0),
+                "component {i} changes a switching function but is not declared"
+            );
+        }
+        for &i in &reads {
+            let mut z = y.clone();
+            z[i] += 1.0;
+            let mut g = [0.0; 5];
+            sys.switching(0.1, &z, &mut g);
+            assert!(
+                !same_bits(&g, &g0),
+                "component {i} is declared but read by no switching function"
+            );
+        }
     }
 }

@@ -30,6 +30,30 @@ pub struct RunControl<'a> {
     pub interrupt: Option<&'a AtomicBool>,
     /// Called with progress every ~100 ms.
     pub progress: Option<&'a mut dyn FnMut(Progress)>,
+    /// Record the state each time the rotor passes this angle (rad, modulo 2 pi): a
+    /// Poincare section, located as an event.
+    pub poincare_section_rad: Option<f64>,
+    /// Start from this state instead of rest (for continuation in parameter sweeps).
+    pub initial_state: Option<[f64; crate::model::state::LEN]>,
+}
+
+/// The state at one pass through the Poincare section.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct PoincarePoint {
+    /// Time (s).
+    pub t_s: f64,
+    /// Deflection X (m).
+    pub x_m: f64,
+    /// Deflection Y (m).
+    pub y_m: f64,
+    /// Velocity X' (m/s).
+    pub x_dot_m_s: f64,
+    /// Velocity Y' (m/s).
+    pub y_dot_m_s: f64,
+    /// Torsional deflection psi (rad).
+    pub psi_rad: f64,
+    /// Whether the contact was closed.
+    pub in_contact: bool,
 }
 
 /// The result of a run.
@@ -37,6 +61,10 @@ pub struct RunControl<'a> {
 pub struct RunResult {
     /// The summary.
     pub summary: Summary,
+    /// Passes through the Poincare section, if one was asked for.
+    pub poincare: Vec<PoincarePoint>,
+    /// The full state at the stop time (for continuation).
+    pub final_state: [f64; crate::model::state::LEN],
 }
 
 struct Extremes {
@@ -98,9 +126,20 @@ pub fn run(
     let started = Instant::now();
     let mut control = control;
     let mut sys = RotorSystem::new(case.eom.clone(), case.stop.runaway_clearance_multiple);
+    sys.poincare_section_rad = control.poincare_section_rad;
+    let mut poincare = Vec::new();
     let stator = sys.eom.params.stator;
     let end = case.solver.end_time_s;
-    let y0 = sys.initial_state();
+    let y0 = control.initial_state.unwrap_or_else(|| sys.initial_state());
+    if control.initial_state.is_some() && sys.eom.params.stator.is_some() {
+        // A continued state may start in contact.
+        let st = sys
+            .eom
+            .params
+            .stator
+            .map_or(f64::INFINITY, |s| s.clearance_m);
+        sys.contact_closed = y0[state::X].hypot(y0[state::Y]) >= st;
+    }
     let e0 = sys.mechanical_energy_j(&y0);
     let mut ext = Extremes {
         r_max: 0.0,
@@ -129,7 +168,7 @@ pub fn run(
                 time_s: 0.0,
                 reason: e.to_string(),
             };
-            return Ok(finish(
+            let summary = finish(
                 case,
                 &sys,
                 &y0,
@@ -141,7 +180,12 @@ pub fn run(
                 None,
                 grid.emitted(),
                 started,
-            ));
+            );
+            return Ok(RunResult {
+                summary,
+                poincare,
+                final_state: y0,
+            });
         }
     };
     let outcome = loop {
@@ -219,6 +263,22 @@ pub fn run(
                         }
                     }
                     Some(SwitchingFunction::TorsionRate) => ext.consider(t, &buf),
+                    Some(SwitchingFunction::PoincareSection)
+                        if ev.direction == Direction::Rising
+                            && control
+                                .poincare_section_rad
+                                .is_some_and(|p| (buf[state::THETA] - p).cos() > 0.0) =>
+                    {
+                        poincare.push(crate::simulate::driver::PoincarePoint {
+                            t_s: t,
+                            x_m: buf[state::X],
+                            y_m: buf[state::Y],
+                            x_dot_m_s: buf[state::X_DOT],
+                            y_dot_m_s: buf[state::Y_DOT],
+                            psi_rad: buf[state::PSI],
+                            in_contact: sys.contact_closed,
+                        });
+                    }
                     Some(SwitchingFunction::Runaway) if ev.direction == Direction::Rising => {
                         ext.consider(t, &buf);
                         let radius_m = stator.map_or(f64::NAN, |s| {
@@ -290,7 +350,7 @@ pub fn run(
         sink.contact(&c)?;
     }
     let stats = integ.stats();
-    Ok(finish(
+    let summary = finish(
         case,
         &sys,
         &buf,
@@ -302,7 +362,12 @@ pub fn run(
         Some(stats),
         grid.emitted(),
         started,
-    ))
+    );
+    Ok(RunResult {
+        summary,
+        poincare,
+        final_state: buf,
+    })
 }
 
 /// A grid row at time `t` from state `y`.
@@ -339,7 +404,7 @@ fn finish(
     stats: Option<ode::Stats>,
     samples: u64,
     started: Instant,
-) -> RunResult {
+) -> Summary {
     let (q, qd) = crate::model::system_coordinates(y);
     let kinetic = sys.eom.kinetic_energy_j(&q, &qd);
     let strain = sys.mechanical_energy_j(y) - kinetic;
@@ -352,50 +417,48 @@ fn finish(
     let stats = stats.unwrap_or_default();
     let mut final_state = [0.0; 8];
     final_state.copy_from_slice(&y[..8]);
-    RunResult {
-        summary: Summary {
-            case: case.name.clone(),
-            outcome: outcome.code().into(),
-            outcome_description: outcome.describe(),
-            outcome_detail: outcome,
-            stop_time_s: t_final,
-            r_max_m: ext.r_max,
-            t_at_r_max_s: ext.t_r_max,
-            speed_at_r_max_rpm: ext.speed_r_max,
-            contact_count: contacts.count,
-            contact_time_s: contacts.time_in_contact,
-            first_contact_time_s: contacts.first.map(|f| f.0),
-            first_contact_speed_rpm: contacts.first.map(|f| f.1),
-            max_penetration_m: contacts.max_penetration,
-            max_normal_force_n: contacts.max_normal,
-            psi_max_abs_rad: ext.psi_max,
-            final_speed_rpm: rad_s_to_rpm(y[state::THETA_DOT]),
-            energy: EnergyAudit {
-                motor_work_j: motor,
-                kinetic_j: kinetic,
-                strain_j: strain,
-                dissipated_j: bearing + torsional,
-                bearing_dissipated_j: bearing,
-                torsional_dissipated_j: torsional,
-                cross_coupling_work_j: cross,
-                friction_work_j: friction,
-                residual_j: residual,
-            },
-            solver: SolverReport {
-                method: method_name(case.solver.method).into(),
-                rtol: case.solver.rtol,
-                steps: stats.accepted,
-                rejected: stats.rejected,
-                rhs_calls: stats.rhs_calls,
-                events: stats.events,
-                restarts: stats.restarts,
-            },
-            wall_time_s: started.elapsed().as_secs_f64(),
-            samples,
-            warnings: case.warnings.clone(),
-            final_state,
-            version: crate::VERSION.into(),
+    Summary {
+        case: case.name.clone(),
+        outcome: outcome.code().into(),
+        outcome_description: outcome.describe(),
+        outcome_detail: outcome,
+        stop_time_s: t_final,
+        r_max_m: ext.r_max,
+        t_at_r_max_s: ext.t_r_max,
+        speed_at_r_max_rpm: ext.speed_r_max,
+        contact_count: contacts.count,
+        contact_time_s: contacts.time_in_contact,
+        first_contact_time_s: contacts.first.map(|f| f.0),
+        first_contact_speed_rpm: contacts.first.map(|f| f.1),
+        max_penetration_m: contacts.max_penetration,
+        max_normal_force_n: contacts.max_normal,
+        psi_max_abs_rad: ext.psi_max,
+        final_speed_rpm: rad_s_to_rpm(y[state::THETA_DOT]),
+        energy: EnergyAudit {
+            motor_work_j: motor,
+            kinetic_j: kinetic,
+            strain_j: strain,
+            dissipated_j: bearing + torsional,
+            bearing_dissipated_j: bearing,
+            torsional_dissipated_j: torsional,
+            cross_coupling_work_j: cross,
+            friction_work_j: friction,
+            residual_j: residual,
         },
+        solver: SolverReport {
+            method: method_name(case.solver.method).into(),
+            rtol: case.solver.rtol,
+            steps: stats.accepted,
+            rejected: stats.rejected,
+            rhs_calls: stats.rhs_calls,
+            events: stats.events,
+            restarts: stats.restarts,
+        },
+        wall_time_s: started.elapsed().as_secs_f64(),
+        samples,
+        warnings: case.warnings.clone(),
+        final_state,
+        version: crate::VERSION.into(),
     }
 }
 

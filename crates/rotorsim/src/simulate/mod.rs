@@ -7,7 +7,7 @@ mod outcome;
 mod record;
 mod summary;
 
-pub use driver::{run, Progress, RunControl, RunResult};
+pub use driver::{run, PoincarePoint, Progress, RunControl, RunResult};
 pub use outcome::Outcome;
 pub use record::{ContactRecord, MemorySink, RecordSink, Sample, Whirl};
 pub use summary::{EnergyAudit, SolverReport, Summary};

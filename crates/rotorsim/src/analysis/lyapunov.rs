@@ -1,0 +1,158 @@
+//! The largest Lyapunov exponent by Benettin's method: a reference and a perturbed copy of the
+//! system integrated together (through the same kind of events, each copy switching its own
+//! contact), the separation renormalised at fixed intervals, and the exponent the mean
+//! logarithmic growth rate.
+
+use ode::{Event, Integrator, Method, OdeError, OdeSystem, Options, StepOutcome};
+
+/// A system made of two copies of one system, state `[copy a | copy b]`.
+pub trait Twin: OdeSystem {
+    /// Length of one copy's state.
+    fn copy_len(&self) -> usize;
+    /// Weight of each component of a copy in the separation norm (0 leaves it out).
+    fn separation_weights(&self) -> Vec<f64>;
+    /// Reacts to a located event at state `y` (say, switching one copy's contact); returns
+    /// whether the integrator must restart there.
+    fn on_event(&mut self, _event: &Event, _y: &[f64]) -> bool {
+        false
+    }
+}
+
+/// The estimate and how it converged.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct LyapunovEstimate {
+    /// Largest Lyapunov exponent (1 / time unit).
+    pub exponent: f64,
+    /// (time, running estimate) after each renormalisation.
+    pub history: Vec<(f64, f64)>,
+}
+
+/// Benettin's method for `twin`, from reference state `y_a` perturbed along `direction` by
+/// `d0` (in the weighted norm), renormalised every `interval` for `intervals` intervals.
+#[allow(clippy::too_many_arguments)]
+pub fn largest_exponent<T: Twin>(
+    twin: &mut T,
+    t0: f64,
+    y_a: &[f64],
+    direction: &[f64],
+    d0: f64,
+    interval: f64,
+    intervals: usize,
+    method: Method,
+    opts: Options,
+) -> Result<LyapunovEstimate, OdeError> {
+    let n = twin.copy_len();
+    let w = twin.separation_weights();
+    let norm = |d: &[f64]| {
+        d.iter()
+            .zip(&w)
+            .map(|(x, wi)| (x * wi).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let dir_norm = norm(direction).max(f64::MIN_POSITIVE);
+    let mut y = vec![0.0; 2 * n];
+    y[..n].copy_from_slice(y_a);
+    for i in 0..n {
+        y[n + i] = y_a[i] + d0 * direction[i] / dir_norm;
+    }
+    let mut integ = Integrator::new(&*twin, method, opts, t0, &y)?;
+    let (mut sum, mut history) = (0.0, Vec::with_capacity(intervals));
+    let mut sep = vec![0.0; n];
+    for k in 1..=intervals {
+        let t_stop = t0 + k as f64 * interval;
+        loop {
+            match integ.step(&*twin, t_stop)? {
+                StepOutcome::Event(e) => {
+                    y.copy_from_slice(integ.y());
+                    if twin.on_event(&e, &y) {
+                        integ.restart(&*twin, e.t, &y);
+                    }
+                }
+                StepOutcome::Step { .. } => {}
+                StepOutcome::Stopped { .. } => break,
+            }
+        }
+        y.copy_from_slice(integ.y());
+        for i in 0..n {
+            sep[i] = y[n + i] - y[i];
+        }
+        let d = norm(&sep);
+        if !(d.is_finite() && d > 0.0) {
+            break;
+        }
+        sum += (d / d0).ln();
+        for i in 0..n {
+            y[n + i] = y[i] + sep[i] * d0 / d;
+        }
+        integ.restart(&*twin, t_stop, &y);
+        history.push((t_stop, sum / (t_stop - t0)));
+    }
+    let exponent = history.last().map_or(f64::NAN, |h| h.1);
+    Ok(LyapunovEstimate { exponent, history })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two copies of the Lorenz system (sigma 10, rho 28, beta 8/3).
+    struct LorenzTwin;
+
+    impl OdeSystem for LorenzTwin {
+        fn dimension(&self) -> usize {
+            6
+        }
+        fn rhs(&self, _t: f64, y: &[f64], d: &mut [f64]) {
+            for c in 0..2 {
+                let (x, yy, z) = (y[3 * c], y[3 * c + 1], y[3 * c + 2]);
+                d[3 * c] = 10.0 * (yy - x);
+                d[3 * c + 1] = x * (28.0 - z) - yy;
+                d[3 * c + 2] = x * yy - 8.0 / 3.0 * z;
+            }
+        }
+    }
+
+    impl Twin for LorenzTwin {
+        fn copy_len(&self) -> usize {
+            3
+        }
+        fn separation_weights(&self) -> Vec<f64> {
+            vec![1.0; 3]
+        }
+    }
+
+    #[test]
+    fn lorenz_exponent_is_the_published_0_906() {
+        // Start on the attractor (after a transient from (1, 1, 1)).
+        let mut y = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
+        let mut integ =
+            Integrator::new(&LorenzTwin, Method::Dop853, Options::default(), 0.0, &y).expect("ok");
+        while !matches!(
+            integ.step(&LorenzTwin, 50.0).expect("step"),
+            StepOutcome::Stopped { .. }
+        ) {}
+        y.copy_from_slice(integ.y());
+        let opts = Options {
+            rtol: 1e-10,
+            ..Options::default()
+        };
+        let est = largest_exponent(
+            &mut LorenzTwin,
+            0.0,
+            &y[..3],
+            &[1.0, 0.0, 0.0],
+            1e-8,
+            0.5,
+            2000,
+            Method::Dop853,
+            opts,
+        )
+        .expect("runs");
+        assert!(
+            (est.exponent - 0.906).abs() < 0.05 * 0.906,
+            "exponent {}",
+            est.exponent
+        );
+    }
+}

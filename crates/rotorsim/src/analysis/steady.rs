@@ -1,0 +1,323 @@
+//! Constant-speed (steady) runs: the rotor angle prescribed at a constant speed, a transient of
+//! `discard_revs` revolutions discarded (the criterion: a fixed count, 200 by default, which
+//! for Table 1 damping lets a free transient decay by a factor e^-20 or more above 600 rpm),
+//! then `record_revs` revolutions recorded with a Poincare section located as an event on the
+//! rotor angle, a full spectrum, order amplitudes, a classification and optionally the largest
+//! Lyapunov exponent.
+
+use super::classify::{classify, contact_pattern, ContactPattern, ResponseKind};
+use super::lyapunov::{largest_exponent, LyapunovEstimate, Twin};
+use super::spectrum::{full_spectrum, order_amplitudes, Spectrum};
+use crate::case::{Case, CaseError, CaseFile, DriveProfile};
+use crate::model::{state, RotorSystem, SwitchingFunction};
+use crate::simulate::{
+    self, ContactRecord, PoincarePoint, RecordSink, RunControl, Sample, Summary, Whirl,
+};
+use ode::{Direction, Event, OdeSystem};
+
+/// Options of a steady run.
+#[derive(Debug, Clone)]
+pub struct SteadyOptions {
+    /// Rotor speed (rpm).
+    pub speed_rpm: f64,
+    /// Revolutions discarded as transient.
+    pub discard_revs: f64,
+    /// Revolutions recorded.
+    pub record_revs: f64,
+    /// Rotor angle of the Poincare section (rad).
+    pub section_rad: f64,
+    /// Output samples per revolution (at least; the case's output step is kept if finer).
+    pub samples_per_rev: usize,
+    /// Whether to compute the largest Lyapunov exponent (one renormalisation per revolution).
+    pub lyapunov: bool,
+}
+
+impl Default for SteadyOptions {
+    fn default() -> Self {
+        Self {
+            speed_rpm: 3000.0,
+            discard_revs: 200.0,
+            record_revs: 200.0,
+            section_rad: 0.0,
+            samples_per_rev: 64,
+            lyapunov: false,
+        }
+    }
+}
+
+/// What a steady run found.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SteadyResult {
+    /// Rotor speed (rpm).
+    pub speed_rpm: f64,
+    /// Rotation frequency (Hz).
+    pub rotation_hz: f64,
+    /// Start of the recorded part (s).
+    pub record_start_s: f64,
+    /// Poincare points in the recorded part.
+    pub poincare: Vec<PoincarePoint>,
+    /// Grid samples of the recorded part.
+    #[serde(skip)]
+    pub samples: Vec<Sample>,
+    /// Full spectrum of X + iY over the recorded part.
+    #[serde(skip)]
+    pub spectrum: Spectrum,
+    /// Forward-whirl amplitude of the orders 1X, 2X, 3X, 1/2X, 1/3X (order, m).
+    pub orders: Vec<(f64, f64)>,
+    /// Response classification.
+    pub response: ResponseKind,
+    /// Whirl direction (mean sign of X Y' - Y X' over the record).
+    pub whirl: Whirl,
+    /// Contact pattern over the record.
+    pub contact_pattern: ContactPattern,
+    /// Contacts that began in the recorded part.
+    pub record_contacts: usize,
+    /// The largest Lyapunov exponent, if computed (1/s).
+    pub lyapunov: Option<LyapunovEstimate>,
+    /// The run's summary.
+    pub summary: Summary,
+    /// State at the end (for continuation).
+    #[serde(skip)]
+    pub final_state: [f64; state::LEN],
+}
+
+/// The case `base` at a constant prescribed speed, long enough for the transient and the record.
+pub fn steady_case(base: &CaseFile, opts: &SteadyOptions) -> CaseFile {
+    let mut f = base.clone();
+    let f_rot = opts.speed_rpm / 60.0;
+    f.drive.profile = DriveProfile::PrescribedSpeed;
+    f.drive.target_speed_rpm = opts.speed_rpm;
+    f.drive.initial_speed_rpm = opts.speed_rpm;
+    f.drive.ramp_time_s = 0.0;
+    f.solver.end_time_s = (opts.discard_revs + opts.record_revs) / f_rot;
+    f.solver.output_step_s = f
+        .solver
+        .output_step_s
+        .min(1.0 / (f_rot * opts.samples_per_rev.max(8) as f64));
+    f
+}
+
+/// Keeps the samples and contacts after a start time.
+struct After {
+    t0: f64,
+    samples: Vec<Sample>,
+    contacts: Vec<ContactRecord>,
+}
+
+impl RecordSink for After {
+    fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
+        if s.t_s >= self.t0 {
+            self.samples.push(*s);
+        }
+        Ok(())
+    }
+    fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()> {
+        if c.end_s >= self.t0 {
+            self.contacts.push(*c);
+        }
+        Ok(())
+    }
+}
+
+/// Runs `base` at constant speed and analyses the recorded part. `initial` continues from a
+/// given state (a parameter sweep's previous point).
+pub fn run_steady(
+    base: &CaseFile,
+    opts: &SteadyOptions,
+    initial: Option<[f64; state::LEN]>,
+) -> Result<SteadyResult, CaseError> {
+    if !(opts.speed_rpm.is_finite() && opts.speed_rpm > 0.0) {
+        return Err(CaseError::Invalid {
+            file: "steady run".into(),
+            field: "--speed-rpm".into(),
+            value: opts.speed_rpm.to_string(),
+            allowed: "must be a finite speed > 0 (rpm)".into(),
+        });
+    }
+    let file = steady_case(base, opts);
+    let case = Case::from_file(&file, "steady run")?;
+    let f_rot = opts.speed_rpm / 60.0;
+    let t0 = opts.discard_revs / f_rot;
+    let mut sink = After {
+        t0,
+        samples: Vec::new(),
+        contacts: Vec::new(),
+    };
+    let mut initial_state = initial;
+    if let Some(y) = &mut initial_state {
+        // Continue the vibration; the rotation restarts at angle 0, speed as prescribed.
+        y[state::THETA] = 0.0;
+        y[state::THETA_DOT] = crate::units::rpm_to_rad_s(opts.speed_rpm);
+        for v in &mut y[state::MOTOR_WORK..] {
+            *v = 0.0;
+        }
+    }
+    let control = RunControl {
+        poincare_section_rad: Some(opts.section_rad),
+        initial_state,
+        ..RunControl::default()
+    };
+    let result = match simulate::run(&case, &mut sink, control) {
+        Ok(r) => r,
+        Err(e) => panic!("the in-memory record cannot fail: {e}"),
+    };
+    let poincare: Vec<PoincarePoint> = result
+        .poincare
+        .iter()
+        .copied()
+        .filter(|p| p.t_s >= t0)
+        .collect();
+    let pts: Vec<[f64; 2]> = poincare.iter().map(|p| [p.x_m, p.y_m]).collect();
+    let t: Vec<f64> = sink.samples.iter().map(|s| s.t_s).collect();
+    let x: Vec<f64> = sink.samples.iter().map(|s| s.x_m).collect();
+    let y: Vec<f64> = sink.samples.iter().map(|s| s.y_m).collect();
+    let dt = case.solver.output_step_s;
+    let spectrum = full_spectrum(&x, &y, dt);
+    let orders = order_amplitudes(&t, &x, &y, f_rot);
+    let whirl_sum: f64 = sink
+        .samples
+        .iter()
+        .map(|s| s.x_m * s.y_dot_m_s - s.y_m * s.x_dot_m_s)
+        .sum();
+    let whirl = if whirl_sum >= 0.0 {
+        Whirl::Forward
+    } else {
+        Whirl::Backward
+    };
+    let duration = sink.samples.last().map_or(0.0, |s| s.t_s) - t0;
+    let in_contact: f64 = sink
+        .contacts
+        .iter()
+        .map(|c| c.end_s.min(t0 + duration) - c.start_s.max(t0))
+        .sum();
+    let pattern = contact_pattern(sink.contacts.len(), in_contact, duration.max(0.0));
+    let lyapunov = if opts.lyapunov && result.summary.outcome == "completed" {
+        rotor_lyapunov(
+            &case,
+            &result.final_state,
+            result.summary.stop_time_s,
+            f_rot,
+            opts.record_revs.round() as usize,
+        )
+        .ok()
+    } else {
+        None
+    };
+    let response = classify(&pts, lyapunov.as_ref().map(|l| l.exponent), 0.05 * f_rot);
+    Ok(SteadyResult {
+        speed_rpm: opts.speed_rpm,
+        rotation_hz: f_rot,
+        record_start_s: t0,
+        record_contacts: sink.contacts.iter().filter(|c| c.start_s >= t0).count(),
+        poincare,
+        samples: sink.samples,
+        spectrum,
+        orders,
+        response,
+        whirl,
+        contact_pattern: pattern,
+        lyapunov,
+        summary: result.summary,
+        final_state: result.final_state,
+    })
+}
+
+/// Two copies of the rotor, each switching its own contact.
+struct RotorTwin {
+    a: RotorSystem,
+    b: RotorSystem,
+    weights: Vec<f64>,
+}
+
+impl OdeSystem for RotorTwin {
+    fn dimension(&self) -> usize {
+        2 * state::LEN
+    }
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        let (da, db) = d.split_at_mut(state::LEN);
+        self.a.rhs(t, &y[..state::LEN], da);
+        self.b.rhs(t, &y[state::LEN..], db);
+    }
+    fn event_count(&self) -> usize {
+        2
+    }
+    fn switching(&self, t: f64, y: &[f64], g: &mut [f64]) {
+        let mut ga = [0.0; 5];
+        let mut gb = [0.0; 5];
+        self.a.switching(t, &y[..state::LEN], &mut ga);
+        self.b.switching(t, &y[state::LEN..], &mut gb);
+        g[0] = ga[SwitchingFunction::Contact as usize];
+        g[1] = gb[SwitchingFunction::Contact as usize];
+    }
+}
+
+impl Twin for RotorTwin {
+    fn copy_len(&self) -> usize {
+        state::LEN
+    }
+    fn separation_weights(&self) -> Vec<f64> {
+        self.weights.clone()
+    }
+    fn on_event(&mut self, event: &Event, _y: &[f64]) -> bool {
+        let closed = event.direction == Direction::Rising;
+        let copy = if event.index == 0 {
+            &mut self.a
+        } else {
+            &mut self.b
+        };
+        copy.contact_closed = closed;
+        true
+    }
+}
+
+/// Largest Lyapunov exponent of a steady run from its final state, renormalised once per
+/// revolution. The separation norm weighs X, Y by 1/(1 um), their rates by 1/(1 um omega_L),
+/// psi and psi' likewise with omega_T; the prescribed rotation and the energy audit are left out.
+fn rotor_lyapunov(
+    case: &Case,
+    y: &[f64; state::LEN],
+    t0: f64,
+    f_rot: f64,
+    revs: usize,
+) -> Result<LyapunovEstimate, ode::OdeError> {
+    let mut a = RotorSystem::new(case.eom.clone(), case.stop.runaway_clearance_multiple);
+    let clearance = case
+        .eom
+        .params
+        .stator
+        .map_or(f64::INFINITY, |s| s.clearance_m);
+    a.contact_closed = y[state::X].hypot(y[state::Y]) >= clearance;
+    let b = a.clone();
+    let p = &case.eom.params;
+    let (len, w_l, w_t) = (
+        1e-6,
+        p.lateral_natural_frequency_rad_s(),
+        p.torsional_natural_frequency_rad_s(),
+    );
+    let mut weights = vec![0.0; state::LEN];
+    weights[state::X] = 1.0 / len;
+    weights[state::Y] = 1.0 / len;
+    weights[state::X_DOT] = 1.0 / (len * w_l);
+    weights[state::Y_DOT] = 1.0 / (len * w_l);
+    if p.kind == crate::model::ModelKind::LateralTorsional {
+        weights[state::PSI] = 1.0 / len;
+        weights[state::PSI_DOT] = 1.0 / (len * w_t);
+    }
+    let mut twin = RotorTwin { a, b, weights };
+    let mut direction = vec![0.0; state::LEN];
+    direction[state::X] = 1.0;
+    direction[state::Y_DOT] = 0.5 * w_l;
+    let mut opts = case.ode_options();
+    opts.atol = ode::AbsTol::Scalar(1e-18);
+    largest_exponent(
+        &mut twin,
+        t0,
+        y,
+        &direction,
+        1e-3,
+        1.0 / f_rot,
+        revs.max(1),
+        case.solver.method,
+        opts,
+    )
+}
