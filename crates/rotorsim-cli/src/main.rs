@@ -195,6 +195,7 @@ fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         max_wall_s: args.max_wall_s,
         interrupt: Some(interrupted),
         progress: Some(&mut report),
+        ..RunControl::default()
     };
     let result = simulate::run(&case, &mut sink, control)
         .with_context(|| format!("writing results to {}", dir.display()))?;
