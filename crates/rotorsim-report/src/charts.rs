@@ -267,3 +267,201 @@ fn draw_orbit<DB: DrawingBackend>(
         .draw()?;
     Ok(())
 }
+
+/// Points (x, y) without lines: Poincare sections, bifurcation diagrams.
+#[derive(Debug, Clone)]
+pub struct ScatterChart {
+    /// Title.
+    pub title: String,
+    /// x-axis label with unit.
+    pub x_label: String,
+    /// y-axis label with unit.
+    pub y_label: String,
+    /// The points, in plot units.
+    pub points: Vec<(f64, f64)>,
+    /// Same scale on both axes, centred on the origin (for X-Y sections).
+    pub equal_axes: bool,
+    /// A circle of this radius about the origin (the clearance), with equal axes.
+    pub circle: Option<f64>,
+    /// Size in pixels.
+    pub size: (u32, u32),
+}
+
+/// Renders `chart` to `<stem>.png` and `<stem>.svg`.
+pub fn render_scatter_chart(chart: &ScatterChart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
+    crate::font::ensure_registered();
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    {
+        let root = BitMapBackend::new(&png, chart.size).into_drawing_area();
+        draw_scatter(&root, chart).map_err(draw_err(&png))?;
+        root.present().map_err(draw_err(&png))?;
+    }
+    {
+        let root = SVGBackend::new(&svg, chart.size).into_drawing_area();
+        draw_scatter(&root, chart).map_err(draw_err(&svg))?;
+        root.present().map_err(draw_err(&svg))?;
+    }
+    Ok([png, svg])
+}
+
+fn draw_scatter<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &ScatterChart,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y) in &chart.points {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    let ((x0, x1), (y0, y1)) = if chart.equal_axes {
+        let mut e =
+            [x0, x1, y0, y1].iter().fold(
+                0.0f64,
+                |m, v| if v.is_finite() { m.max(v.abs()) } else { m },
+            );
+        if let Some(c) = chart.circle {
+            e = e.max(c);
+        }
+        let e = if e > 0.0 { 1.1 * e } else { 1.0 };
+        ((-e, e), (-e, e))
+    } else {
+        (padded(x0, x1), padded(y0, y1))
+    };
+    let mut ctx = ChartBuilder::on(root)
+        .caption(&chart.title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(75)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    ctx.configure_mesh()
+        .x_desc(&chart.x_label)
+        .y_desc(&chart.y_label)
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    if let Some(c) = chart.circle {
+        let circle: Vec<(f64, f64)> = (0..=360)
+            .map(|i| {
+                let a = f64::from(i).to_radians();
+                (c * a.cos(), c * a.sin())
+            })
+            .collect();
+        ctx.draw_series(LineSeries::new(circle, STATOR_GREY.stroke_width(2)))?;
+    }
+    ctx.draw_series(
+        chart
+            .points
+            .iter()
+            .map(|&p| Circle::new(p, 2, BLUE.filled())),
+    )?;
+    Ok(())
+}
+
+/// A colour map: values on a grid of x (rows) and y (columns), shaded by log10 of the value.
+#[derive(Debug, Clone)]
+pub struct HeatMap {
+    /// Title.
+    pub title: String,
+    /// x-axis label with unit.
+    pub x_label: String,
+    /// y-axis label with unit.
+    pub y_label: String,
+    /// Row coordinates, ascending.
+    pub x: Vec<f64>,
+    /// Column coordinates, ascending.
+    pub y: Vec<f64>,
+    /// Values per row and column (> 0 to be shaded).
+    pub values: Vec<Vec<f64>>,
+    /// Decades shown below the largest value.
+    pub decades: f64,
+    /// Size in pixels.
+    pub size: (u32, u32),
+}
+
+/// Renders `map` to `<stem>.png` and `<stem>.svg`.
+pub fn render_heat_map(map: &HeatMap, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
+    crate::font::ensure_registered();
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    {
+        let root = BitMapBackend::new(&png, map.size).into_drawing_area();
+        draw_heat(&root, map).map_err(draw_err(&png))?;
+        root.present().map_err(draw_err(&png))?;
+    }
+    {
+        let root = SVGBackend::new(&svg, map.size).into_drawing_area();
+        draw_heat(&root, map).map_err(draw_err(&svg))?;
+        root.present().map_err(draw_err(&svg))?;
+    }
+    Ok([png, svg])
+}
+
+/// A dark-blue to teal to yellow ramp for s in [0, 1].
+fn ramp(s: f64) -> RGBColor {
+    let s = s.clamp(0.0, 1.0);
+    let (a, b, u) = if s < 0.5 {
+        ([20.0, 20.0, 90.0], [30.0, 150.0, 140.0], s / 0.5)
+    } else {
+        ([30.0, 150.0, 140.0], [250.0, 230.0, 30.0], (s - 0.5) / 0.5)
+    };
+    let c = |k: usize| (a[k] + (b[k] - a[k]) * u).round() as u8;
+    RGBColor(c(0), c(1), c(2))
+}
+
+fn draw_heat<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, map: &HeatMap) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let edges = |c: &[f64]| -> Vec<f64> {
+        if c.len() < 2 {
+            return vec![
+                c.first().copied().unwrap_or(0.0) - 0.5,
+                c.first().copied().unwrap_or(0.0) + 0.5,
+            ];
+        }
+        let mut e = vec![c[0] - 0.5 * (c[1] - c[0])];
+        e.extend(c.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+        e.push(c[c.len() - 1] + 0.5 * (c[c.len() - 1] - c[c.len() - 2]));
+        e
+    };
+    let (xe, ye) = (edges(&map.x), edges(&map.y));
+    let top = map.values.iter().flatten().fold(0.0f64, |m, &v| m.max(v));
+    let floor = if top > 0.0 {
+        top.log10() - map.decades
+    } else {
+        0.0
+    };
+    let mut ctx = ChartBuilder::on(root)
+        .caption(&map.title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])?;
+    ctx.configure_mesh()
+        .x_desc(&map.x_label)
+        .y_desc(&map.y_label)
+        .label_style(("sans-serif", 14))
+        .disable_mesh()
+        .draw()?;
+    for (i, row) in map.values.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate() {
+            if v > 0.0 && top > 0.0 {
+                let s = (v.log10() - floor) / map.decades;
+                if s > 0.0 {
+                    ctx.draw_series(std::iter::once(Rectangle::new(
+                        [(xe[i], ye[j]), (xe[i + 1], ye[j + 1])],
+                        ramp(s).filled(),
+                    )))?;
+                }
+            }
+        }
+    }
+    Ok(())
+}

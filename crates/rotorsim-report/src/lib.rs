@@ -8,4 +8,8 @@ mod encode;
 mod font;
 pub mod paper;
 
-pub use charts::{render_line_chart, render_orbit_chart, LineChart, OrbitChart, PlotError, Series};
+pub use charts::{
+    render_heat_map, render_line_chart, render_orbit_chart, render_scatter_chart, HeatMap,
+    LineChart, OrbitChart, PlotError, ScatterChart, Series,
+};
+pub mod analyses;

@@ -303,10 +303,13 @@ fn rotor_lyapunov(
         weights[state::PSI] = 1.0 / len;
         weights[state::PSI_DOT] = 1.0 / (len * w_t);
     }
+    // Perturb every weighted component alike, so that every mode, the slowest included, is
+    // present from the start.
+    let direction: Vec<f64> = weights
+        .iter()
+        .map(|&w| if w > 0.0 { 1.0 / w } else { 0.0 })
+        .collect();
     let mut twin = RotorTwin { a, b, weights };
-    let mut direction = vec![0.0; state::LEN];
-    direction[state::X] = 1.0;
-    direction[state::Y_DOT] = 0.5 * w_l;
     let mut opts = case.ode_options();
     opts.atol = ode::AbsTol::Scalar(1e-18);
     largest_exponent(

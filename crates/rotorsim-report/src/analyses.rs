@@ -1,0 +1,321 @@
+//! Outputs of the analyses beyond the paper: steady runs (Poincare sections, spectra,
+//! classification), parameter sweeps (bifurcation diagrams) and start-up waterfalls, as CSV,
+//! JSON and PNG/SVG plots.
+
+use crate::charts::{
+    render_heat_map, render_line_chart, render_scatter_chart, HeatMap, LineChart, ScatterChart,
+    Series,
+};
+use crate::paper::PaperError;
+use rayon::prelude::*;
+use rotorsim::analysis::steady::{run_steady, SteadyOptions, SteadyResult};
+use rotorsim::analysis::waterfall::Waterfall;
+use rotorsim::case::{CaseError, CaseFile, StatorSection};
+use rotorsim::output::write_atomic;
+use std::fmt::Write as _;
+use std::path::Path;
+
+const MICRO: f64 = 1e6;
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> PaperError + '_ {
+    move |source| PaperError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// Writes a steady run's results into `dir`: `poincare.csv`, `full_spectrum.csv`,
+/// `steady.json`, and the plots (Poincare X-Y and X-X', full spectrum, Lyapunov convergence).
+pub fn write_steady(
+    r: &SteadyResult,
+    name: &str,
+    clearance_m: Option<f64>,
+    dir: &Path,
+) -> Result<(), PaperError> {
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    let mut csv = String::from("t_s,x_m,y_m,x_dot_m_s,y_dot_m_s,psi_rad,in_contact\n");
+    for p in &r.poincare {
+        let _ = writeln!(
+            csv,
+            "{},{:e},{:e},{:e},{:e},{:e},{}",
+            p.t_s,
+            p.x_m,
+            p.y_m,
+            p.x_dot_m_s,
+            p.y_dot_m_s,
+            p.psi_rad,
+            u8::from(p.in_contact)
+        );
+    }
+    write_atomic(&dir.join("poincare.csv"), csv.as_bytes())?;
+    let mut spec = String::from("frequency_hz,order,amplitude_m\n");
+    for (f, a) in r.spectrum.frequency_hz.iter().zip(&r.spectrum.amplitude) {
+        let _ = writeln!(spec, "{f},{},{a:e}", f / r.rotation_hz);
+    }
+    write_atomic(&dir.join("full_spectrum.csv"), spec.as_bytes())?;
+    let json = serde_json::to_string_pretty(r).map_err(|e| PaperError::Io {
+        path: "steady.json".into(),
+        source: std::io::Error::other(e),
+    })?;
+    write_atomic(&dir.join("steady.json"), json.as_bytes())?;
+    let title = |what: &str| format!("{name}, {:.0} rpm: {what}", r.speed_rpm);
+    render_scatter_chart(
+        &ScatterChart {
+            title: title(&format!("Poincare X-Y, {}", r.response.label())),
+            x_label: "X (µm)".into(),
+            y_label: "Y (µm)".into(),
+            points: r
+                .poincare
+                .iter()
+                .map(|p| (p.x_m * MICRO, p.y_m * MICRO))
+                .collect(),
+            equal_axes: true,
+            circle: clearance_m.map(|c| c * MICRO),
+            size: (640, 640),
+        },
+        &dir.join("poincare_xy"),
+    )?;
+    render_scatter_chart(
+        &ScatterChart {
+            title: title("Poincare section, X against X'"),
+            x_label: "X (µm)".into(),
+            y_label: "X' (mm/s)".into(),
+            points: r
+                .poincare
+                .iter()
+                .map(|p| (p.x_m * MICRO, p.x_dot_m_s * 1e3))
+                .collect(),
+            equal_axes: false,
+            circle: None,
+            size: (700, 460),
+        },
+        &dir.join("poincare_x_xdot"),
+    )?;
+    let f_max = 4.0 * r.rotation_hz;
+    render_line_chart(
+        &LineChart {
+            title: title("full spectrum of X + iY (negative: backward whirl)"),
+            x_label: "frequency / rotation frequency (order)".into(),
+            y_label: "amplitude (µm)".into(),
+            series: vec![Series {
+                label: "full spectrum".into(),
+                points: r
+                    .spectrum
+                    .frequency_hz
+                    .iter()
+                    .zip(&r.spectrum.amplitude)
+                    .filter(|(f, _)| f.abs() <= f_max)
+                    .map(|(f, a)| (f / r.rotation_hz, a * MICRO))
+                    .collect(),
+                color: (31, 119, 180),
+            }],
+            marks_x: Vec::new(),
+            size: (900, 420),
+        },
+        &dir.join("full_spectrum"),
+    )?;
+    if let Some(l) = &r.lyapunov {
+        render_line_chart(
+            &LineChart {
+                title: title(&format!(
+                    "largest Lyapunov exponent, converging to {:.4} 1/s",
+                    l.exponent
+                )),
+                x_label: "t (s)".into(),
+                y_label: "running estimate (1/s)".into(),
+                series: vec![Series {
+                    label: "estimate".into(),
+                    points: l.history.clone(),
+                    color: (214, 39, 40),
+                }],
+                marks_x: Vec::new(),
+                size: (900, 380),
+            },
+            &dir.join("lyapunov"),
+        )?;
+    }
+    Ok(())
+}
+
+/// The parameter a bifurcation diagram sweeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepParameter {
+    /// Rotor speed (rpm).
+    Speed,
+    /// Radial clearance (m).
+    Clearance,
+    /// Friction coefficient (-).
+    Friction,
+}
+
+impl SweepParameter {
+    /// Axis label with unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Speed => "speed (rpm)",
+            Self::Clearance => "clearance (m)",
+            Self::Friction => "friction coefficient",
+        }
+    }
+}
+
+/// One point of a sweep.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SweepPoint {
+    /// Parameter value.
+    pub value: f64,
+    /// Classification label.
+    pub response: String,
+    /// How the run ended.
+    pub outcome: String,
+    /// Poincare samples (X, Y) in m.
+    pub section: Vec<(f64, f64)>,
+    /// Contacts in the record.
+    pub contacts: usize,
+}
+
+fn point_file(base: &CaseFile, param: SweepParameter, value: f64) -> CaseFile {
+    let mut f = base.clone();
+    match param {
+        SweepParameter::Speed => {}
+        SweepParameter::Clearance => {
+            f.stator
+                .get_or_insert_with(StatorSection::default)
+                .clearance_m = value
+        }
+        SweepParameter::Friction => {
+            f.stator
+                .get_or_insert_with(StatorSection::default)
+                .friction_coefficient = value
+        }
+    }
+    f
+}
+
+/// A bifurcation diagram: a steady run per value, in parallel, or one after another each
+/// starting from the previous point's final state (`continuation`, for hysteresis).
+pub fn sweep(
+    base: &CaseFile,
+    param: SweepParameter,
+    values: &[f64],
+    opts: &SteadyOptions,
+    continuation: bool,
+    on_point: &(dyn Fn() + Sync),
+) -> Result<Vec<SweepPoint>, CaseError> {
+    let one = |value: f64, initial| -> Result<(SweepPoint, SteadyResult), CaseError> {
+        let mut o = opts.clone();
+        if param == SweepParameter::Speed {
+            o.speed_rpm = value;
+        }
+        let r = run_steady(&point_file(base, param, value), &o, initial)?;
+        on_point();
+        let p = SweepPoint {
+            value,
+            response: r.response.label(),
+            outcome: r.summary.outcome.clone(),
+            section: r.poincare.iter().map(|q| (q.x_m, q.y_m)).collect(),
+            contacts: r.record_contacts,
+        };
+        Ok((p, r))
+    };
+    if continuation {
+        let mut out = Vec::with_capacity(values.len());
+        let mut state = None;
+        for &v in values {
+            let (p, r) = one(v, state)?;
+            state = (r.summary.outcome == "completed").then_some(r.final_state);
+            out.push(p);
+        }
+        Ok(out)
+    } else {
+        values
+            .par_iter()
+            .map(|&v| one(v, None).map(|(p, _)| p))
+            .collect()
+    }
+}
+
+/// Writes `bifurcation.csv` (one row per Poincare sample) and the diagram of X at the section.
+pub fn write_sweep(
+    points: &[SweepPoint],
+    param: SweepParameter,
+    name: &str,
+    dir: &Path,
+) -> Result<(), PaperError> {
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    let mut csv = String::from("parameter,x_m,y_m,response,outcome\n");
+    for p in points {
+        for (x, y) in &p.section {
+            let _ = writeln!(csv, "{},{x:e},{y:e},{},{}", p.value, p.response, p.outcome);
+        }
+    }
+    write_atomic(&dir.join("bifurcation.csv"), csv.as_bytes())?;
+    let json = serde_json::to_string_pretty(
+        &points
+            .iter()
+            .map(|p| (p.value, &p.response, &p.outcome, p.contacts))
+            .collect::<Vec<_>>(),
+    )
+    .map_err(|e| PaperError::Io {
+        path: "bifurcation.json".into(),
+        source: std::io::Error::other(e),
+    })?;
+    write_atomic(&dir.join("bifurcation.json"), json.as_bytes())?;
+    let scale = if param == SweepParameter::Clearance {
+        MICRO
+    } else {
+        1.0
+    };
+    render_scatter_chart(
+        &ScatterChart {
+            title: format!("{name}: bifurcation diagram (X at the Poincare section)"),
+            x_label: if param == SweepParameter::Clearance {
+                "clearance (µm)".into()
+            } else {
+                param.label().into()
+            },
+            y_label: "X (µm)".into(),
+            points: points
+                .iter()
+                .flat_map(|p| {
+                    p.section
+                        .iter()
+                        .map(move |s| (p.value * scale, s.0 * MICRO))
+                })
+                .collect(),
+            equal_axes: false,
+            circle: None,
+            size: (900, 520),
+        },
+        &dir.join("bifurcation"),
+    )?;
+    Ok(())
+}
+
+/// Writes `waterfall.csv` (speed, frequency, amplitude) and its colour map.
+pub fn write_waterfall(w: &Waterfall, name: &str, dir: &Path) -> Result<(), PaperError> {
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    let mut csv = String::from("time_s,speed_rpm,frequency_hz,amplitude_m\n");
+    for (i, row) in w.amplitude_m.iter().enumerate() {
+        for (f, a) in w.frequency_hz.iter().zip(row) {
+            let _ = writeln!(csv, "{},{},{f},{a:e}", w.time_s[i], w.speed_rpm[i]);
+        }
+    }
+    write_atomic(&dir.join("waterfall.csv"), csv.as_bytes())?;
+    render_heat_map(
+        &HeatMap {
+            title: format!(
+                "{name}: waterfall of X + iY, log colour over 3 decades (f < 0: backward whirl)"
+            ),
+            x_label: "rotor speed (rpm)".into(),
+            y_label: "frequency (Hz)".into(),
+            x: w.speed_rpm.clone(),
+            y: w.frequency_hz.clone(),
+            values: w.amplitude_m.clone(),
+            decades: 3.0,
+            size: (900, 560),
+        },
+        &dir.join("waterfall"),
+    )?;
+    Ok(())
+}
