@@ -72,40 +72,55 @@ fn draw_err<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> PlotError + '_ {
 
 /// Renders `chart` to `<stem>.png` and `<stem>.svg`; returns the two paths.
 pub fn render_line_chart(chart: &LineChart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
+    render(chart, stem)
+}
+
+/// Renders `chart` to `<stem>.png` and `<stem>.svg`; returns the two paths.
+pub fn render_orbit_chart(chart: &OrbitChart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
+    render(chart, stem)
+}
+
+/// A chart that can draw itself on any plotters backend.
+trait Chart {
+    fn pixels(&self) -> (u32, u32);
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB>;
+}
+
+/// Draws `chart` once as PNG and once as SVG, at `<stem>.png` and `<stem>.svg`.
+fn render<C: Chart>(chart: &C, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
     crate::font::ensure_registered();
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
     {
-        let root = BitMapBackend::new(&png, chart.size).into_drawing_area();
-        draw_lines(&root, chart).map_err(draw_err(&png))?;
+        let root = BitMapBackend::new(&png, chart.pixels()).into_drawing_area();
+        chart.draw(&root).map_err(draw_err(&png))?;
         root.present().map_err(draw_err(&png))?;
     }
     {
-        let root = SVGBackend::new(&svg, chart.size).into_drawing_area();
-        draw_lines(&root, chart).map_err(draw_err(&svg))?;
+        let root = SVGBackend::new(&svg, chart.pixels()).into_drawing_area();
+        chart.draw(&root).map_err(draw_err(&svg))?;
         root.present().map_err(draw_err(&svg))?;
     }
     Ok([png, svg])
 }
 
-/// Renders `chart` to `<stem>.png` and `<stem>.svg`; returns the two paths.
-pub fn render_orbit_chart(chart: &OrbitChart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
-    crate::font::ensure_registered();
-    let png = stem.with_extension("png");
-    let svg = stem.with_extension("svg");
-    let size = (chart.size, chart.size);
-    {
-        let root = BitMapBackend::new(&png, size).into_drawing_area();
-        draw_orbit(&root, chart).map_err(draw_err(&png))?;
-        root.present().map_err(draw_err(&png))?;
-    }
-    {
-        let root = SVGBackend::new(&svg, size).into_drawing_area();
-        draw_orbit(&root, chart).map_err(draw_err(&svg))?;
-        root.present().map_err(draw_err(&svg))?;
-    }
-    Ok([png, svg])
+macro_rules! chart_impl {
+    ($ty:ty, $pixels:expr, $draw:ident) => {
+        impl Chart for $ty {
+            fn pixels(&self) -> (u32, u32) {
+                $pixels(self)
+            }
+            fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+                $draw(root, self)
+            }
+        }
+    };
 }
+
+chart_impl!(LineChart, |c: &LineChart| c.size, draw_lines);
+chart_impl!(OrbitChart, |c: &OrbitChart| (c.size, c.size), draw_orbit);
+chart_impl!(ScatterChart, |c: &ScatterChart| c.size, draw_scatter);
+chart_impl!(HeatMap, |c: &HeatMap| c.size, draw_heat);
 
 /// Range of the values with a 5% margin; a degenerate range is widened to +-1.
 fn padded(lo: f64, hi: f64) -> (f64, f64) {
@@ -289,20 +304,7 @@ pub struct ScatterChart {
 
 /// Renders `chart` to `<stem>.png` and `<stem>.svg`.
 pub fn render_scatter_chart(chart: &ScatterChart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
-    crate::font::ensure_registered();
-    let png = stem.with_extension("png");
-    let svg = stem.with_extension("svg");
-    {
-        let root = BitMapBackend::new(&png, chart.size).into_drawing_area();
-        draw_scatter(&root, chart).map_err(draw_err(&png))?;
-        root.present().map_err(draw_err(&png))?;
-    }
-    {
-        let root = SVGBackend::new(&svg, chart.size).into_drawing_area();
-        draw_scatter(&root, chart).map_err(draw_err(&svg))?;
-        root.present().map_err(draw_err(&svg))?;
-    }
-    Ok([png, svg])
+    render(chart, stem)
 }
 
 fn draw_scatter<DB: DrawingBackend>(
@@ -389,20 +391,7 @@ pub struct HeatMap {
 
 /// Renders `map` to `<stem>.png` and `<stem>.svg`.
 pub fn render_heat_map(map: &HeatMap, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
-    crate::font::ensure_registered();
-    let png = stem.with_extension("png");
-    let svg = stem.with_extension("svg");
-    {
-        let root = BitMapBackend::new(&png, map.size).into_drawing_area();
-        draw_heat(&root, map).map_err(draw_err(&png))?;
-        root.present().map_err(draw_err(&png))?;
-    }
-    {
-        let root = SVGBackend::new(&svg, map.size).into_drawing_area();
-        draw_heat(&root, map).map_err(draw_err(&svg))?;
-        root.present().map_err(draw_err(&svg))?;
-    }
-    Ok([png, svg])
+    render(map, stem)
 }
 
 /// A dark-blue to teal to yellow ramp for s in [0, 1].

@@ -39,8 +39,8 @@ impl Sample {
     /// CSV header, in field order.
     pub const CSV_HEADER: &'static str = "t_s,theta_rad,speed_rpm,psi_rad,psi_dot_rad_s,x_m,y_m,x_dot_m_s,y_dot_m_s,r_m,in_contact,normal_force_n,motor_torque_nm,friction_torque_nm";
 
-    /// Whether every number in the row is finite.
-    pub fn is_finite(&self) -> bool {
+    /// The numbers of the row in CSV order, `in_contact` as 0 or 1.
+    fn values(&self) -> [f64; 14] {
         [
             self.t_s,
             self.theta_rad,
@@ -52,12 +52,16 @@ impl Sample {
             self.x_dot_m_s,
             self.y_dot_m_s,
             self.r_m,
+            f64::from(u8::from(self.in_contact)),
             self.normal_force_n,
             self.motor_torque_nm,
             self.friction_torque_nm,
         ]
-        .iter()
-        .all(|v| v.is_finite())
+    }
+
+    /// Whether every number in the row is finite.
+    pub fn is_finite(&self) -> bool {
+        self.values().iter().all(|v| v.is_finite())
     }
 
     /// The row as CSV (shortest round-trip formatting of every number).
@@ -70,32 +74,15 @@ impl Sample {
     /// Appends the row as CSV (no line end) to `out`.
     pub fn write_csv(&self, out: &mut String) {
         let mut buf = ryu::Buffer::new();
-        let values = [
-            self.t_s,
-            self.theta_rad,
-            self.speed_rpm,
-            self.psi_rad,
-            self.psi_dot_rad_s,
-            self.x_m,
-            self.y_m,
-            self.x_dot_m_s,
-            self.y_dot_m_s,
-            self.r_m,
-        ];
-        for (i, v) in values.iter().enumerate() {
+        for (i, v) in self.values().iter().enumerate() {
             if i > 0 {
                 out.push(',');
             }
-            out.push_str(buf.format(*v));
-        }
-        out.push_str(if self.in_contact { ",1" } else { ",0" });
-        for v in [
-            self.normal_force_n,
-            self.motor_torque_nm,
-            self.friction_torque_nm,
-        ] {
-            out.push(',');
-            out.push_str(buf.format(v));
+            if i == 10 {
+                out.push(if self.in_contact { '1' } else { '0' });
+            } else {
+                out.push_str(buf.format(*v));
+            }
         }
     }
 }
