@@ -121,6 +121,24 @@ pub(crate) fn build(
         rows,
     });
 
+    let whipped: Vec<String> = keys
+        .iter()
+        .filter(|k| runs[**k].summary.outcome == "dry-whip")
+        .map(|k| {
+            let s = &runs[*k].summary;
+            format!(
+                "{k} at {:.2} s ({:.0} rpm, after {} contacts)",
+                s.stop_time_s, s.final_speed_rpm, s.contact_count
+            )
+        })
+        .collect();
+    if !whipped.is_empty() {
+        b.push(Block::Para(format!(
+            "**Dry whip.** These rub runs end when the contact has stayed closed with backward whirl for `stop.dry_whip_contact_s`: {}. With eq (24) the friction force always opposes forward sliding of the rim, so once the contact stays closed it drives the disk centre backwards around the stator and feeds that whirl; the deflection then grows past any credible elastic contact. The paper's figures show the rub continuing to 20 s; rotorsim, integrating the same equations with every contact located, finds the rotor falling into this friction-driven backward whirl soon after the first contacts. Raise `stop.dry_whip_contact_s` (and `stop.runaway_clearance_multiple`) to follow it further.",
+            whipped.join("; ")
+        )));
+    }
+
     b.push(Block::Heading(2, "The paper's numbers".into()));
     let m = p.lateral_mass_kg();
     let zeta = p.lateral_damping_n_s_per_m / (2.0 * (p.lateral_stiffness_n_per_m * m).sqrt());
