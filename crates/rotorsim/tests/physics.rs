@@ -257,3 +257,38 @@ fn ramp_ending_exactly_at_the_end_time_completes_at_tight_tolerance() {
         );
     }
 }
+
+#[test]
+fn exact_rotation_formulation_conserves_its_energy_too() {
+    // With A(theta + psi) exact, T = 1/2 q'^T M q' with the exact-rotation mass matrix, and
+    // the inertial terms derived from it must conserve T + V for a free, undamped rotor.
+    let mut f = free_rotor_file(3000.0);
+    f.formulation = rotorsim::case::FormulationName::ExactRotation;
+    let case = Case::from_file(&f, "test").expect("valid");
+    let sys = RotorSystem::new(case.eom.clone(), 3.0);
+    let mut y0 = sys.initial_state();
+    y0[state::X] = 2e-5;
+    y0[state::Y_DOT] = 3e-3;
+    y0[state::PSI] = 1e-3;
+    y0[state::PSI_DOT] = 0.2;
+    let e0 = sys.mechanical_energy_j(&y0);
+    let mut integ =
+        Integrator::new(&sys, Method::Dop853, case.ode_options(), 0.0, &y0).expect("ok");
+    let mut worst: f64 = 0.0;
+    loop {
+        let out = integ.step(&sys, 1.0).expect("step");
+        worst = worst.max((sys.mechanical_energy_j(integ.y()) - e0).abs());
+        if let StepOutcome::Stopped { .. } = out {
+            break;
+        }
+    }
+    assert!(worst < 1e-9 * e0, "energy drift {worst:e} J of {e0:e} J");
+    // And it differs from the paper's formulation, which carries the linearised A(psi).
+    let paper = RotorSystem::new(
+        Case::from_file(&free_rotor_file(3000.0), "test")
+            .expect("valid")
+            .eom,
+        3.0,
+    );
+    assert!((paper.mechanical_energy_j(&y0) - e0).abs() > 0.0);
+}
