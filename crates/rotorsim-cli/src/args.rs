@@ -1,0 +1,102 @@
+//! Command-line arguments shared by several subcommands.
+
+use std::path::PathBuf;
+
+/// Which case, and overrides.
+#[derive(clap::Args, Default, Clone)]
+pub(crate) struct CaseArgs {
+    /// Case file (TOML). Without it, the built-in default (fig9) is used.
+    pub(crate) case: Option<PathBuf>,
+    /// A built-in case by name (see `rotorsim cases`).
+    #[arg(long, conflicts_with = "case")]
+    pub(crate) paper_case: Option<String>,
+    /// Override a field: dotted key into the case schema, TOML value (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub(crate) sets: Vec<String>,
+    /// Output directory (default: out/<case name>-<analysis>).
+    #[arg(short = 'o', long)]
+    pub(crate) out: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+pub(crate) struct SteadyArgs {
+    #[command(flatten)]
+    pub(crate) case: CaseArgs,
+    /// Rotor speed (rpm).
+    #[arg(long)]
+    pub(crate) speed_rpm: f64,
+    /// Revolutions discarded as transient.
+    #[arg(long, default_value_t = 200.0)]
+    pub(crate) discard_revs: f64,
+    /// Revolutions recorded.
+    #[arg(long, default_value_t = 200.0)]
+    pub(crate) revs: f64,
+    /// Rotor angle of the Poincare section (rad).
+    #[arg(long, default_value_t = 0.0)]
+    pub(crate) section_rad: f64,
+    /// Also compute the largest Lyapunov exponent (a second, perturbed trajectory).
+    #[arg(long)]
+    pub(crate) lyapunov: bool,
+}
+
+#[derive(clap::Args)]
+pub(crate) struct BifurcationArgs {
+    #[command(flatten)]
+    pub(crate) case: CaseArgs,
+    /// The swept parameter.
+    #[arg(long, value_enum, default_value = "speed")]
+    pub(crate) param: SweepParam,
+    /// First value (rpm, m or -).
+    #[arg(long, alias = "from-rpm")]
+    pub(crate) from: f64,
+    /// Last value.
+    #[arg(long, alias = "to-rpm")]
+    pub(crate) to: f64,
+    /// Number of values.
+    #[arg(long, default_value_t = 50)]
+    pub(crate) steps: usize,
+    /// Rotor speed for clearance and friction sweeps (rpm).
+    #[arg(long)]
+    pub(crate) speed_rpm: Option<f64>,
+    /// Revolutions discarded per point.
+    #[arg(long, default_value_t = 200.0)]
+    pub(crate) discard_revs: f64,
+    /// Revolutions recorded per point.
+    #[arg(long, default_value_t = 200.0)]
+    pub(crate) revs: f64,
+    /// Start each point from the previous one's final state (sequential; shows hysteresis
+    /// when run up and down).
+    #[arg(long = "continue")]
+    pub(crate) continuation: bool,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub(crate) enum SweepParam {
+    Speed,
+    Clearance,
+    Friction,
+}
+
+#[derive(clap::Args, Default)]
+pub(crate) struct RunArgs {
+    /// Case file (TOML). Without it, the built-in default (fig9) runs.
+    pub(crate) case: Option<PathBuf>,
+    /// Run a built-in case by name (see `rotorsim cases`).
+    #[arg(long, conflicts_with = "case")]
+    pub(crate) paper_case: Option<String>,
+    /// Output directory (default: out/<case name>).
+    #[arg(short = 'o', long)]
+    pub(crate) out: Option<PathBuf>,
+    /// Override a field: dotted key into the case schema, TOML value (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub(crate) sets: Vec<String>,
+    /// No progress bar, no summary on stdout.
+    #[arg(short, long)]
+    pub(crate) quiet: bool,
+    /// Overwrite a directory that holds another case's results.
+    #[arg(long)]
+    pub(crate) force: bool,
+    /// Stop after this much wall-clock time (s).
+    #[arg(long)]
+    pub(crate) max_wall_s: Option<f64>,
+}
