@@ -17,19 +17,34 @@ use crate::{OdeError, OdeSystem, Options, Stats};
 /// Derivative values in the predictor.
 const K: usize = 4;
 
+/// Past times and derivatives, newest first (`K + 1` slots: the extra one keeps the previous
+/// step's oldest value for the dense output).
+struct History {
+    t: [f64; K + 1],
+    f: Vec<Vec<f64>>,
+    /// Valid entries.
+    count: usize,
+}
+
+impl History {
+    /// Makes room for a newest entry at time `t` and returns its derivative slot.
+    fn push(&mut self, t: f64) -> &mut [f64] {
+        self.t.rotate_right(1);
+        self.f.rotate_right(1);
+        self.t[0] = t;
+        self.count = (self.count + 1).min(K + 1);
+        &mut self.f[0]
+    }
+}
+
 /// Adams PECE state.
 pub(crate) struct AdamsPece {
     n: usize,
     starter: Dopri5,
     /// Whether the current window belongs to the starter.
     in_startup: bool,
-    /// History times, newest first (`K + 1` slots: the extra one keeps the previous step's
-    /// oldest value for the dense output).
-    hist_t: [f64; K + 1],
-    /// History derivatives, newest first.
-    hist_f: Vec<Vec<f64>>,
-    /// Valid history entries.
-    count: usize,
+    /// Past times and derivatives.
+    history: History,
     t0: f64,
     t1: f64,
     h: f64,
@@ -48,9 +63,11 @@ impl AdamsPece {
             n,
             starter: Dopri5::new(n),
             in_startup: true,
-            hist_t: [0.0; K + 1],
-            hist_f: vec![vec![0.0; n]; K + 1],
-            count: 0,
+            history: History {
+                t: [0.0; K + 1],
+                f: vec![vec![0.0; n]; K + 1],
+                count: 0,
+            },
             t0: 0.0,
             t1: 0.0,
             h: 0.0,
@@ -63,14 +80,6 @@ impl AdamsPece {
         }
     }
 
-    fn push_history(&mut self, t: f64, f: &[f64]) {
-        self.hist_t.rotate_right(1);
-        self.hist_f.rotate_right(1);
-        self.hist_t[0] = t;
-        self.hist_f[0].copy_from_slice(f);
-        self.count = (self.count + 1).min(K + 1);
-    }
-
     /// One PECE trial of size `h` from the newest history point; returns the error norm.
     fn trial<S: OdeSystem + ?Sized>(
         &mut self,
@@ -79,17 +88,17 @@ impl AdamsPece {
         opts: &Options,
         stats: &mut Stats,
     ) -> f64 {
-        let t = self.hist_t[0];
+        let t = self.history.t[0];
         let mut pred_nodes = [0.0; K];
         for (j, s) in pred_nodes.iter_mut().enumerate() {
-            *s = (self.hist_t[j] - t) / h;
+            *s = (self.history.t[j] - t) / h;
         }
         let mut beta = [0.0; K];
         integral_weights(&pred_nodes, 1.0, &mut beta);
         for i in 0..self.n {
             let mut sum = 0.0;
             for (j, b) in beta.iter().enumerate() {
-                sum += b * self.hist_f[j][i];
+                sum += b * self.history.f[j][i];
             }
             self.y_pred[i] = self.y1[i] + h * sum;
         }
@@ -107,7 +116,7 @@ impl AdamsPece {
         for i in 0..self.n {
             let mut sum = gamma[0] * self.f_pred[i];
             for j in 0..K {
-                sum += gamma[j + 1] * self.hist_f[j][i];
+                sum += gamma[j + 1] * self.history.f[j][i];
             }
             self.y0[i] = self.y1[i] + h * sum;
             self.err[i] = self.y0[i] - self.y_pred[i];
@@ -130,10 +139,10 @@ impl StepMethod for AdamsPece {
         stats: &mut Stats,
     ) {
         self.starter.reset(sys, t, y, opts, stats);
-        self.count = 0;
+        self.history.count = 0;
         self.in_startup = true;
-        let f0 = self.starter.f_end().to_vec();
-        self.push_history(t, &f0);
+        let slot = self.history.push(t);
+        slot.copy_from_slice(self.starter.f_end());
         self.t0 = t;
         self.t1 = t;
         self.y0.copy_from_slice(y);
@@ -147,15 +156,15 @@ impl StepMethod for AdamsPece {
         opts: &Options,
         stats: &mut Stats,
     ) -> Result<(), OdeError> {
-        if self.count < K {
+        if self.history.count < K {
             self.starter.advance(sys, t_limit, opts, stats)?;
             self.in_startup = true;
             let (t0, t1) = self.starter.window();
             self.t0 = t0;
             self.t1 = t1;
             self.y1.copy_from_slice(self.starter.state());
-            let f1 = self.starter.f_end().to_vec();
-            self.push_history(t1, &f1);
+            let slot = self.history.push(t1);
+            slot.copy_from_slice(self.starter.f_end());
             self.h = self.starter.proposed_step();
             return Ok(());
         }
@@ -165,7 +174,7 @@ impl StepMethod for AdamsPece {
             fac_max: 2.0,
             fac_min: 0.2,
         };
-        let t = self.hist_t[0];
+        let t = self.history.t[0];
         let mut h = self.h;
         let taken = control.run(t, &mut h, t_limit, opts, stats, |h_try, stats| {
             self.trial(sys, h_try, opts, stats)
@@ -182,7 +191,7 @@ impl StepMethod for AdamsPece {
         sys.rhs(t_new, &self.y1, &mut f_new);
         stats.rhs_calls += 1;
         let finite = all_finite(&f_new);
-        self.push_history(t_new, &f_new);
+        self.history.push(t_new).copy_from_slice(&f_new);
         self.err = f_new;
         self.t0 = t;
         self.t1 = t_new;
@@ -216,7 +225,7 @@ impl StepMethod for AdamsPece {
         for i in 0..self.n {
             let mut sum = w[0] * self.f_pred[i];
             for j in 0..K {
-                sum += w[j + 1] * self.hist_f[j + 1][i];
+                sum += w[j + 1] * self.history.f[j + 1][i];
             }
             out[i] = self.y0[i] + h * sum;
         }
