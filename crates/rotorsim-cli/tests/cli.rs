@@ -227,3 +227,50 @@ fn refuses_to_overwrite_another_cases_results_without_force() {
     assert_eq!(summary(&dir)["case"], "fig5-lateral");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn second_sigint_exits_at_once_without_a_truncated_final_file() {
+    let dir = temp("sigint2");
+    let mut child = bin()
+        .args(["run", "--quiet", "--paper-case", "fig8-torsion-stiff", "-o"])
+        .arg(&dir)
+        .args([
+            "--set",
+            "solver.end_time_s=5000",
+            "--set",
+            "drive.ramp_time_s=5000",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("starts");
+    let started = Instant::now();
+    let tmp = dir.join("timeseries.csv.tmp");
+    while std::fs::metadata(&tmp).map_or(0, |m| m.len()) < 200_000 {
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "the run never started writing"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let pid = child.id().to_string();
+    for _ in 0..2 {
+        assert!(Command::new("kill")
+            .args(["-INT", &pid])
+            .status()
+            .expect("kill")
+            .success());
+    }
+    let status = child.wait().expect("exits");
+    assert_eq!(status.code(), Some(130));
+    // Whichever signal won the race, a file under its final name is complete: either the run
+    // finished writing (summary and rows agree) or nothing has its final name yet.
+    if dir.join("summary.json").exists() {
+        let s = summary(&dir);
+        assert_eq!(s["outcome"], "interrupted");
+        assert_eq!(s["samples"].as_u64(), Some(rows(&dir).len() as u64));
+    } else {
+        assert!(!dir.join("timeseries.csv").exists() || rows(&dir).last().is_some());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
