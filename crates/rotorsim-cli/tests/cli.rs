@@ -133,12 +133,11 @@ fn wall_clock_limit_stops_with_partial_results() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-#[test]
-fn sigint_finishes_the_step_and_writes_a_consistent_partial_result() {
-    let dir = temp("sigint");
-    let mut child = bin()
+/// Starts a long fig8 run into `dir` and returns once it is streaming rows.
+fn spawn_streaming_run(dir: &Path) -> std::process::Child {
+    let child = bin()
         .args(["run", "--quiet", "--paper-case", "fig8-torsion-stiff", "-o"])
-        .arg(&dir)
+        .arg(dir)
         .args([
             "--set",
             "solver.end_time_s=5000",
@@ -146,10 +145,9 @@ fn sigint_finishes_the_step_and_writes_a_consistent_partial_result() {
             "drive.ramp_time_s=5000",
         ])
         .stdout(Stdio::null())
-        .stderr(Stdio::piped())
+        .stderr(Stdio::null())
         .spawn()
         .expect("starts");
-    // Wait until the run is streaming rows.
     let started = Instant::now();
     let tmp = dir.join("timeseries.csv.tmp");
     while std::fs::metadata(&tmp).map_or(0, |m| m.len()) < 200_000 {
@@ -159,6 +157,14 @@ fn sigint_finishes_the_step_and_writes_a_consistent_partial_result() {
         );
         std::thread::sleep(Duration::from_millis(20));
     }
+    child
+}
+
+#[test]
+fn sigint_finishes_the_step_and_writes_a_consistent_partial_result() {
+    let dir = temp("sigint");
+    let mut child = spawn_streaming_run(&dir);
+    let tmp = dir.join("timeseries.csv.tmp");
     assert!(
         !dir.join("timeseries.csv").exists(),
         "no final name before the run ends"
@@ -231,28 +237,7 @@ fn refuses_to_overwrite_another_cases_results_without_force() {
 #[test]
 fn second_sigint_exits_at_once_without_a_truncated_final_file() {
     let dir = temp("sigint2");
-    let mut child = bin()
-        .args(["run", "--quiet", "--paper-case", "fig8-torsion-stiff", "-o"])
-        .arg(&dir)
-        .args([
-            "--set",
-            "solver.end_time_s=5000",
-            "--set",
-            "drive.ramp_time_s=5000",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("starts");
-    let started = Instant::now();
-    let tmp = dir.join("timeseries.csv.tmp");
-    while std::fs::metadata(&tmp).map_or(0, |m| m.len()) < 200_000 {
-        assert!(
-            started.elapsed() < Duration::from_secs(30),
-            "the run never started writing"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    let mut child = spawn_streaming_run(&dir);
     let pid = child.id().to_string();
     for _ in 0..2 {
         assert!(Command::new("kill")

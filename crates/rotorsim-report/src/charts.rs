@@ -1,5 +1,6 @@
 //! Line charts (time histories) and orbit charts, each rendered to PNG and SVG.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -134,38 +135,69 @@ fn padded(lo: f64, hi: f64) -> (f64, f64) {
 
 type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
+type Axes<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A titled chart area with labelled axes over the given ranges and a light mesh.
+fn axes<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (x_label, y_label): (&str, &str),
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    y_label_area: u32,
+) -> Result<Axes<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut ctx = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(y_label_area)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    ctx.configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    Ok(ctx)
+}
+
+/// Smallest and largest x and y of the points (infinite when there are none).
+fn bounds<'p>(points: impl Iterator<Item = &'p (f64, f64)>) -> ((f64, f64), (f64, f64)) {
+    points.fold(
+        (
+            (f64::INFINITY, f64::NEG_INFINITY),
+            (f64::INFINITY, f64::NEG_INFINITY),
+        ),
+        |((x0, x1), (y0, y1)), &(x, y)| ((x0.min(x), x1.max(x)), (y0.min(y), y1.max(y))),
+    )
+}
+
+/// A circle of radius `r` about the origin, as a closed polyline.
+fn circle_points(r: f64) -> Vec<(f64, f64)> {
+    (0..=360)
+        .map(|i| {
+            let a = f64::from(i).to_radians();
+            (r * a.cos(), r * a.sin())
+        })
+        .collect()
+}
+
 fn draw_lines<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     chart: &LineChart,
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
-    let all = chart.series.iter().flat_map(|s| s.points.iter());
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for &(x, y) in all {
-        x0 = x0.min(x);
-        x1 = x1.max(x);
-        y0 = y0.min(y);
-        y1 = y1.max(y);
-    }
+    let ((x0, x1), (y0, y1)) = bounds(chart.series.iter().flat_map(|s| s.points.iter()));
     let (x0, x1) = padded(x0, x1);
     let (y0, y1) = padded(y0, y1);
-    let mut ctx = ChartBuilder::on(root)
-        .caption(&chart.title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(75)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
-    ctx.configure_mesh()
-        .x_desc(&chart.x_label)
-        .y_desc(&chart.y_label)
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
+    let mut ctx = axes(
+        root,
+        &chart.title,
+        (&chart.x_label, &chart.y_label),
+        (x0, x1),
+        (y0, y1),
+        75,
+    )?;
     for s in &chart.series {
         let color = RGBColor(s.color.0, s.color.1, s.color.2);
         ctx.draw_series(LineSeries::new(
@@ -252,12 +284,7 @@ fn draw_orbit<DB: DrawingBackend>(
     .label("orbit")
     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE.stroke_width(2)));
     if let Some(c) = chart.clearance {
-        let circle: Vec<(f64, f64)> = (0..=360)
-            .map(|i| {
-                let a = f64::from(i).to_radians();
-                (c * a.cos(), c * a.sin())
-            })
-            .collect();
+        let circle = circle_points(c);
         ctx.draw_series(LineSeries::new(circle, STATOR_GREY.stroke_width(2)))?
             .label("clearance")
             .legend(|(x, y)| {
@@ -312,18 +339,7 @@ fn draw_scatter<DB: DrawingBackend>(
     chart: &ScatterChart,
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for &(x, y) in &chart.points {
-        x0 = x0.min(x);
-        x1 = x1.max(x);
-        y0 = y0.min(y);
-        y1 = y1.max(y);
-    }
+    let ((x0, x1), (y0, y1)) = bounds(chart.points.iter());
     let ((x0, x1), (y0, y1)) = if chart.equal_axes {
         let mut e =
             [x0, x1, y0, y1].iter().fold(
@@ -338,26 +354,19 @@ fn draw_scatter<DB: DrawingBackend>(
     } else {
         (padded(x0, x1), padded(y0, y1))
     };
-    let mut ctx = ChartBuilder::on(root)
-        .caption(&chart.title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(75)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
-    ctx.configure_mesh()
-        .x_desc(&chart.x_label)
-        .y_desc(&chart.y_label)
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
+    let mut ctx = axes(
+        root,
+        &chart.title,
+        (&chart.x_label, &chart.y_label),
+        (x0, x1),
+        (y0, y1),
+        75,
+    )?;
     if let Some(c) = chart.circle {
-        let circle: Vec<(f64, f64)> = (0..=360)
-            .map(|i| {
-                let a = f64::from(i).to_radians();
-                (c * a.cos(), c * a.sin())
-            })
-            .collect();
-        ctx.draw_series(LineSeries::new(circle, STATOR_GREY.stroke_width(2)))?;
+        ctx.draw_series(LineSeries::new(
+            circle_points(c),
+            STATOR_GREY.stroke_width(2),
+        ))?;
     }
     ctx.draw_series(
         chart
