@@ -43,27 +43,42 @@ fn free_rotor_file(rpm: f64) -> CaseFile {
     f
 }
 
-#[test]
-fn free_rotor_conserves_energy_of_eq8_and_eq9() {
-    let case = Case::from_file(&free_rotor_file(3000.0), "test").expect("valid");
-    let sys = RotorSystem::new(case.eom.clone(), 3.0);
-    // Start off-centre, twisted and moving, so that every energy term is exercised.
+/// A start off-centre, twisted and moving, so that every energy term is exercised.
+fn moving_start(sys: &RotorSystem) -> [f64; state::LEN] {
     let mut y0 = sys.initial_state();
     y0[state::X] = 2e-5;
     y0[state::Y_DOT] = 3e-3;
     y0[state::PSI] = 1e-3;
     y0[state::PSI_DOT] = 0.2;
-    let e0 = paper_energy(&case.eom.params, &y0);
-    let mut integ =
-        Integrator::new(&sys, Method::Dop853, case.ode_options(), 0.0, &y0).expect("ok");
+    y0
+}
+
+/// Largest |E(t) - E(0)| over every step of a 1 s DOP853 run from `y0`.
+fn largest_energy_drift(
+    case: &Case,
+    sys: &RotorSystem,
+    y0: &[f64],
+    energy: impl Fn(&[f64]) -> f64,
+) -> f64 {
+    let e0 = energy(y0);
+    let mut integ = Integrator::new(sys, Method::Dop853, case.ode_options(), 0.0, y0).expect("ok");
     let mut worst: f64 = 0.0;
     loop {
-        let out = integ.step(&sys, 1.0).expect("step");
-        worst = worst.max((paper_energy(&case.eom.params, integ.y()) - e0).abs());
+        let out = integ.step(sys, 1.0).expect("step");
+        worst = worst.max((energy(integ.y()) - e0).abs());
         if let StepOutcome::Stopped { .. } = out {
-            break;
+            return worst;
         }
     }
+}
+
+#[test]
+fn free_rotor_conserves_energy_of_eq8_and_eq9() {
+    let case = Case::from_file(&free_rotor_file(3000.0), "test").expect("valid");
+    let sys = RotorSystem::new(case.eom.clone(), 3.0);
+    let y0 = moving_start(&sys);
+    let e0 = paper_energy(&case.eom.params, &y0);
+    let worst = largest_energy_drift(&case, &sys, &y0, |y| paper_energy(&case.eom.params, y));
     assert!(worst < 1e-9 * e0, "energy drift {worst:e} J of {e0:e} J");
     // The vibration energy alone (not the spin) is also conserved to a tight tolerance.
     let spin = 0.5 * case.eom.params.rigid_inertia_kg_m2() * y0[state::THETA_DOT].powi(2);
@@ -266,22 +281,9 @@ fn exact_rotation_formulation_conserves_its_energy_too() {
     f.formulation = rotorsim::case::FormulationName::ExactRotation;
     let case = Case::from_file(&f, "test").expect("valid");
     let sys = RotorSystem::new(case.eom.clone(), 3.0);
-    let mut y0 = sys.initial_state();
-    y0[state::X] = 2e-5;
-    y0[state::Y_DOT] = 3e-3;
-    y0[state::PSI] = 1e-3;
-    y0[state::PSI_DOT] = 0.2;
+    let y0 = moving_start(&sys);
     let e0 = sys.mechanical_energy_j(&y0);
-    let mut integ =
-        Integrator::new(&sys, Method::Dop853, case.ode_options(), 0.0, &y0).expect("ok");
-    let mut worst: f64 = 0.0;
-    loop {
-        let out = integ.step(&sys, 1.0).expect("step");
-        worst = worst.max((sys.mechanical_energy_j(integ.y()) - e0).abs());
-        if let StepOutcome::Stopped { .. } = out {
-            break;
-        }
-    }
+    let worst = largest_energy_drift(&case, &sys, &y0, |y| sys.mechanical_energy_j(y));
     assert!(worst < 1e-9 * e0, "energy drift {worst:e} J of {e0:e} J");
     // And it differs from the paper's formulation, which carries the linearised A(psi).
     let paper = RotorSystem::new(

@@ -281,12 +281,7 @@ fn rotor_lyapunov(
     revs: usize,
 ) -> Result<LyapunovEstimate, ode::OdeError> {
     let mut a = RotorSystem::new(case.eom.clone(), case.stop.runaway_clearance_multiple);
-    let clearance = case
-        .eom
-        .params
-        .stator
-        .map_or(f64::INFINITY, |s| s.clearance_m);
-    a.contact_closed = y[state::X].hypot(y[state::Y]) >= clearance;
+    a.set_contact_from_state(y);
     let b = a.clone();
     let p = &case.eom.params;
     let (len, w_l, w_t) = (

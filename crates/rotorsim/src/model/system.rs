@@ -113,6 +113,13 @@ impl RotorSystem {
             .evaluate(t, &q, &qd, self.contact_closed, self.drive_phase)
     }
 
+    /// Sets the contact mode from the state: closed when the deflection reaches the clearance
+    /// (for a run that starts from a state other than rest).
+    pub fn set_contact_from_state(&mut self, y: &[f64]) {
+        let r = y[state::X].hypot(y[state::Y]);
+        self.contact_closed = self.eom.params.stator.is_some_and(|s| r >= s.clearance_m);
+    }
+
     /// Mechanical energy T + V (+ contact strain energy when closed) at state `y` (J).
     pub fn mechanical_energy_j(&self, y: &[f64]) -> f64 {
         let (q, qd) = coordinates(y);

@@ -131,14 +131,9 @@ pub fn run(
     let stator = sys.eom.params.stator;
     let end = case.solver.end_time_s;
     let y0 = control.initial_state.unwrap_or_else(|| sys.initial_state());
-    if control.initial_state.is_some() && sys.eom.params.stator.is_some() {
+    if control.initial_state.is_some() {
         // A continued state may start in contact.
-        let st = sys
-            .eom
-            .params
-            .stator
-            .map_or(f64::INFINITY, |s| s.clearance_m);
-        sys.contact_closed = y0[state::X].hypot(y0[state::Y]) >= st;
+        sys.set_contact_from_state(&y0);
     }
     let e0 = sys.mechanical_energy_j(&y0);
     let mut ext = Extremes {
