@@ -121,7 +121,10 @@ pub fn free_rotor_energy() -> CheckRow {
 
 /// The energy balance residual of a paper case relative to the motor work.
 pub fn energy_balance(name: &str) -> CheckRow {
-    let (s, _) = run_memory(&case_of(&builtin(name)));
+    energy_row(name, &run_memory(&case_of(&builtin(name))).0)
+}
+
+fn energy_row(name: &str, s: &Summary) -> CheckRow {
     CheckRow::new(
         format!(
             "{name}: energy balance residual / motor work ({})",
@@ -202,15 +205,20 @@ pub fn eigenfrequencies() -> Vec<CheckRow> {
 /// Each paper case at rtol 1e-7, 1e-9 and 1e-11: R_max (no-rub cases) or first contact time
 /// and outcome (rub cases) against the tightest run.
 pub fn self_convergence(name: &str) -> Vec<CheckRow> {
-    let runs: Vec<Summary> = [1e-7, 1e-9, 1e-11]
-        .iter()
-        .map(|&rtol| {
-            let mut f = builtin(name);
-            f.solver.rtol = rtol;
-            run_memory(&case_of(&f)).0
-        })
-        .collect();
-    let [loose, mid, tight] = [&runs[0], &runs[1], &runs[2]];
+    convergence_rows(name, &convergence_runs(name))
+}
+
+/// The case at rtol 1e-7, 1e-9 and 1e-11.
+fn convergence_runs(name: &str) -> [Summary; 3] {
+    [1e-7, 1e-9, 1e-11].map(|rtol| {
+        let mut f = builtin(name);
+        f.solver.rtol = rtol;
+        run_memory(&case_of(&f)).0
+    })
+}
+
+fn convergence_rows(name: &str, runs: &[Summary; 3]) -> Vec<CheckRow> {
+    let [loose, mid, tight] = runs;
     let mut rows = Vec::new();
     match (mid.first_contact_time_s, tight.first_contact_time_s) {
         (Some(a), Some(b)) => {
@@ -318,10 +326,16 @@ pub fn all_checks() -> Vec<CheckRow> {
         .map(steady_unbalance)
         .collect();
     rows.push(free_rotor_energy());
-    rows.extend(PAPER_CASES.iter().map(|(n, _)| energy_balance(n)));
+    // One set of runs per paper case serves both its energy balance (at rtol 1e-9) and its
+    // self-convergence.
+    let runs: Vec<(&str, [Summary; 3])> = PAPER_CASES
+        .iter()
+        .map(|(n, _)| (*n, convergence_runs(n)))
+        .collect();
+    rows.extend(runs.iter().map(|(n, r)| energy_row(n, &r[1])));
     rows.extend(eigenfrequencies());
-    for (n, _) in PAPER_CASES {
-        rows.extend(self_convergence(n));
+    for (n, r) in &runs {
+        rows.extend(convergence_rows(n, r));
     }
     for n in ["fig5-lateral", "fig8-torsion-stiff", "fig10-cross-coupled"] {
         rows.push(abm_against_dop853(n));
