@@ -13,8 +13,8 @@ pub use load::{apply_overrides, load_case_file, parse_case_text};
 pub use paper_cases::{paper_case, PAPER_CASES};
 pub use schema::{
     BearingSection, CaseFile, CrossCouplingSetting, CrossCouplingTable, DriveProfile, DriveSection,
-    FormulationName, MethodName, ModelName, RotorSection, SolverSection, StatorSection,
-    StopSection, TorsionalStiffness, TunedToLateral,
+    FormulationName, FrictionLawName, MethodName, ModelName, RotorSection, SolverSection,
+    StatorSection, StopSection, TorsionalStiffness, TunedToLateral,
 };
 pub use template::default_case_template;
 pub use validate::{Case, SolverSettings, StopRules};

@@ -39,12 +39,7 @@ pub const PAPER_CASES: [(&str, &str); 7] = [
 /// The built-in case `name`, if there is one.
 pub fn paper_case(name: &str) -> Option<CaseFile> {
     let base = CaseFile::default();
-    let stator = |clearance_m| {
-        Some(StatorSection {
-            clearance_m,
-            ..StatorSection::default()
-        })
-    };
+    let stator = |clearance_m| Some(StatorSection::paper(clearance_m));
     let mut case = CaseFile {
         name: name.to_string(),
         ..base

@@ -128,16 +128,47 @@ pub struct StatorSection {
     pub stiffness_n_per_m: f64,
     /// Sliding friction coefficient (-).
     pub friction_coefficient: f64,
+    /// `sliding` (default: the friction opposes the actual sliding velocity at the contact
+    /// point) or `paper` (eq 24 as printed: it opposes forward sliding always).
+    pub friction_law: FrictionLawName,
+    /// Regularisation width v_eps of the sliding law (m/s): F_t = mu F_N tanh(v_rel / v_eps).
+    pub sliding_velocity_scale_m_s: f64,
 }
 
 impl Default for StatorSection {
+    /// Table 1's stator with the sliding friction law (what a `[stator]` table without a
+    /// `friction_law` gets); the paper's cases set `paper` explicitly.
     fn default() -> Self {
         Self {
             clearance_m: 1.7e-5,
             stiffness_n_per_m: 5e8,
             friction_coefficient: 0.2,
+            friction_law: FrictionLawName::Sliding,
+            sliding_velocity_scale_m_s: 1e-3,
         }
     }
+}
+
+impl StatorSection {
+    /// The paper's stator of clearance `clearance_m`, with eq (24) as printed.
+    pub fn paper(clearance_m: f64) -> Self {
+        Self {
+            clearance_m,
+            friction_law: FrictionLawName::Paper,
+            ..Self::default()
+        }
+    }
+}
+
+/// The direction law of the rub friction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FrictionLawName {
+    /// Opposes the sliding velocity v_rel, regularised by tanh(v_rel / v_eps).
+    #[default]
+    Sliding,
+    /// Eq (24) as printed: opposes forward sliding, whatever v_rel.
+    Paper,
 }
 
 /// Bearing settings.
@@ -299,7 +330,7 @@ impl Default for CaseFile {
             model: ModelName::LateralTorsional,
             formulation: FormulationName::Paper,
             rotor: RotorSection::default(),
-            stator: Some(StatorSection::default()),
+            stator: Some(StatorSection::paper(1.7e-5)),
             bearing: BearingSection::default(),
             drive: DriveSection::default(),
             solver: SolverSection::default(),

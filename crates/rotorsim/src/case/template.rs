@@ -25,6 +25,11 @@ torsional_damping_ratio = 1.23e-3    # zeta_T: C_psipsi = 2 zeta_T sqrt(k_T J_re
 clearance_m = 1.7e-5                 # radial clearance Delta, > 0
 stiffness_n_per_m = 5e8              # contact stiffness k_s
 friction_coefficient = 0.2           # Coulomb sliding friction, in [0, 2]
+friction_law = "paper"               # "paper": eq (24) as printed, friction against forward
+                                     # sliding always (injects energy if the sliding reverses);
+                                     # "sliding" (the default when omitted): friction against
+                                     # the sliding velocity v_rel, mu F_N tanh(v_rel / v_eps)
+# sliding_velocity_scale_m_s = 1e-3  # v_eps of the "sliding" law (m/s), > 0
 
 [bearing]
 cross_coupling = false               # false, true (Tam et al.: lambda 0.125, m_f 4.6 kg)

@@ -3,9 +3,10 @@
 
 use super::error::CaseError;
 use super::schema::{
-    CaseFile, CrossCouplingSetting, DriveProfile, FormulationName, MethodName, ModelName,
-    TorsionalStiffness,
+    CaseFile, CrossCouplingSetting, DriveProfile, FormulationName, FrictionLawName, MethodName,
+    ModelName, TorsionalStiffness,
 };
+use crate::model::FrictionLaw;
 use crate::model::{
     state, CrossCoupling, Drive, EquationsOfMotion, Formulation, ModelKind, RotorParameters,
     SpeedProfile, Stator,
@@ -200,6 +201,16 @@ impl Case {
                     false,
                     false,
                 )?,
+                friction_law: match s.friction_law {
+                    FrictionLawName::Paper => FrictionLaw::Paper,
+                    FrictionLawName::Sliding => FrictionLaw::Sliding {
+                        velocity_scale_m_s: c.positive(
+                            "stator.sliding_velocity_scale_m_s",
+                            s.sliding_velocity_scale_m_s,
+                            "m/s",
+                        )?,
+                    },
+                },
             }),
         };
         let cross_coupling = match &cf.bearing.cross_coupling {

@@ -3,7 +3,7 @@
 
 use super::drive::{Drive, DrivePhase};
 use super::parameters::{ModelKind, RotorParameters};
-use super::rub::ContactForce;
+use super::rub::{ContactForce, ContactKinematics};
 
 /// How the torsional rotation of the unbalance is written (erratum 6 of CONVENTIONS.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -203,6 +203,19 @@ impl EquationsOfMotion {
         )
     }
 
+    /// The rim's kinematics at the contact point for state (q, q').
+    #[inline]
+    pub fn contact_kinematics(&self, q: &[f64; 4], qd: &[f64; 4]) -> ContactKinematics {
+        ContactKinematics {
+            x: q[2],
+            y: q[3],
+            r: (q[2] * q[2] + q[3] * q[3]).sqrt(),
+            x_dot: qd[2],
+            y_dot: qd[3],
+            spin_rad_s: qd[0] + qd[1],
+        }
+    }
+
     /// Accelerations and forces at time `t` for state (q, q'), with the contact `closed` or not,
     /// in drive `phase`.
     ///
@@ -222,8 +235,7 @@ impl EquationsOfMotion {
         let p = &self.params;
         let contact = match (&p.stator, closed) {
             (Some(stator), true) => {
-                let r = (q[2] * q[2] + q[3] * q[3]).sqrt();
-                ContactForce::closed(stator, p.disk_radius_m, q[2], q[3], r)
+                ContactForce::closed(stator, p.disk_radius_m, &self.contact_kinematics(q, qd))
             }
             _ => ContactForce::default(),
         };

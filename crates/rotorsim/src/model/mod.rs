@@ -19,6 +19,6 @@ pub use drive::{Drive, DrivePhase, SpeedProfile};
 pub use equations::{Dof, EquationsOfMotion, Formulation, GeneralizedForces};
 pub(crate) use parameters::{lateral_damping, reduced_inertia, torsional_damping};
 pub use parameters::{ModelKind, RotorParameters, Stator};
-pub use rub::ContactForce;
+pub use rub::{ContactForce, ContactKinematics, FrictionLaw};
 pub(crate) use system::coordinates as system_coordinates;
 pub use system::{state, RotorSystem, SwitchingFunction};

@@ -2,6 +2,7 @@
 
 use super::bearing::CrossCoupling;
 use super::equations::Formulation;
+use super::rub::FrictionLaw;
 
 /// Which degrees of freedom the model keeps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -22,6 +23,8 @@ pub struct Stator {
     pub stiffness_n_per_m: f64,
     /// Sliding friction coefficient (called mu in eq 22-24).
     pub friction_coefficient: f64,
+    /// Which way the friction acts.
+    pub friction_law: FrictionLaw,
 }
 
 /// Everything the equations of motion need, in SI units.

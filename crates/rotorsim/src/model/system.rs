@@ -156,16 +156,13 @@ impl OdeSystem for RotorSystem {
         d[state::BEARING_DISSIPATION] = p.lateral_damping_n_s_per_m * (xd * xd + yd * yd);
         d[state::TORSIONAL_DISSIPATION] = p.torsional_damping_nm_s_per_rad * psid * psid;
         d[state::CROSS_COUPLING_WORK] = f.cross_stiffness_n_per_m * (x * yd - yy * xd);
-        // Friction part of the contact force, mu F_N (Y, -X) / R, and the torque on the disk.
-        let friction_power = match &p.stator {
-            Some(stator) if self.contact_closed => {
-                let r = (x * x + yy * yy).sqrt();
-                let ft = stator.friction_coefficient * f.contact.normal_n / r;
-                ft * (yy * xd - x * yd) + f.contact.friction_torque_nm * (w + psid)
-            }
-            _ => 0.0,
+        // Friction part of the contact force, F_t (Y, -X) / R, and the torque on the disk.
+        d[state::FRICTION_WORK] = if self.contact_closed && p.stator.is_some() {
+            f.contact
+                .friction_power_w(&self.eom.contact_kinematics(&q, &qd))
+        } else {
+            0.0
         };
-        d[state::FRICTION_WORK] = friction_power;
     }
 
     fn event_count(&self) -> usize {

@@ -4,7 +4,7 @@ use super::outcome::Outcome;
 use super::record::{ContactRecord, RecordSink, Sample, Whirl};
 use super::summary::{EnergyAudit, SolverReport, Summary};
 use crate::case::Case;
-use crate::model::{state, RotorSystem, SwitchingFunction};
+use crate::model::{state, Formulation, FrictionLaw, RotorSystem, SwitchingFunction};
 use crate::units::rad_s_to_rpm;
 use ode::{Direction, Integrator, StepOutcome, UniformGrid};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -108,7 +108,7 @@ impl Contacts {
             if pen > c.max_penetration_m {
                 c.max_penetration_m = pen;
                 c.max_normal_force_n = normal;
-                c.whirl = Whirl::of(y[state::X], y[state::Y], y[state::X_DOT], y[state::Y_DOT]);
+                c.whirl = whirl(y);
             }
         }
     }
@@ -154,6 +154,9 @@ pub fn run(
     breakpoints.push(end);
     let mut segment = 0;
     let mut buf = [0.0; state::LEN];
+    // The first time the rim slides backward in contact under eq (24) as printed.
+    let mut reverse_sliding_at: Option<f64> = None;
+    let paper_friction = stator.is_some_and(|s| s.friction_law == FrictionLaw::Paper);
     let mut last_progress = Instant::now();
 
     let mut integ = match Integrator::new(&sys, case.solver.method, case.ode_options(), 0.0, &y0) {
@@ -233,12 +236,7 @@ pub fn run(
                                 speed_rpm: speed,
                                 max_penetration_m: 0.0,
                                 max_normal_force_n: 0.0,
-                                whirl: Whirl::of(
-                                    buf[state::X],
-                                    buf[state::Y],
-                                    buf[state::X_DOT],
-                                    buf[state::Y_DOT],
-                                ),
+                                whirl: whirl(&buf),
                             });
                         } else if ev.direction == Direction::Falling && sys.contact_closed {
                             sys.contact_closed = false;
@@ -302,9 +300,10 @@ pub fn run(
         // Dry whip: closed contact with backward whirl, sustained.
         if sys.contact_closed {
             let y = integ.y();
-            if Whirl::of(y[state::X], y[state::Y], y[state::X_DOT], y[state::Y_DOT])
-                == Whirl::Backward
-            {
+            if reverse_sliding_at.is_none() && paper_friction && sliding_velocity(&sys, y) < 0.0 {
+                reverse_sliding_at = Some(t);
+            }
+            if whirl(y) == Whirl::Backward {
                 let since = *contacts.backward_since.get_or_insert(t);
                 if t - since >= case.stop.dry_whip_contact_s {
                     break Outcome::DryWhip {
@@ -345,7 +344,22 @@ pub fn run(
         sink.contact(&c)?;
     }
     let stats = integ.stats();
-    let summary = finish(
+    let mut warnings = case.warnings.clone();
+    if let Some(t) = reverse_sliding_at {
+        warnings.push(format!(
+            "the rim slid backward over the stator (v_rel < 0) from t = {t:.6} s: under \
+             stator.friction_law = \"paper\" the friction then does positive work; use \
+             \"sliding\" for friction that opposes the actual sliding"
+        ));
+    }
+    if sys.eom.params.formulation == Formulation::Paper && ext.psi_max > PAPER_PSI_LIMIT_RAD {
+        warnings.push(format!(
+            "|psi| reached {:.3} rad, beyond {PAPER_PSI_LIMIT_RAD} rad where the paper's \
+             linearised rotation A(psi) holds: use formulation = \"exact-rotation\"",
+            ext.psi_max
+        ));
+    }
+    let mut summary = finish(
         case,
         &sys,
         &buf,
@@ -358,11 +372,35 @@ pub fn run(
         grid.emitted(),
         started,
     );
+    summary.warnings = warnings;
     Ok(RunResult {
         summary,
         poincare,
         final_state: buf,
     })
+}
+
+/// Largest |psi| (rad) for which the paper's linearised rotation A(psi) of eq (4) is taken to
+/// hold: there cos(psi) = 1 and sin(psi) = psi are in error by 0.5% and 0.17%.
+pub const PAPER_PSI_LIMIT_RAD: f64 = 0.1;
+
+/// Sliding velocity v_rel of the rim over the stator at state `y` (m/s).
+fn sliding_velocity(sys: &RotorSystem, y: &[f64]) -> f64 {
+    let (q, qd) = crate::model::system_coordinates(y);
+    sys.eom
+        .contact_kinematics(&q, &qd)
+        .sliding_velocity_m_s(sys.eom.params.disk_radius_m)
+}
+
+/// The whirl direction relative to the disk's spin at state `y`.
+fn whirl(y: &[f64]) -> Whirl {
+    Whirl::of(
+        y[state::X],
+        y[state::Y],
+        y[state::X_DOT],
+        y[state::Y_DOT],
+        y[state::THETA_DOT] + y[state::PSI_DOT],
+    )
 }
 
 /// A grid row at time `t` from state `y`.
@@ -409,6 +447,24 @@ fn finish(
     let cross = y[state::CROSS_COUPLING_WORK];
     let friction = y[state::FRICTION_WORK];
     let residual = kinetic + strain - e0 - (motor - bearing - torsional + cross + friction);
+    let params = &sys.eom.params;
+    let lateral_kinetic = 0.5
+        * params.lateral_mass_kg()
+        * (y[state::X_DOT] * y[state::X_DOT] + y[state::Y_DOT] * y[state::Y_DOT]);
+    let disk_inertia =
+        params.disk_inertia_kg_m2 + params.unbalance_mass_kg * params.eccentricity_sq();
+    let torsional_kinetic = 0.5 * disk_inertia * y[state::PSI_DOT] * y[state::PSI_DOT];
+    let vibration_scale = [
+        lateral_kinetic,
+        torsional_kinetic,
+        strain,
+        bearing,
+        torsional,
+        cross.abs(),
+        friction.abs(),
+    ]
+    .into_iter()
+    .fold(0.0, f64::max);
     let stats = stats.unwrap_or_default();
     let mut final_state = [0.0; 8];
     final_state.copy_from_slice(&y[..8]);
@@ -439,6 +495,7 @@ fn finish(
             cross_coupling_work_j: cross,
             friction_work_j: friction,
             residual_j: residual,
+            vibration_scale_j: vibration_scale,
         },
         solver: SolverReport {
             method: method_name(case.solver.method).into(),

@@ -98,9 +98,10 @@ pub enum Whirl {
 }
 
 impl Whirl {
-    /// Direction from the state.
-    pub fn of(x: f64, y: f64, x_dot: f64, y_dot: f64) -> Self {
-        if x * y_dot - y * x_dot >= 0.0 {
+    /// Direction of the whirl (X Y' - Y X') relative to the disk's spin `spin_rad_s`
+    /// (theta' + psi'): backward when they have opposite signs.
+    pub fn of(x: f64, y: f64, x_dot: f64, y_dot: f64, spin_rad_s: f64) -> Self {
+        if (x * y_dot - y * x_dot) * spin_rad_s >= 0.0 {
             Self::Forward
         } else {
             Self::Backward
@@ -172,5 +173,19 @@ impl RecordSink for MemorySink {
     fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()> {
         self.contacts.push(*c);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Whirl;
+
+    #[test]
+    fn whirl_direction_is_relative_to_the_spin() {
+        // Counter-clockwise whirl (X Y' - Y X' > 0).
+        assert_eq!(Whirl::of(1.0, 0.0, 0.0, 1.0, 100.0), Whirl::Forward);
+        assert_eq!(Whirl::of(1.0, 0.0, 0.0, 1.0, -100.0), Whirl::Backward);
+        assert_eq!(Whirl::of(1.0, 0.0, 0.0, -1.0, -100.0), Whirl::Forward);
+        assert_eq!(Whirl::of(1.0, 0.0, 0.0, -1.0, 100.0), Whirl::Backward);
     }
 }

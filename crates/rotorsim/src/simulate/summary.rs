@@ -25,6 +25,28 @@ pub struct EnergyAudit {
     pub friction_work_j: f64,
     /// What the balance leaves over: a measure of integration error.
     pub residual_j: f64,
+    /// The vibration energy scale the residual is to be judged against (J): the largest of
+    /// the lateral kinetic energy 0.5 (M + m_u) |Z'|^2, the torsional kinetic energy
+    /// 0.5 J_D' psi'^2, the strain energy and each dissipated or worked term. The rigid-body
+    /// spin energy is left out: it is many orders larger and would hide the vibration terms.
+    pub vibration_scale_j: f64,
+}
+
+impl EnergyAudit {
+    /// The smallest audited term that is not zero (J): a residual must stay well below it for
+    /// the balance to see that term at all.
+    pub fn smallest_audited_term_j(&self) -> Option<f64> {
+        [
+            self.bearing_dissipated_j,
+            self.torsional_dissipated_j,
+            self.cross_coupling_work_j,
+            self.friction_work_j,
+        ]
+        .into_iter()
+        .map(f64::abs)
+        .filter(|&v| v > 0.0)
+        .min_by(f64::total_cmp)
+    }
 }
 
 /// What the integrator did.
