@@ -97,6 +97,7 @@ fn frictionless_undamped_rub_conserves_energy_including_contact_strain() {
         clearance_m: 1.0e-5,
         stiffness_n_per_m: 5e8,
         friction_coefficient: 0.0,
+        ..StatorSection::default()
     });
     f.solver.end_time_s = 1.0;
     f.solver.rtol = 1e-11;
@@ -120,15 +121,23 @@ fn frictionless_undamped_rub_conserves_energy_including_contact_strain() {
         0.0
     };
     let e1 = paper_energy(p, y) + contact;
+    // Judge the change against the vibration energy at the end (about 1e-6 J), not the
+    // spin's 7.7e3 J, whose rounding (about 1e-12 J a step) sets the floor here.
+    let vibration = s.energy.vibration_scale_j;
     assert!(
-        (e1 - e0).abs() < 1e-9 * e0,
-        "energy {e1} vs {e0} (outcome {})",
+        vibration > 1e-8 && vibration < 1e-2,
+        "vibration scale {vibration:e} J"
+    );
+    assert!(
+        (e1 - e0).abs() < 1e-3 * vibration,
+        "energy {e1} vs {e0}: change {:e} J of vibration {vibration:e} J (outcome {})",
+        e1 - e0,
         s.outcome
     );
     // And the library's own audit agrees.
     assert!(
-        s.energy.residual_j.abs() < 1e-9 * e0,
-        "audit residual {}",
+        s.energy.residual_j.abs() < 1e-3 * vibration,
+        "audit residual {:e} J of vibration {vibration:e} J",
         s.energy.residual_j
     );
 }
@@ -189,11 +198,13 @@ fn rub_run_balances_energy_and_friction_slows_the_rotor() {
         "fig9 rubs: {} contacts",
         s.contact_count
     );
+    // The residual must stay below a hundredth of the smallest audited term (the torsional
+    // dissipation, about 2e-3 J), not merely below the motor work (2e4 J).
+    let smallest = s.energy.smallest_audited_term_j().expect("terms");
     assert!(
-        s.energy.residual_j.abs() < 1e-6 * s.energy.motor_work_j,
-        "residual {:e} of {:e}",
+        s.energy.residual_j.abs() < 1e-2 * smallest,
+        "residual {:e} J vs smallest audited term {smallest:e} J",
         s.energy.residual_j,
-        s.energy.motor_work_j
     );
     assert!(s.energy.friction_work_j < 0.0);
     // The open-loop torque does not compensate the rub: the speed falls behind the reference
@@ -285,12 +296,35 @@ fn exact_rotation_formulation_conserves_its_energy_too() {
     let e0 = sys.mechanical_energy_j(&y0);
     let worst = largest_energy_drift(&case, &sys, &y0, |y| sys.mechanical_energy_j(y));
     assert!(worst < 1e-9 * e0, "energy drift {worst:e} J of {e0:e} J");
-    // And it differs from the paper's formulation, which carries the linearised A(psi).
-    let paper = RotorSystem::new(
-        Case::from_file(&free_rotor_file(3000.0), "test")
-            .expect("valid")
-            .eom,
-        3.0,
+    // Its energy is that of an exactly rotated unbalance, written out here: the unbalance
+    // mass at Z + A(theta + psi) e, the disk spinning at theta' + psi', the motor at theta'.
+    let exact = exact_rotation_energy(&case.eom.params, &y0);
+    assert!(
+        (e0 - exact).abs() < 1e-13 * exact,
+        "library {e0} J vs written out {exact} J"
     );
-    assert!((paper.mechanical_energy_j(&y0) - e0).abs() > 0.0);
+    // The paper's linearised A(psi) gives a different energy at the same state, by far more
+    // than rounding: here psi = 1e-3 rad.
+    let paper = paper_energy(&case.eom.params, &y0);
+    assert!(
+        (paper - exact).abs() > 1e-9 * exact,
+        "paper {paper} J vs exact {exact} J"
+    );
+}
+
+/// T + V with an exact rotation of the unbalance, independent of the library.
+fn exact_rotation_energy(p: &RotorParameters, y: &[f64]) -> f64 {
+    let (th, ps, x, yy) = (y[0], y[1], y[2], y[3]);
+    let (thd, psd, xd, yd) = (y[4], y[5], y[6], y[7]);
+    let (m_u, [ex, ey]) = (p.unbalance_mass_kg, p.eccentricity_m);
+    let (s, c) = (th + ps).sin_cos();
+    let spin = thd + psd;
+    let vx = xd - spin * (ex * s + ey * c);
+    let vy = yd + spin * (ex * c - ey * s);
+    0.5 * p.disk_mass_kg * (xd * xd + yd * yd)
+        + 0.5 * m_u * (vx * vx + vy * vy)
+        + 0.5 * p.motor_inertia_kg_m2 * thd * thd
+        + 0.5 * p.disk_inertia_kg_m2 * spin * spin
+        + 0.5 * p.lateral_stiffness_n_per_m * (x * x + yy * yy)
+        + 0.5 * p.torsional_stiffness_nm_per_rad * ps * ps
 }

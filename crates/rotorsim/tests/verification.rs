@@ -14,10 +14,32 @@ fn assert_passes(rows: &[CheckRow]) {
 }
 
 #[test]
-fn linear_natural_frequencies_at_rest_match_omega_l_and_omega_t() {
+fn natural_frequencies_of_the_right_hand_side_at_rest_match_omega_l_and_omega_t() {
     let rows = verify::eigenfrequencies();
-    assert_eq!(rows.len(), 7);
+    assert_eq!(rows.len(), 9);
     assert_passes(&rows);
+}
+
+#[test]
+fn each_audited_energy_term_matches_its_integral_from_fine_samples() {
+    let rows = verify::audited_terms_against_quadrature();
+    assert_eq!(rows.len(), 6);
+    assert_passes(&rows);
+}
+
+#[test]
+fn cross_coupled_whirl_grows_at_the_rate_of_its_characteristic_root() {
+    let rows = verify::cross_coupled_growth_rates();
+    assert_eq!(rows.len(), 3);
+    assert_passes(&rows);
+}
+
+#[test]
+fn cross_coupled_onset_is_the_closed_form_for_the_paper_bearing() {
+    // m = M + m_u = 16.4701 kg, m_f = 4.6 kg, lambda = 0.125, k = 5e5 N/m:
+    // Omega_th = sqrt(5e5 / 7.2701) / 0.125 = 2097.997 rad/s = 20 034.39 rpm.
+    let onset = verify::cross_coupled_onset_rad_s(5e5, 16.4701, 0.125, 4.6);
+    assert!((onset * 30.0 / std::f64::consts::PI - 20_034.39).abs() < 0.01);
 }
 
 #[test]

@@ -3,9 +3,13 @@
 //! tolerance, another method, another run) and says whether it is within its tolerance.
 
 mod eigen;
+mod energy;
+mod linear;
+
+pub use energy::{audited_terms_against_quadrature, free_rotor_energy};
+pub use linear::{cross_coupled_growth_rates, cross_coupled_onset_rad_s, eigenfrequencies};
 
 use crate::case::{paper_case, Case, CaseFile, DriveProfile, ModelName, PAPER_CASES};
-use crate::model::ModelKind;
 use crate::simulate::{self, ContactRecord, MemorySink, RecordSink, RunControl, Sample, Summary};
 use crate::units::rpm_to_rad_s;
 
@@ -96,110 +100,9 @@ pub fn steady_unbalance(rpm: f64) -> CheckRow {
     )
 }
 
-/// A free rotor (no drive, damping or rub) keeps its energy: the audit residual relative to
-/// the energy.
-pub fn free_rotor_energy() -> CheckRow {
-    let mut f = builtin("fig8-torsion-stiff");
-    f.rotor.lateral_damping_ratio = 0.0;
-    f.rotor.torsional_damping_ratio = 0.0;
-    f.rotor.unbalance_mass_kg = 0.05;
-    f.drive.profile = DriveProfile::ConstantTorque;
-    f.drive.torque_nm = Some(0.0);
-    f.drive.initial_speed_rpm = 3000.0;
-    f.solver.end_time_s = 1.0;
-    f.solver.rtol = 1e-12;
-    let case = case_of(&f);
-    let (s, _) = run_memory(&case);
-    let e = s.energy.kinetic_j + s.energy.strain_j;
-    CheckRow::new(
-        "undamped free rotor, 1 s: energy change relative to the energy",
-        "conservation of eq (8) + (9)",
-        1e-9,
-        s.energy.residual_j.abs() / e,
-    )
-}
-
-/// The energy balance residual of a paper case relative to the motor work.
+/// The energy balance residual of a paper case relative to its vibration energy scale.
 pub fn energy_balance(name: &str) -> CheckRow {
-    energy_row(name, &run_memory(&case_of(&builtin(name))).0)
-}
-
-fn energy_row(name: &str, s: &Summary) -> CheckRow {
-    CheckRow::new(
-        format!(
-            "{name}: energy balance residual / motor work ({})",
-            s.outcome
-        ),
-        "motor work = kinetic + strain + dissipated - cross-coupling work - friction work",
-        1e-6,
-        s.energy.residual_j.abs() / s.energy.motor_work_j.abs(),
-    )
-}
-
-/// Natural frequencies of the model linearised at rest against omega_L and omega_T.
-pub fn eigenfrequencies() -> Vec<CheckRow> {
-    let mut rows = Vec::new();
-    for name in ["fig5-lateral", "fig8-torsion-stiff"] {
-        let case = case_of(&builtin(name));
-        let eom = &case.eom;
-        let p = &eom.params;
-        let m4 = eom.mass_matrix(0.0, 0.0);
-        let free: Vec<usize> = match p.kind {
-            ModelKind::Lateral => vec![0, 2, 3],
-            ModelKind::LateralTorsional => vec![0, 1, 2, 3],
-        };
-        let k_diag = [
-            0.0,
-            p.torsional_stiffness_nm_per_rad,
-            p.lateral_stiffness_n_per_m,
-            p.lateral_stiffness_n_per_m,
-        ];
-        let m: Vec<Vec<f64>> = free
-            .iter()
-            .map(|&i| free.iter().map(|&j| m4[i][j]).collect())
-            .collect();
-        let k: Vec<Vec<f64>> = free
-            .iter()
-            .map(|&i| {
-                free.iter()
-                    .map(|&j| if i == j { k_diag[i] } else { 0.0 })
-                    .collect()
-            })
-            .collect();
-        let omegas: Vec<f64> = eigen::generalized_eigenvalues(&k, &m)
-            .into_iter()
-            .map(|l| l.max(0.0).sqrt())
-            .collect();
-        let w_l = p.lateral_natural_frequency_rad_s();
-        // Ascending: the rigid rotation (0), then the two lateral modes, then torsion.
-        for (idx, what) in [(1, "first lateral"), (2, "second lateral")] {
-            rows.push(CheckRow::new(
-                format!(
-                    "{name}: {what} natural frequency at rest ({:.4} rad/s), relative difference",
-                    omegas[idx]
-                ),
-                format!("omega_L = sqrt(k / (M + m_u)) = {w_l:.4} rad/s"),
-                1e-4,
-                (omegas[idx] - w_l).abs() / w_l,
-            ));
-        }
-        if p.kind == ModelKind::LateralTorsional {
-            let w_t = p.torsional_natural_frequency_rad_s();
-            rows.push(CheckRow::new(
-                format!("{name}: torsional natural frequency at rest ({:.4} rad/s), relative difference", omegas[3]),
-                format!("omega_T = sqrt(k_T / J_red) = {w_t:.4} rad/s"),
-                1e-4,
-                (omegas[3] - w_t).abs() / w_t,
-            ));
-        }
-        rows.push(CheckRow::new(
-            format!("{name}: rigid-body rotation frequency at rest"),
-            "0 (free rotation)",
-            1e-6,
-            omegas[0],
-        ));
-    }
-    rows
+    energy::balance_row(name, &run_memory(&case_of(&builtin(name))).0)
 }
 
 /// Each paper case at rtol 1e-7, 1e-9 and 1e-11: R_max (no-rub cases) or first contact time
@@ -332,8 +235,10 @@ pub fn all_checks() -> Vec<CheckRow> {
         .iter()
         .map(|(n, _)| (*n, convergence_runs(n)))
         .collect();
-    rows.extend(runs.iter().map(|(n, r)| energy_row(n, &r[1])));
+    rows.extend(runs.iter().map(|(n, r)| energy::balance_row(n, &r[1])));
+    rows.extend(audited_terms_against_quadrature());
     rows.extend(eigenfrequencies());
+    rows.extend(cross_coupled_growth_rates());
     for (n, r) in &runs {
         rows.extend(convergence_rows(n, r));
     }
