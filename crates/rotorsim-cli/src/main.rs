@@ -40,7 +40,7 @@ enum Command {
         #[arg(short = 'o', long, default_value = "out/verify")]
         out: PathBuf,
         /// Also compare with the independent Python model (validation/run.sh: creates its own
-        /// venv with numpy and scipy on first use; about a minute).
+        /// venv with numpy and scipy on first use; about 1.5 minutes of CPU).
         #[arg(long)]
         python: bool,
     },

@@ -176,18 +176,21 @@ pub(crate) fn verify(out: &std::path::Path, python: bool) -> anyhow::Result<Exit
             .context("reading the Python comparison")?;
         let results: serde_json::Value =
             serde_json::from_str(&json).context("parsing the Python comparison")?;
-        for case in ["fig5-lateral", "fig8-torsion-stiff", "fig10-cross-coupled"] {
-            let relative = results[case]["relative"].as_f64().unwrap_or(f64::NAN);
+        let py_rows = results["rows"]
+            .as_array()
+            .context("the Python comparison has no \"rows\" list")?;
+        anyhow::ensure!(!py_rows.is_empty(), "the Python comparison has no rows");
+        for row in py_rows {
+            let text = |key: &str| row[key].as_str().unwrap_or("?").to_string();
+            // A measurement the script could not make is null: a failed row.
+            let measured = row["measured"].as_f64().unwrap_or(f64::NAN);
+            let tolerance = row["tolerance"].as_f64().unwrap_or(f64::NAN);
             rows.push(CheckRow {
-                check: format!(
-                    "{case}: max |R(t)| difference on the 1 ms grid / R_max, rtol 1e-10"
-                ),
-                against:
-                    "independent Python model (Lagrange's equations of eq (8)-(9), scipy DOP853)"
-                        .into(),
-                tolerance: 1e-6,
-                measured: relative,
-                passed: relative.is_finite() && relative <= 1e-6,
+                check: text("check"),
+                against: text("against"),
+                tolerance,
+                measured,
+                passed: measured.is_finite() && measured <= tolerance,
             });
         }
     }
