@@ -30,18 +30,31 @@ fn shortened_paper_run_writes_every_figure_and_the_report() {
         );
     }
     let md = std::fs::read_to_string(&summary.markdown).expect("report.md");
-    for needle in [
-        "1663.8 rpm",
-        "2.88e-5 m",
-        "1.88e-5 m",
-        "2.65e-5 m",
-        "1.7e-5 m",
-        "-scaled",
-        "Errata",
-        "Convergence",
+    // The report must show what the runs computed: each case's R_max and contact count as its
+    // summary.json has them, and both friction laws on the rub cases.
+    for case in [
+        "fig5-lateral",
+        "fig8-torsion-stiff",
+        "fig9-torsion-stiff-rub",
+        "fig11-cross-coupled-rub-scaled",
     ] {
-        assert!(md.contains(needle), "report.md lacks {needle:?}");
+        let text = std::fs::read_to_string(dir.join(case).join("summary.json")).expect("summary");
+        let s: serde_json::Value = serde_json::from_str(&text).expect("json");
+        let r_max = format!("{:.4e}", s["r_max_m"].as_f64().expect("r_max"));
+        let row = md
+            .lines()
+            .find(|l| l.starts_with(&format!("| {case} |")))
+            .unwrap_or_else(|| panic!("no outcome row for {case}"));
+        assert!(row.contains(&r_max), "{case}: R_max {r_max} not in {row}");
+        let contacts = format!("| {} |", s["contact_count"].as_u64().expect("count"));
+        assert!(row.contains(&contacts), "{case}: {contacts} not in {row}");
     }
+    let laws: Vec<&str> = md
+        .lines()
+        .filter(|l| l.starts_with("| fig9-torsion-stiff-rub | "))
+        .filter(|l| l.contains("| paper |") || l.contains("| sliding |"))
+        .collect();
+    assert_eq!(laws.len(), 4, "friction-law rows: {laws:?}");
     let html = std::fs::read_to_string(&summary.html).expect("report.html");
     assert!(
         html.contains("data:image/png;base64,") && !html.contains("(image "),

@@ -6,7 +6,7 @@ mod plots;
 mod report;
 mod runs;
 
-use rotorsim::case::{paper_case, CaseError, StatorSection, PAPER_CASES};
+use rotorsim::case::{paper_case, CaseError, FrictionLawName, StatorSection, PAPER_CASES};
 use rotorsim::output::OutputError;
 use runs::{Job, RunOutput};
 use std::collections::HashMap;
@@ -107,6 +107,35 @@ fn job(
     })
 }
 
+/// End of the raised-stop friction runs (s): past the reversal of fig9's sliding (5.2 s).
+pub(crate) const RAISED_END_S: f64 = 5.3;
+
+/// The rub cases under each friction law; keys `<case>.<law>` and `<case>.<law>.raised`.
+fn friction_law_jobs(opts: &PaperOptions) -> Result<Vec<Job>, PaperError> {
+    let mut jobs = Vec::new();
+    for name in ["fig9-torsion-stiff-rub", "fig11-cross-coupled-rub"] {
+        for (law, label) in [
+            (FrictionLawName::Paper, "paper"),
+            (FrictionLawName::Sliding, "sliding"),
+        ] {
+            for raised in [false, true] {
+                let key = format!("{name}.{label}{}", if raised { ".raised" } else { "" });
+                let mut j = job(name, &key, opts, false, 1.0)?;
+                if let Some(st) = j.file.stator.as_mut() {
+                    st.friction_law = law;
+                }
+                if raised {
+                    j.file.stop.dry_whip_contact_s = 100.0;
+                    j.file.stop.runaway_clearance_multiple = 1000.0;
+                    j.file.solver.end_time_s = j.file.solver.end_time_s.min(RAISED_END_S);
+                }
+                jobs.push(j);
+            }
+        }
+    }
+    Ok(jobs)
+}
+
 /// Runs everything, draws the figures and writes `report.md` and `report.html`.
 pub fn run_paper(opts: &PaperOptions) -> Result<PaperSummary, PaperError> {
     let out = &opts.out_dir;
@@ -149,6 +178,9 @@ pub fn run_paper(opts: &PaperOptions) -> Result<PaperSummary, PaperError> {
             .into_iter()
             .map(|r| (r.key.clone(), r)),
     );
+    // Phase 3: the rub cases under both friction laws, with the paper's stop rules and with
+    // the dry-whip and runaway rules raised past the reversal of the sliding (not recorded).
+    let friction_runs = runs::run_all(&friction_law_jobs(opts)?, out)?;
     // Figures, case by case (in parallel: each writes its own directory).
     let figure_of = |name: &str| {
         name.split('-').next().map_or(String::new(), |f| {
@@ -170,7 +202,7 @@ pub fn run_paper(opts: &PaperOptions) -> Result<PaperSummary, PaperError> {
         &runs["fig9-torsion-stiff-rub"],
         out,
     )?;
-    let blocks = report::build(&runs, &drive, &per_case, opts);
+    let blocks = report::build(&runs, &friction_runs, &drive, &per_case, opts);
     let markdown = out.join("report.md");
     let html = out.join("report.html");
     let write = |p: &Path, text: &str| {

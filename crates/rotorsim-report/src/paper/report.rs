@@ -50,6 +50,7 @@ fn errata() -> Vec<String> {
 /// Builds the report.
 pub(crate) fn build(
     runs: &HashMap<String, RunOutput>,
+    friction_runs: &[RunOutput],
     drive: &[(String, String)],
     per_case: &[(String, Vec<(String, String)>)],
     opts: &PaperOptions,
@@ -231,6 +232,8 @@ pub(crate) fn build(
         e(fig8.summary.r_max_m)
     )));
 
+    b.extend(friction_laws(friction_runs));
+
     b.push(Block::Heading(2, "Convergence".into()));
     b.push(Block::Para(format!(
         "Every case rerun at rtol {:.0e} ({} times tighter). Rub contact sequences are sensitive to small differences (the paper calls the fig9 rub chaotic), so contact counts may differ while R_max agrees; a changed outcome time in a dry-whip stop is the same physics reached by a slightly different path. In a run stopped by dry whip, R_max is the radius when the stop rule fired, in a whirl that grows by the millisecond, so its change measures the stop time more than the accuracy.",
@@ -303,5 +306,64 @@ pub(crate) fn build(
         "Errata of the paper, as rotorsim applies them".into(),
     ));
     b.push(Block::List(errata()));
+    b
+}
+
+/// Both friction laws on the paper's rub cases, with the paper's stop rules and raised ones.
+fn friction_laws(runs: &[RunOutput]) -> Vec<Block> {
+    let mut b = vec![Block::Heading(
+        2,
+        "Friction law: eq (24) as printed against the sliding law".into(),
+    )];
+    b.push(Block::Para(format!(
+        "Eq (24) makes the friction oppose forward sliding of the rim always (`stator.friction_law = \"paper\"`, the built-in cases' law). The sliding law (`\"sliding\"`, the default for a user's `[stator]`) makes it oppose the sliding velocity v_rel = R_D (theta' + psi') + (X Y' - Y X') / R, as F_t = mu F_N tanh(v_rel / v_eps). While the rim slides forward (v_rel much larger than v_eps) the two are the same to the last bit. With the dry-whip and runaway rules raised and the runs continued to {} s, the sliding reverses in the whip: eq (24) then feeds energy into the rotor (positive friction work), the sliding law never does.",
+        super::RAISED_END_S
+    )));
+    let rows = runs
+        .iter()
+        .map(|r| {
+            let s = &r.summary;
+            let mut parts = r.key.split('.');
+            let case = parts.next().unwrap_or_default().to_string();
+            let law = parts.next().unwrap_or_default().to_string();
+            let stops = if parts.next().is_some() {
+                "raised"
+            } else {
+                "paper's"
+            };
+            let reversed = s.warnings.iter().any(|w| w.contains("v_rel < 0"));
+            vec![
+                case,
+                law,
+                stops.into(),
+                format!("{} at {:.4} s", s.outcome, s.stop_time_s),
+                e(s.r_max_m),
+                s.contact_count.to_string(),
+                format!("{:.4e}", s.energy.friction_work_j),
+                format!("{:.0}", s.final_speed_rpm),
+                if reversed {
+                    "yes (warned)".into()
+                } else {
+                    "no".into()
+                },
+            ]
+        })
+        .collect();
+    b.push(Block::Table {
+        header: [
+            "case",
+            "friction law",
+            "stop rules",
+            "outcome",
+            "R_max (m)",
+            "contacts",
+            "friction work (J)",
+            "final speed (rpm)",
+            "paper's law pushed the rim",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+    });
     b
 }

@@ -4,9 +4,11 @@
 
 mod eigen;
 mod energy;
+mod friction;
 mod linear;
 
 pub use energy::{audited_terms_against_quadrature, free_rotor_energy};
+pub use friction::sliding_law_converges;
 pub use linear::{cross_coupled_growth_rates, cross_coupled_onset_rad_s, eigenfrequencies};
 
 use crate::case::{paper_case, Case, CaseFile, DriveProfile, ModelName, PAPER_CASES};
@@ -239,6 +241,7 @@ pub fn all_checks() -> Vec<CheckRow> {
     rows.extend(audited_terms_against_quadrature());
     rows.extend(eigenfrequencies());
     rows.extend(cross_coupled_growth_rates());
+    rows.extend(sliding_law_converges());
     for (n, r) in &runs {
         rows.extend(convergence_rows(n, r));
     }
