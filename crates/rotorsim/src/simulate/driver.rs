@@ -339,6 +339,11 @@ pub fn run(
     let t_final = integ.t();
     buf.copy_from_slice(integ.y());
     ext.consider(t_final, &buf);
+    // A contact still closed at the stop may be at its deepest there (a run stopped in dry
+    // whip is pressing into the stator): the stop state counts in the contact maxima.
+    if let (Some(st), true) = (&stator, sys.contact_closed) {
+        contacts.deepest(&buf, st.clearance_m, st.stiffness_n_per_m);
+    }
     if let Some(mut c) = contacts.open.take() {
         c.end_s = t_final;
         contacts.time_in_contact += t_final - c.start_s;
