@@ -1,5 +1,7 @@
 //! Output on a uniform time grid from the dense output.
 
+use crate::OdeError;
+
 /// The points `t0 + i * dt` of a uniform grid, handed out as the integration passes them.
 ///
 /// Grid times are computed as `t0 + i * dt` (never by accumulation), so that a long run keeps
@@ -13,21 +15,38 @@ pub struct UniformGrid {
 }
 
 impl UniformGrid {
-    /// A grid from `t0` to `t_end` (inclusive, to round-off) with spacing `dt > 0`.
-    pub fn new(t0: f64, dt: f64, t_end: f64) -> Self {
-        Self {
+    /// A grid from `t0` to `t_end` (inclusive, to round-off) with spacing `dt > 0`; finite
+    /// bounds with `t_end >= t0` and a finite `dt > 0`, or [`OdeError::InvalidOption`].
+    pub fn new(t0: f64, dt: f64, t_end: f64) -> Result<Self, OdeError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(OdeError::InvalidOption {
+                field: "dt",
+                value: dt.to_string(),
+                allowed: "a finite grid spacing > 0",
+            });
+        }
+        if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
+            return Err(OdeError::InvalidOption {
+                field: "t_end",
+                value: format!("t0 = {t0}, t_end = {t_end}"),
+                allowed: "finite bounds with t_end >= t0",
+            });
+        }
+        Ok(Self {
             t0,
             dt,
             t_end,
             next: 0,
-        }
+        })
     }
 
     /// Next grid time not yet handed out, if it is `<= t` (and within the grid).
     pub fn next_up_to(&mut self, t: f64) -> Option<f64> {
         let tg = self.t0 + self.next as f64 * self.dt;
-        let slack = 1e-9 * self.dt;
-        if tg <= t + slack && tg <= self.t_end + slack {
+        // Round-off of t0 + i dt only: a grid time never lies beyond `t` by more than the
+        // dense output's own slack, so it is always inside the step just taken.
+        let slack = |other: f64| 8.0 * f64::EPSILON * tg.abs().max(other.abs());
+        if tg <= t + slack(t) && tg <= self.t_end + slack(self.t_end) {
             self.next += 1;
             Some(tg)
         } else {

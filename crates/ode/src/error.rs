@@ -31,6 +31,24 @@ pub enum OdeError {
         /// The last good state.
         state: Vec<f64>,
     },
+    /// Dense output asked for outside the last accepted step, where it would extrapolate.
+    #[error("dense output at t = {t} is outside the last step [{start}, {end}]")]
+    OutsideWindow {
+        /// The time asked for.
+        t: f64,
+        /// Start of the last accepted step.
+        start: f64,
+        /// End of the last accepted step.
+        end: f64,
+    },
+    /// A stop time inside the step already taken (after an event): the step cannot be undone.
+    #[error("stop time {t_stop} lies inside the step already taken, which ends at {step_end}; pass a stop time >= {step_end}, or restart at the stop time first")]
+    StopInsideStep {
+        /// The stop time asked for.
+        t_stop: f64,
+        /// End of the step already taken.
+        step_end: f64,
+    },
     /// An option or the initial state is unusable.
     #[error("invalid integrator option `{field}` = {value}: {allowed}")]
     InvalidOption {
@@ -44,13 +62,16 @@ pub enum OdeError {
 }
 
 impl OdeError {
-    /// Time of the last good state (for [`OdeError::InvalidOption`], `NaN`).
+    /// Time of the last good state (`NaN` for a misuse: an invalid option, a dense output
+    /// outside the step, a stop time inside it).
     pub fn time(&self) -> f64 {
         match self {
             Self::StepSizeTooSmall { time, .. }
             | Self::NonFiniteState { time, .. }
             | Self::TooManySteps { time, .. } => *time,
-            Self::InvalidOption { .. } => f64::NAN,
+            Self::OutsideWindow { .. }
+            | Self::StopInsideStep { .. }
+            | Self::InvalidOption { .. } => f64::NAN,
         }
     }
 
@@ -60,7 +81,9 @@ impl OdeError {
             Self::StepSizeTooSmall { state, .. }
             | Self::NonFiniteState { state, .. }
             | Self::TooManySteps { state, .. } => Some(state),
-            Self::InvalidOption { .. } => None,
+            Self::OutsideWindow { .. }
+            | Self::StopInsideStep { .. }
+            | Self::InvalidOption { .. } => None,
         }
     }
 }

@@ -119,9 +119,16 @@ impl Integrator {
         self.method.window()
     }
 
-    /// Dense output at `t` within [`Integrator::window`], written into `out`.
-    pub fn dense(&self, t: f64, out: &mut [f64]) {
+    /// Dense output at `t` within [`Integrator::window`] (to round-off), written into `out`.
+    /// Outside it the interpolant would extrapolate: [`OdeError::OutsideWindow`].
+    pub fn dense(&self, t: f64, out: &mut [f64]) -> Result<(), OdeError> {
+        let (start, end) = self.method.window();
+        let slack = 16.0 * f64::EPSILON * start.abs().max(end.abs());
+        if !(t >= start - slack && t <= end + slack) {
+            return Err(OdeError::OutsideWindow { t, start, end });
+        }
         self.method.interpolate(t, out);
+        Ok(())
     }
 
     /// Step statistics so far.
@@ -147,13 +154,20 @@ impl Integrator {
     }
 
     /// Advances to the next accepted step end, located event or `t_stop`, whichever comes
-    /// first, and says which.
+    /// first, and says which. After an event the step it lies in is already taken, so
+    /// `t_stop` must not fall inside it ([`OdeError::StopInsideStep`]); restart first to stop
+    /// earlier.
     pub fn step<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &S,
         t_stop: f64,
     ) -> Result<StepOutcome, OdeError> {
-        if !self.window_open {
+        if self.window_open {
+            let step_end = self.method.window().1;
+            if t_stop < step_end {
+                return Err(OdeError::StopInsideStep { t_stop, step_end });
+            }
+        } else {
             if self.t >= t_stop {
                 return Ok(StepOutcome::Stopped { t: self.t });
             }

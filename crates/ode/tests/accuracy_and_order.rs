@@ -91,7 +91,7 @@ fn dense_midpoint_error(method: Method, h: f64) -> f64 {
         StepOutcome::Event(_) => unreachable!("no switching functions"),
     }
     let mut y = [0.0];
-    integ.dense(t0 + 0.5 * h, &mut y);
+    integ.dense(t0 + 0.5 * h, &mut y).expect("inside the step");
     (y[0] - p.exact(t0 + 0.5 * h)[0]).abs()
 }
 
@@ -129,7 +129,7 @@ fn adams_dense_output_converges_at_method_order() {
         while let StepOutcome::Step { .. } = integ.step(&p, 10.0).expect("step") {
             let (a, b) = integ.window();
             let tm = 0.5 * (a + b);
-            integ.dense(tm, &mut y);
+            integ.dense(tm, &mut y).expect("inside the step");
             worst = worst.max((y[0] - p.exact(tm)[0]).abs());
         }
         worst
@@ -146,13 +146,13 @@ fn grid_output_comes_from_dense_output_not_shortened_steps() {
     let p = Harmonic { omega: 1.0 };
     let mut integ =
         Integrator::new(&p, Method::Dop853, ode::Options::default(), 0.0, &p.y0()).expect("ok");
-    let mut grid = ode::UniformGrid::new(0.0, 1e-3, 10.0);
+    let mut grid = ode::UniformGrid::new(0.0, 1e-3, 10.0).expect("grid");
     let mut y = [0.0; 2];
     let mut worst: f64 = 0.0;
     loop {
         let out = integ.step(&p, 10.0).expect("step");
         while let Some(tg) = grid.next_up_to(integ.t()) {
-            integ.dense(tg, &mut y);
+            integ.dense(tg, &mut y).expect("inside the step");
             worst = worst.max(max_err(&y, &p.exact(tg)));
         }
         if let StepOutcome::Stopped { .. } = out {

@@ -16,9 +16,17 @@ fn contact_still_closed_at_the_stop_counts_in_the_maxima() {
     let st = case.eom.params.stator.expect("stator");
     let y = &r.final_state;
     let pen_end = y[state::X].hypot(y[state::Y]) - st.clearance_m;
-    assert!(pen_end > 0.0, "fig9 should stop in contact (outcome {})", s.outcome);
+    assert!(
+        pen_end > 0.0,
+        "fig9 should stop in contact (outcome {})",
+        s.outcome
+    );
     let force_end = st.stiffness_n_per_m * pen_end;
-    let grid_max = sink.samples.iter().map(|x| x.normal_force_n).fold(0.0, f64::max);
+    let grid_max = sink
+        .samples
+        .iter()
+        .map(|x| x.normal_force_n)
+        .fold(0.0, f64::max);
     let last = sink.contacts.last().expect("contacts");
     for (what, v) in [
         ("summary max_normal_force_n", s.max_normal_force_n),

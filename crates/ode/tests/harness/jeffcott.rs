@@ -95,14 +95,14 @@ pub fn run(
     sys.in_contact = false;
     let y0 = Jeffcott::kicked_start();
     let mut integ = Integrator::new(&*sys, method, opts, 0.0, &y0)?;
-    let mut grid = UniformGrid::new(0.0, dt_out, t_end);
+    let mut grid = UniformGrid::new(0.0, dt_out, t_end)?;
     let mut onsets = Vec::new();
     let mut radius = Vec::with_capacity((t_end / dt_out) as usize + 2);
     let mut buf = [0.0; 4];
     loop {
         let outcome = integ.step(&*sys, t_end)?;
         while let Some(tg) = grid.next_up_to(integ.t()) {
-            integ.dense(tg, &mut buf);
+            integ.dense(tg, &mut buf).expect("inside the step");
             radius.push(buf[0].hypot(buf[1]));
         }
         match outcome {

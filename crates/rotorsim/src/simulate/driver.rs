@@ -143,7 +143,6 @@ pub fn run(
         psi_max: 0.0,
     };
     let mut contacts = Contacts::default();
-    let mut grid = UniformGrid::new(0.0, case.solver.output_step_s, end);
     let mut breakpoints: Vec<f64> = sys
         .eom
         .drive
@@ -156,25 +155,18 @@ pub fn run(
     let mut buf = [0.0; state::LEN];
     let mut last_progress = Instant::now();
 
-    let mut integ = match Integrator::new(&sys, case.solver.method, case.ode_options(), 0.0, &y0) {
-        Ok(i) => i,
+    let started_up = UniformGrid::new(0.0, case.solver.output_step_s, end).and_then(|g| {
+        Integrator::new(&sys, case.solver.method, case.ode_options(), 0.0, &y0).map(|i| (g, i))
+    });
+    let (mut grid, mut integ) = match started_up {
+        Ok(gi) => gi,
         Err(e) => {
             let outcome = Outcome::SolverFailure {
                 time_s: 0.0,
                 reason: e.to_string(),
             };
             let summary = finish(
-                case,
-                &sys,
-                &y0,
-                e0,
-                0.0,
-                outcome,
-                &ext,
-                &contacts,
-                None,
-                grid.emitted(),
-                started,
+                case, &sys, &y0, e0, 0.0, outcome, &ext, &contacts, None, 0, started,
             );
             return Ok(RunResult {
                 summary,
@@ -188,21 +180,24 @@ pub fn run(
         let step = integ.step(&sys, t_stop);
         // Grid rows up to the current time, from the dense output of the current mode. A
         // non-finite value is never written: the run stops before it.
-        let mut non_finite = None;
+        let mut bad_row = None;
         while let Some(tg) = grid.next_up_to(integ.t()) {
-            integ.dense(tg, &mut buf);
+            if let Err(e) = integ.dense(tg, &mut buf) {
+                bad_row = Some((tg, e.to_string()));
+                break;
+            }
             let row = sample(&sys, tg, &buf);
             if !row.is_finite() {
-                non_finite = Some(tg);
+                bad_row = Some((
+                    tg,
+                    format!("the solution became non-finite near t = {tg} s"),
+                ));
                 break;
             }
             sink.sample(&row)?;
         }
-        if let Some(tg) = non_finite {
-            break Outcome::SolverFailure {
-                time_s: tg,
-                reason: format!("the solution became non-finite near t = {tg} s"),
-            };
+        if let Some((time_s, reason)) = bad_row {
+            break Outcome::SolverFailure { time_s, reason };
         }
         let step = match step {
             Ok(s) => s,
