@@ -1,11 +1,34 @@
 //! `steady`, `bifurcation` and `waterfall`.
 
 use crate::args::{BifurcationArgs, CaseArgs, SteadyArgs, SweepParam};
-use crate::load;
+use crate::{exit_status, interrupt_flag, load};
 use rotorsim::case::Case;
 use rotorsim::simulate::{self, RunControl};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+fn raised(flag: &AtomicBool) -> bool {
+    flag.load(Ordering::Relaxed)
+}
+
+fn finite(name: &str, v: f64) -> Result<(), ExitCode> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        eprintln!("error: {name} = {v}: must be a finite number");
+        Err(ExitCode::from(2))
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<(), ExitCode> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        eprintln!("error: {name} = {v}: must be a finite number >= 0");
+        Err(ExitCode::from(2))
+    }
+}
 
 /// Loads the case of `a`, or prints the error and returns the exit status.
 fn load_for_analysis(a: &CaseArgs) -> Result<Case, ExitCode> {
@@ -29,27 +52,28 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
         Ok(c) => c,
         Err(code) => return Ok(code),
     };
-    for (n, v) in [("--speed-rpm", a.speed_rpm), ("--revs", a.revs)] {
-        if let Err(code) = positive(n, v) {
-            return Ok(code);
-        }
+    let checks = positive("--speed-rpm", a.speed_rpm)
+        .and_then(|()| positive("--revs", a.revs))
+        .and_then(|()| non_negative("--discard-revs", a.discard_revs))
+        .and_then(|()| finite("--section-rad", a.section_rad));
+    if let Err(code) = checks {
+        return Ok(code);
     }
-    if !(a.discard_revs.is_finite() && a.discard_revs >= 0.0) {
-        eprintln!(
-            "error: --discard-revs = {}: must be a finite number >= 0",
-            a.discard_revs
-        );
-        return Ok(ExitCode::from(2));
-    }
+    let interrupt = interrupt_flag();
     let opts = rotorsim::analysis::steady::SteadyOptions {
         speed_rpm: a.speed_rpm,
         discard_revs: a.discard_revs,
         record_revs: a.revs,
         section_rad: a.section_rad,
         lyapunov: a.lyapunov,
+        interrupt: Some(interrupt),
         ..Default::default()
     };
     let r = rotorsim::analysis::steady::run_steady(&case.file, &opts, None)?;
+    if raised(interrupt) {
+        eprintln!("interrupted: the steady run stopped early; nothing written");
+        return Ok(ExitCode::from(130));
+    }
     let dir = a.case.out.clone().unwrap_or_else(|| {
         PathBuf::from("out").join(format!("{}-steady-{:.0}rpm", case.name, a.speed_rpm))
     });
@@ -77,7 +101,7 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
         println!("lyapunov  {:.5} 1/s", l.exponent);
     }
     println!("results   {}", dir.display());
-    Ok(ExitCode::SUCCESS)
+    Ok(exit_status(&r.summary.outcome_detail))
 }
 
 pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
@@ -86,7 +110,14 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         Ok(c) => c,
         Err(code) => return Ok(code),
     };
-    if a.steps < 2 || !a.from.is_finite() || !a.to.is_finite() {
+    let checks = finite("--from", a.from)
+        .and_then(|()| finite("--to", a.to))
+        .and_then(|()| positive("--revs", a.revs))
+        .and_then(|()| non_negative("--discard-revs", a.discard_revs));
+    if let Err(code) = checks {
+        return Ok(code);
+    }
+    if a.steps < 2 {
         eprintln!(
             "error: --from {} --to {} --steps {}: need finite bounds and at least 2 steps",
             a.from, a.to, a.steps
@@ -98,14 +129,38 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         SweepParam::Clearance => SweepParameter::Clearance,
         SweepParam::Friction => SweepParameter::Friction,
     };
+    // The swept values must be legal for the parameter: a speed or clearance > 0, a
+    // friction coefficient >= 0.
+    let bound = |name: &str, v: f64| match param {
+        SweepParameter::Friction => non_negative(name, v),
+        _ => positive(name, v),
+    };
+    if let Err(code) = bound("--from", a.from).and_then(|()| bound("--to", a.to)) {
+        return Ok(code);
+    }
     let speed = match (param, a.speed_rpm) {
         (SweepParameter::Speed, _) => a.from,
-        (_, Some(s)) => s,
+        (_, Some(s)) => {
+            if let Err(code) = positive("--speed-rpm", s) {
+                return Ok(code);
+            }
+            s
+        }
         (_, None) => {
             eprintln!("error: --speed-rpm is needed for a {} sweep", param.label());
             return Ok(ExitCode::from(2));
         }
     };
+    let dir = a.case.out.clone().unwrap_or_else(|| {
+        PathBuf::from("out").join(format!("{}-bifurcation-{}", case.name, param.name()))
+    });
+    if !a.force {
+        if let Some(msg) = rotorsim_report::analyses::other_sweep_in(&dir, &case.name, param) {
+            eprintln!("error: {msg}");
+            return Ok(ExitCode::from(2));
+        }
+    }
+    let interrupt = interrupt_flag();
     let values: Vec<f64> = (0..a.steps)
         .map(|i| a.from + (a.to - a.from) * i as f64 / (a.steps - 1) as f64)
         .collect();
@@ -113,6 +168,8 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         speed_rpm: speed,
         discard_revs: a.discard_revs,
         record_revs: a.revs,
+        lyapunov: a.lyapunov,
+        interrupt: Some(interrupt),
         ..Default::default()
     };
     let started = std::time::Instant::now();
@@ -125,20 +182,41 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         },
     );
     let tick = || bar.inc(1);
-    let points = sweep(&case.file, param, &values, &opts, a.continuation, &tick)?;
+    let mut points = sweep(&case.file, param, &values, &opts, a.continuation, &tick)?;
     bar.finish_and_clear();
-    let dir = a
-        .case
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-bifurcation", case.name)));
+    let was_interrupted = raised(interrupt);
+    if was_interrupted {
+        // Keep the points that ran to their end; the rest stopped early.
+        points.retain(|p| p.outcome != "interrupted");
+        if points.is_empty() {
+            eprintln!("interrupted: no point of the sweep finished; nothing written");
+            return Ok(ExitCode::from(130));
+        }
+    }
     write_sweep(&points, param, &case.name, &dir)?;
+    if was_interrupted {
+        eprintln!(
+            "interrupted: {} of {} points finished, written to {}",
+            points.len(),
+            values.len(),
+            dir.display()
+        );
+        return Ok(ExitCode::from(130));
+    }
     println!(
         "{} points in {:.2} s: {}",
         points.len(),
         started.elapsed().as_secs_f64(),
         dir.display()
     );
+    let failed = points
+        .iter()
+        .filter(|p| p.outcome != "completed" && p.outcome != "runaway" && p.outcome != "dry-whip")
+        .count();
+    if failed > 0 {
+        eprintln!("error: {failed} of {} points ended in a solver failure (see `outcome` in bifurcation.csv)", points.len());
+        return Ok(ExitCode::from(1));
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -147,10 +225,39 @@ pub(crate) fn waterfall(a: CaseArgs) -> anyhow::Result<ExitCode> {
         Ok(c) => c,
         Err(code) => return Ok(code),
     };
-    let mut sink = rotorsim::simulate::MemorySink::default();
-    let s = simulate::run(&case, &mut sink, RunControl::default())?.summary;
     let dt = case.solver.output_step_s;
     let window = ((0.5 / dt).round() as usize).max(64);
+    let window_s = window as f64 * dt;
+    let samples = (case.solver.end_time_s / dt).floor() as usize + 1;
+    if samples < window {
+        eprintln!(
+            "error: solver.end_time_s = {} s is shorter than one waterfall window ({window_s} s, {window} output steps of {dt} s): needs solver.end_time_s >= {}",
+            case.solver.end_time_s,
+            (window - 1) as f64 * dt
+        );
+        return Ok(ExitCode::from(2));
+    }
+    let interrupt = interrupt_flag();
+    let control = RunControl {
+        interrupt: Some(interrupt),
+        ..RunControl::default()
+    };
+    let mut sink = rotorsim::simulate::MemorySink::default();
+    let s = simulate::run(&case, &mut sink, control)?.summary;
+    if sink.samples.len() < window {
+        eprintln!(
+            "{}: the run ended at t = {} s ({}), before one waterfall window of {window_s} s; nothing written",
+            if raised(interrupt) { "interrupted" } else { "error" },
+            s.stop_time_s,
+            s.outcome_description
+        );
+        let code = exit_status(&s.outcome_detail);
+        return Ok(if code == ExitCode::SUCCESS {
+            ExitCode::from(1)
+        } else {
+            code
+        });
+    }
     let f_max = 4.0 * sink.samples.iter().fold(0.0f64, |m, r| m.max(r.speed_rpm)) / 60.0;
     let w =
         rotorsim::analysis::waterfall::waterfall(&sink.samples, window, window / 4, f_max.max(1.0));
@@ -167,5 +274,11 @@ pub(crate) fn waterfall(a: CaseArgs) -> anyhow::Result<ExitCode> {
         s.outcome,
         dir.display()
     );
-    Ok(ExitCode::SUCCESS)
+    if raised(interrupt) {
+        eprintln!(
+            "interrupted: the waterfall covers the run up to t = {} s",
+            s.stop_time_s
+        );
+    }
+    Ok(exit_status(&s.outcome_detail))
 }

@@ -23,16 +23,16 @@ pub(crate) struct SteadyArgs {
     #[command(flatten)]
     pub(crate) case: CaseArgs,
     /// Rotor speed (rpm).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub(crate) speed_rpm: f64,
     /// Revolutions discarded as transient.
-    #[arg(long, default_value_t = 200.0)]
+    #[arg(long, default_value_t = 200.0, allow_negative_numbers = true)]
     pub(crate) discard_revs: f64,
     /// Revolutions recorded.
-    #[arg(long, default_value_t = 200.0)]
+    #[arg(long, default_value_t = 200.0, allow_negative_numbers = true)]
     pub(crate) revs: f64,
     /// Rotor angle of the Poincare section (rad).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub(crate) section_rad: f64,
     /// Also compute the largest Lyapunov exponent (a second, perturbed trajectory).
     #[arg(long)]
@@ -47,27 +47,33 @@ pub(crate) struct BifurcationArgs {
     #[arg(long, value_enum, default_value = "speed")]
     pub(crate) param: SweepParam,
     /// First value (rpm, m or -).
-    #[arg(long, alias = "from-rpm")]
+    #[arg(long, alias = "from-rpm", allow_negative_numbers = true)]
     pub(crate) from: f64,
     /// Last value.
-    #[arg(long, alias = "to-rpm")]
+    #[arg(long, alias = "to-rpm", allow_negative_numbers = true)]
     pub(crate) to: f64,
     /// Number of values.
     #[arg(long, default_value_t = 50)]
     pub(crate) steps: usize,
     /// Rotor speed for clearance and friction sweeps (rpm).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub(crate) speed_rpm: Option<f64>,
     /// Revolutions discarded per point.
-    #[arg(long, default_value_t = 200.0)]
+    #[arg(long, default_value_t = 200.0, allow_negative_numbers = true)]
     pub(crate) discard_revs: f64,
     /// Revolutions recorded per point.
-    #[arg(long, default_value_t = 200.0)]
+    #[arg(long, default_value_t = 200.0, allow_negative_numbers = true)]
     pub(crate) revs: f64,
     /// Start each point from the previous one's final state (sequential; shows hysteresis
     /// when run up and down).
     #[arg(long = "continue")]
     pub(crate) continuation: bool,
+    /// Also compute the largest Lyapunov exponent of every point.
+    #[arg(long)]
+    pub(crate) lyapunov: bool,
+    /// Overwrite a directory that holds another sweep's results.
+    #[arg(long)]
+    pub(crate) force: bool,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -97,6 +103,6 @@ pub(crate) struct RunArgs {
     #[arg(long)]
     pub(crate) force: bool,
     /// Stop after this much wall-clock time (s).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub(crate) max_wall_s: Option<f64>,
 }

@@ -11,6 +11,7 @@ use clap::{Parser, Subcommand};
 use rotorsim::case::{self, Case, CaseError, CaseFile};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 /// Transient torsional-lateral dynamics of unbalanced rotors with rotor-to-stator rub.
 #[derive(Parser)]
@@ -31,7 +32,7 @@ enum Command {
         #[arg(short = 'o', long, default_value = "out/paper")]
         out: PathBuf,
         /// Shorten every run to this simulated time (s), for a quick look.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         end_time_s: Option<f64>,
     },
     /// Run the verification suite and write verification.md (exit 1 if a check fails).
@@ -97,10 +98,56 @@ fn main() -> ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", one_message(&e));
             ExitCode::from(1)
         }
     }
+}
+
+/// The error and its causes on one line, each cause once: an error whose message already
+/// quotes its cause (`cannot write <path>: <OS error>`) does not repeat it.
+fn one_message(e: &anyhow::Error) -> String {
+    let mut text = e.to_string();
+    for cause in e.chain().skip(1) {
+        let c = cause.to_string();
+        if !text.contains(&c) {
+            text.push_str(": ");
+            text.push_str(&c);
+        }
+    }
+    text
+}
+
+/// The exit status of a run that ended with `outcome`: 1 for a solver failure or the
+/// wall-clock limit, 130 when interrupted, 0 otherwise.
+pub(crate) fn exit_status(outcome: &rotorsim::simulate::Outcome) -> ExitCode {
+    if outcome.is_failure() {
+        ExitCode::from(1)
+    } else if matches!(outcome, rotorsim::simulate::Outcome::Interrupted { .. }) {
+        ExitCode::from(130)
+    } else {
+        ExitCode::SUCCESS
+    }
+}
+
+/// A flag raised by the first SIGINT or SIGTERM: runs finish their current step and end
+/// marked `interrupted`. A second signal exits at once (status 130); files still open then
+/// carry only their temporary names, never a final one.
+pub(crate) fn interrupt_flag() -> &'static AtomicBool {
+    static FLAG: AtomicBool = AtomicBool::new(false);
+    static COUNT: AtomicUsize = AtomicUsize::new(0);
+    let installed = ctrlc::set_handler(|| {
+        if COUNT.fetch_add(1, Ordering::SeqCst) >= 1 {
+            std::process::exit(130);
+        }
+        FLAG.store(true, Ordering::SeqCst);
+    });
+    if let Err(e) = installed {
+        eprintln!(
+            "warning: cannot handle interruption signals ({e}); Ctrl-C will end the run at once"
+        );
+    }
+    &FLAG
 }
 
 /// Loads the case named by the arguments, applies overrides and validates it.

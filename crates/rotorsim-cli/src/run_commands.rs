@@ -1,13 +1,12 @@
 //! `run`, `check`, `paper` and `verify`.
 
 use crate::args::RunArgs;
-use crate::{load, progress};
+use crate::{interrupt_flag, load, progress};
 use anyhow::Context;
 use rotorsim::output::{prepare_dir, FileSink};
 use rotorsim::simulate::{self, RunControl};
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 pub(crate) fn check(path: &PathBuf, sets: &[String]) -> anyhow::Result<ExitCode> {
     match load(Some(path), None, sets) {
@@ -101,33 +100,7 @@ pub(crate) fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         );
         println!("results   {}", dir.display());
     }
-    Ok(if s.outcome_detail.is_failure() {
-        ExitCode::from(1)
-    } else if matches!(s.outcome_detail, simulate::Outcome::Interrupted { .. }) {
-        ExitCode::from(130)
-    } else {
-        ExitCode::SUCCESS
-    })
-}
-
-/// A flag raised by the first SIGINT or SIGTERM: the run finishes its current step and writes
-/// a valid partial result marked `interrupted`. A second signal exits at once (status 130);
-/// files still open then carry only their temporary names, never a final one.
-fn interrupt_flag() -> &'static AtomicBool {
-    static FLAG: AtomicBool = AtomicBool::new(false);
-    static COUNT: AtomicUsize = AtomicUsize::new(0);
-    let installed = ctrlc::set_handler(|| {
-        if COUNT.fetch_add(1, Ordering::SeqCst) >= 1 {
-            std::process::exit(130);
-        }
-        FLAG.store(true, Ordering::SeqCst);
-    });
-    if let Err(e) = installed {
-        eprintln!(
-            "warning: cannot handle interruption signals ({e}); Ctrl-C will end the run at once"
-        );
-    }
-    &FLAG
+    Ok(crate::exit_status(&s.outcome_detail))
 }
 
 pub(crate) fn paper(out: PathBuf, end_time_s: Option<f64>) -> anyhow::Result<ExitCode> {
@@ -139,11 +112,22 @@ pub(crate) fn paper(out: PathBuf, end_time_s: Option<f64>) -> anyhow::Result<Exi
     }
     let started = std::time::Instant::now();
     let opts = rotorsim_report::paper::PaperOptions {
-        out_dir: out,
+        out_dir: out.clone(),
         end_time_s,
+        interrupt: Some(interrupt_flag()),
         ..Default::default()
     };
-    let summary = rotorsim_report::paper::run_paper(&opts)?;
+    let summary = match rotorsim_report::paper::run_paper(&opts) {
+        Ok(s) => s,
+        Err(rotorsim_report::paper::PaperError::Interrupted) => {
+            eprintln!(
+                "interrupted: the runs in {} hold valid partial results marked `interrupted`; no report written",
+                out.display()
+            );
+            return Ok(ExitCode::from(130));
+        }
+        Err(e) => return Err(e.into()),
+    };
     println!(
         "wrote {} and {} ({} figures, PNG and SVG) in {:.2} s",
         summary.markdown.display(),

@@ -149,6 +149,15 @@ pub enum SweepParameter {
 }
 
 impl SweepParameter {
+    /// The name on the command line and in folder names: speed, clearance, friction.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Speed => "speed",
+            Self::Clearance => "clearance",
+            Self::Friction => "friction",
+        }
+    }
+
     /// Axis label with unit.
     pub fn label(self) -> &'static str {
         match self {
@@ -172,6 +181,8 @@ pub struct SweepPoint {
     pub section: Vec<(f64, f64)>,
     /// Contacts in the record.
     pub contacts: usize,
+    /// The largest Lyapunov exponent (1/s), if asked for and computed.
+    pub lyapunov_1_s: Option<f64>,
 }
 
 fn point_file(base: &CaseFile, param: SweepParameter, value: f64) -> CaseFile {
@@ -204,6 +215,11 @@ pub fn sweep(
 ) -> Result<Vec<SweepPoint>, CaseError> {
     let one = |value: f64, initial| -> Result<(SweepPoint, SteadyResult), CaseError> {
         let mut o = opts.clone();
+        if o.interrupt
+            .is_some_and(|f| f.load(std::sync::atomic::Ordering::Relaxed))
+        {
+            o.lyapunov = false;
+        }
         if param == SweepParameter::Speed {
             o.speed_rpm = value;
         }
@@ -215,6 +231,7 @@ pub fn sweep(
             outcome: r.summary.outcome.clone(),
             section: r.poincare.iter().map(|q| (q.x_m, q.y_m)).collect(),
             contacts: r.record_contacts,
+            lyapunov_1_s: r.lyapunov.as_ref().map(|l| l.exponent),
         };
         Ok((p, r))
     };
@@ -235,6 +252,26 @@ pub fn sweep(
     }
 }
 
+/// Checks that `dir` holds no results of another sweep (another case or parameter, as
+/// recorded in its `bifurcation.json`); returns the message to show if it does.
+pub fn other_sweep_in(dir: &Path, name: &str, param: SweepParameter) -> Option<String> {
+    let text = std::fs::read_to_string(dir.join("bifurcation.json")).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+    let field = |k: &str| {
+        v.get(k)
+            .and_then(|c| c.as_str())
+            .unwrap_or("unknown")
+            .to_string()
+    };
+    let (case, parameter) = (field("case"), field("parameter"));
+    (case != name || parameter != param.name()).then(|| {
+        format!(
+            "{} holds the {parameter} sweep of case `{case}`; choose another directory or pass --force",
+            dir.display()
+        )
+    })
+}
+
 /// Writes `bifurcation.csv` (one row per Poincare sample) and the diagram of X at the section.
 pub fn write_sweep(
     points: &[SweepPoint],
@@ -250,12 +287,20 @@ pub fn write_sweep(
         }
     }
     write_atomic(&dir.join("bifurcation.csv"), csv.as_bytes())?;
-    let json = serde_json::to_string_pretty(
-        &points
+    let json = serde_json::to_string_pretty(&serde_json::json!({
+        "case": name,
+        "parameter": param.name(),
+        "points": points
             .iter()
-            .map(|p| (p.value, &p.response, &p.outcome, p.contacts))
+            .map(|p| serde_json::json!({
+                "value": p.value,
+                "response": p.response,
+                "outcome": p.outcome,
+                "contacts": p.contacts,
+                "lyapunov_1_s": p.lyapunov_1_s,
+            }))
             .collect::<Vec<_>>(),
-    )
+    }))
     .map_err(|e| PaperError::Io {
         path: "bifurcation.json".into(),
         source: std::io::Error::other(e),

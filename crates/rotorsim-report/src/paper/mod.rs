@@ -24,6 +24,10 @@ pub enum PaperError {
     /// Drawing a plot failed.
     #[error(transparent)]
     Plot(#[from] crate::charts::PlotError),
+    /// SIGINT or SIGTERM: the runs stopped early (their directories hold valid partial
+    /// results marked `interrupted`) and no report was written.
+    #[error("interrupted")]
+    Interrupted,
     /// Another I/O failure.
     #[error("cannot write {path}: {source}")]
     Io {
@@ -43,6 +47,8 @@ pub struct PaperOptions {
     pub end_time_s: Option<f64>,
     /// Factor by which the convergence reruns tighten rtol (default 100).
     pub tighten: f64,
+    /// Stop the runs when this becomes true ([`PaperError::Interrupted`]).
+    pub interrupt: Option<&'static std::sync::atomic::AtomicBool>,
 }
 
 impl Default for PaperOptions {
@@ -51,6 +57,7 @@ impl Default for PaperOptions {
             out_dir: PathBuf::from("out/paper"),
             end_time_s: None,
             tighten: 100.0,
+            interrupt: None,
         }
     }
 }
@@ -126,10 +133,17 @@ pub fn run_paper(opts: &PaperOptions) -> Result<PaperSummary, PaperError> {
             opts.tighten,
         )?);
     }
-    let mut runs: HashMap<String, RunOutput> = runs::run_all(&jobs, out)?
+    let interrupted = || {
+        opts.interrupt
+            .is_some_and(|f| f.load(std::sync::atomic::Ordering::Relaxed))
+    };
+    let mut runs: HashMap<String, RunOutput> = runs::run_all(&jobs, out, opts.interrupt)?
         .into_iter()
         .map(|r| (r.key.clone(), r))
         .collect();
+    if interrupted() {
+        return Err(PaperError::Interrupted);
+    }
     // Phase 2: the rub cases with the clearance in the paper's ratio to rotorsim's no-rub peak.
     let mut jobs = Vec::new();
     for (rub, no_rub, clearance, peak) in SCALED {
@@ -145,10 +159,13 @@ pub fn run_paper(opts: &PaperOptions) -> Result<PaperSummary, PaperError> {
         }
     }
     runs.extend(
-        runs::run_all(&jobs, out)?
+        runs::run_all(&jobs, out, opts.interrupt)?
             .into_iter()
             .map(|r| (r.key.clone(), r)),
     );
+    if interrupted() {
+        return Err(PaperError::Interrupted);
+    }
     // Figures, case by case (in parallel: each writes its own directory).
     let figure_of = |name: &str| {
         name.split('-').next().map_or(String::new(), |f| {

@@ -56,7 +56,7 @@ impl RecordSink for Collect {
     }
 }
 
-fn execute(job: &Job, out_dir: &Path) -> Result<RunOutput, PaperError> {
+fn execute(job: &Job, out_dir: &Path, interrupt: Interrupt) -> Result<RunOutput, PaperError> {
     let mut file = job.file.clone();
     file.name = job.key.clone();
     let case = Case::from_file(&file, &format!("built-in case {}", job.key))?;
@@ -73,11 +73,18 @@ fn execute(job: &Job, out_dir: &Path) -> Result<RunOutput, PaperError> {
         samples: Vec::new(),
         contacts: Vec::new(),
     };
-    let result =
-        simulate::run(&case, &mut sink, RunControl::default()).map_err(|e| PaperError::Io {
-            path: dir.display().to_string(),
-            source: e,
-        })?;
+    let result = simulate::run(
+        &case,
+        &mut sink,
+        RunControl {
+            interrupt,
+            ..RunControl::default()
+        },
+    )
+    .map_err(|e| PaperError::Io {
+        path: dir.display().to_string(),
+        source: e,
+    })?;
     if let Some(f) = sink.file.take() {
         let toml = toml_text(&case.file);
         f.finish(&result.summary, &toml)?;
@@ -96,7 +103,17 @@ fn toml_text(file: &CaseFile) -> String {
     toml::to_string(file).unwrap_or_default()
 }
 
-/// Runs the jobs in parallel; the result order follows the job order.
-pub(crate) fn run_all(jobs: &[Job], out_dir: &Path) -> Result<Vec<RunOutput>, PaperError> {
-    jobs.par_iter().map(|j| execute(j, out_dir)).collect()
+/// The interruption flag of the runs, if any.
+type Interrupt = Option<&'static std::sync::atomic::AtomicBool>;
+
+/// Runs the jobs in parallel; the result order follows the job order. Once `interrupt` is
+/// raised every run stops at its next step with its partial results written.
+pub(crate) fn run_all(
+    jobs: &[Job],
+    out_dir: &Path,
+    interrupt: Interrupt,
+) -> Result<Vec<RunOutput>, PaperError> {
+    jobs.par_iter()
+        .map(|j| execute(j, out_dir, interrupt))
+        .collect()
 }

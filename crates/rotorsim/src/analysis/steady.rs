@@ -30,6 +30,8 @@ pub struct SteadyOptions {
     pub samples_per_rev: usize,
     /// Whether to compute the largest Lyapunov exponent (one renormalisation per revolution).
     pub lyapunov: bool,
+    /// Stop (outcome `interrupted`, no exponent) when this becomes true.
+    pub interrupt: Option<&'static std::sync::atomic::AtomicBool>,
 }
 
 impl Default for SteadyOptions {
@@ -41,6 +43,7 @@ impl Default for SteadyOptions {
             section_rad: 0.0,
             samples_per_rev: 64,
             lyapunov: false,
+            interrupt: None,
         }
     }
 }
@@ -126,6 +129,14 @@ pub fn run_steady(
     opts: &SteadyOptions,
     initial: Option<[f64; state::LEN]>,
 ) -> Result<SteadyResult, CaseError> {
+    if !opts.section_rad.is_finite() {
+        return Err(CaseError::Invalid {
+            file: "steady run".into(),
+            field: "--section-rad".into(),
+            value: opts.section_rad.to_string(),
+            allowed: "must be a finite angle (rad)".into(),
+        });
+    }
     if !(opts.speed_rpm.is_finite() && opts.speed_rpm > 0.0) {
         return Err(CaseError::Invalid {
             file: "steady run".into(),
@@ -155,6 +166,7 @@ pub fn run_steady(
     let control = RunControl {
         poincare_section_rad: Some(opts.section_rad),
         initial_state,
+        interrupt: opts.interrupt,
         ..RunControl::default()
     };
     let result = match simulate::run(&case, &mut sink, control) {
