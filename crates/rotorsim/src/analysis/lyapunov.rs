@@ -3,7 +3,7 @@
 //! contact), the separation renormalised at fixed intervals, and the exponent the mean
 //! logarithmic growth rate.
 
-use ode::{Event, Integrator, Method, OdeError, OdeSystem, Options, StepOutcome};
+use ode::{Direction, Event, Integrator, Method, OdeError, OdeSystem, Options, StepOutcome};
 
 /// A system made of two copies of one system, state `[copy a | copy b]`.
 pub trait Twin: OdeSystem {
@@ -12,7 +12,8 @@ pub trait Twin: OdeSystem {
     /// Weight of each component of a copy in the separation norm (0 leaves it out).
     fn separation_weights(&self) -> Vec<f64>;
     /// Reacts to a located event at state `y` (say, switching one copy's contact); returns
-    /// whether the integrator must restart there.
+    /// whether the integrator must restart there. Also called, at the renormalisation time,
+    /// for each switching function the renormalisation jumped across.
     fn on_event(&mut self, _event: &Event, _y: &[f64]) -> bool {
         false
     }
@@ -59,6 +60,8 @@ pub fn largest_exponent<T: Twin>(
     let mut integ = Integrator::new(&*twin, method, opts, t0, &y)?;
     let (mut sum, mut history) = (0.0, Vec::with_capacity(intervals));
     let mut sep = vec![0.0; n];
+    let (mut g_before, mut g_after) =
+        (vec![0.0; twin.event_count()], vec![0.0; twin.event_count()]);
     for k in 1..=intervals {
         let t_stop = t0 + k as f64 * interval;
         loop {
@@ -82,8 +85,28 @@ pub fn largest_exponent<T: Twin>(
             break;
         }
         sum += (d / d0).ln();
+        twin.switching(t_stop, &y, &mut g_before);
         for i in 0..n {
             y[n + i] = y[i] + sep[i] * d0 / d;
+        }
+        // The renormalisation moves the perturbed copy without integrating it there: a
+        // switching function it jumped across is reported as an event at the jump, so the
+        // copy re-derives its mode (its contact, say) from the new state.
+        twin.switching(t_stop, &y, &mut g_after);
+        for (index, (&ga, &gb)) in g_before.iter().zip(&g_after).enumerate() {
+            let direction = if ga < 0.0 && gb >= 0.0 {
+                Direction::Rising
+            } else if ga > 0.0 && gb <= 0.0 {
+                Direction::Falling
+            } else {
+                continue;
+            };
+            let event = Event {
+                t: t_stop,
+                index,
+                direction,
+            };
+            twin.on_event(&event, &y);
         }
         integ.restart(&*twin, t_stop, &y);
         history.push((t_stop, sum / (t_stop - t0)));
@@ -120,6 +143,78 @@ mod tests {
         fn separation_weights(&self) -> Vec<f64> {
             vec![1.0; 3]
         }
+    }
+
+    /// Two copies of u' = u, each with a mode that must follow the sign of u (as a contact
+    /// follows R - clearance); `rhs` records any evaluation with a stale mode.
+    struct SignTwin {
+        above: [bool; 2],
+        stale: std::cell::Cell<bool>,
+    }
+
+    impl OdeSystem for SignTwin {
+        fn dimension(&self) -> usize {
+            2
+        }
+        fn rhs(&self, _t: f64, y: &[f64], d: &mut [f64]) {
+            for c in 0..2 {
+                if self.above[c] != (y[c] > 0.0) {
+                    self.stale.set(true);
+                }
+                d[c] = y[c];
+            }
+        }
+        fn event_count(&self) -> usize {
+            2
+        }
+        fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
+            g.copy_from_slice(&y[..2]);
+        }
+    }
+
+    impl Twin for SignTwin {
+        fn copy_len(&self) -> usize {
+            1
+        }
+        fn separation_weights(&self) -> Vec<f64> {
+            vec![1.0]
+        }
+        fn on_event(&mut self, event: &Event, _y: &[f64]) -> bool {
+            self.above[event.index] = event.direction == ode::Direction::Rising;
+            true
+        }
+    }
+
+    #[test]
+    fn renormalisation_rederives_the_perturbed_copys_mode() {
+        // a = e^t, b starts at -1 (mode below) and grows to -e; renormalised to distance 2
+        // from a at t = 1 it lands at e - 2 > 0, across its switching function.
+        let mut twin = SignTwin {
+            above: [true, false],
+            stale: std::cell::Cell::new(false),
+        };
+        let est = largest_exponent(
+            &mut twin,
+            0.0,
+            &[1.0],
+            &[-1.0],
+            2.0,
+            1.0,
+            3,
+            Method::Dop853,
+            Options::default(),
+        )
+        .expect("runs");
+        assert!(
+            (est.exponent - 1.0).abs() < 1e-6,
+            "exponent {}",
+            est.exponent
+        );
+        assert!(
+            !twin.stale.get(),
+            "copy b kept its mode across the renormalisation"
+        );
+        assert_eq!(twin.above, [true, true]);
     }
 
     #[test]
