@@ -98,7 +98,7 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
         .collect();
     println!("orders    {}", orders.join(", "));
     if let Some(l) = &r.lyapunov {
-        println!("lyapunov  {:.5} 1/s", l.exponent);
+        println!("lyapunov  {:.5} 1/s: {}", l.exponent, l.verdict.label());
     }
     println!("results   {}", dir.display());
     Ok(exit_status(&r.summary.outcome_detail))

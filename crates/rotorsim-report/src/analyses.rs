@@ -118,14 +118,22 @@ pub fn write_steady(
         render_line_chart(
             &LineChart {
                 title: title(&format!(
-                    "largest Lyapunov exponent, converging to {:.4} 1/s",
-                    l.exponent
+                    "largest Lyapunov exponent: {:.4} 1/s at the end, {}",
+                    l.exponent,
+                    l.verdict.label()
                 )),
-                x_label: "t (s)".into(),
+                // On log time a zero exponent's 1/t decay is a straight fall, a converged one
+                // a plateau.
+                x_label: "log10 of the time since the estimate began (s)".into(),
                 y_label: "running estimate (1/s)".into(),
                 series: vec![Series {
                     label: "estimate".into(),
-                    points: l.history.clone(),
+                    points: l
+                        .history
+                        .iter()
+                        .filter(|&&(t, _)| t > r.summary.stop_time_s)
+                        .map(|&(t, v)| ((t - r.summary.stop_time_s).log10(), v))
+                        .collect(),
                     color: (214, 39, 40),
                 }],
                 marks_x: Vec::new(),

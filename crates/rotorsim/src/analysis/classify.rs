@@ -12,21 +12,17 @@ pub enum ResponseKind {
         /// Period in revolutions.
         n: usize,
     },
-    /// Not periodic, with a non-positive largest Lyapunov exponent.
-    QuasiPeriodic,
-    /// Not periodic, with a positive largest Lyapunov exponent.
-    Chaotic,
-    /// Not periodic; no exponent was computed to tell quasi-periodic from chaotic (or noise).
+    /// Not periodic within 12 revolutions: quasi-periodic, chaotic or noise. The largest
+    /// Lyapunov exponent (`--lyapunov`) tells them apart; it is reported beside the kind and
+    /// never changes it, so the kind is the same with and without the exponent.
     Aperiodic,
 }
 
 impl ResponseKind {
-    /// A short label (period-1, period-3, quasi-periodic, chaotic, aperiodic).
+    /// A short label (period-1, period-3, aperiodic).
     pub fn label(&self) -> String {
         match self {
             Self::Periodic { n } => format!("period-{n}"),
-            Self::QuasiPeriodic => "quasi-periodic".into(),
-            Self::Chaotic => "chaotic".into(),
             Self::Aperiodic => "aperiodic".into(),
         }
     }
@@ -50,16 +46,14 @@ pub fn period(points: &[[f64; 2]], rel_tol: f64, max_period: usize) -> Option<us
     })
 }
 
-/// Classifies a Poincare set, with the largest Lyapunov exponent (1/s) if one was computed.
-/// A positive exponent must exceed `chaos_threshold` to count as chaos.
-pub fn classify(points: &[[f64; 2]], exponent: Option<f64>, chaos_threshold: f64) -> ResponseKind {
+/// Classifies a Poincare set by its period alone: period-n when every point returns to
+/// within 1e-4 of the set's size after n <= 12 revolutions (with at least 3 n + 1 points),
+/// aperiodic otherwise. The largest Lyapunov exponent, when computed, is reported beside
+/// this ([`super::lyapunov::LyapunovVerdict`]) and does not change it.
+pub fn classify(points: &[[f64; 2]]) -> ResponseKind {
     match period(points, 1e-4, 12) {
         Some(n) => ResponseKind::Periodic { n },
-        None => match exponent {
-            Some(l) if l > chaos_threshold => ResponseKind::Chaotic,
-            Some(_) => ResponseKind::QuasiPeriodic,
-            None => ResponseKind::Aperiodic,
-        },
+        None => ResponseKind::Aperiodic,
     }
 }
 
@@ -95,7 +89,7 @@ mod tests {
         let pts: Vec<[f64; 2]> = (0..60)
             .map(|k| if k % 2 == 0 { [1.0, 0.5] } else { [-0.3, 0.8] })
             .collect();
-        assert_eq!(classify(&pts, None, 0.0), ResponseKind::Periodic { n: 2 });
+        assert_eq!(classify(&pts), ResponseKind::Periodic { n: 2 });
     }
 
     #[test]
@@ -108,12 +102,21 @@ mod tests {
             (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         let pts: Vec<[f64; 2]> = (0..400).map(|_| [u(), u()]).collect();
-        let kind = classify(&pts, None, 0.0);
+        let kind = classify(&pts);
         assert_eq!(kind, ResponseKind::Aperiodic);
-        assert!(!matches!(
-            classify(&pts, Some(1.0), 0.0),
-            ResponseKind::Periodic { .. }
-        ));
+    }
+
+    #[test]
+    fn classification_is_the_same_with_and_without_the_exponent() {
+        let pts: Vec<[f64; 2]> = (0..300)
+            .map(|k| {
+                let a = k as f64 * 2.0 * std::f64::consts::PI * 0.618_034;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        // A quasi-periodic set (an irrational rotation on a circle) is aperiodic by its
+        // period; before, an exponent of -5 1/s made it quasi-periodic and none aperiodic.
+        assert_eq!(classify(&pts), ResponseKind::Aperiodic);
     }
 
     #[test]

@@ -19,11 +19,55 @@ pub trait Twin: OdeSystem {
     }
 }
 
+/// What an estimate says about the largest exponent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LyapunovVerdict {
+    /// Converged above the threshold: chaos.
+    Positive,
+    /// Converged below minus the threshold: a stable (periodic) response.
+    Negative,
+    /// Within the threshold of zero, or not converged (Benettin's running mean of a zero
+    /// exponent decays like 1/t and never settles): quasi-periodic, or undecided.
+    ConsistentWithZero,
+}
+
+impl LyapunovVerdict {
+    /// In words.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Positive => "positive (chaotic)",
+            Self::Negative => "negative (stable)",
+            Self::ConsistentWithZero => "consistent with zero",
+        }
+    }
+}
+
+/// The verdict on a running estimate: converged when the estimate at the end differs from
+/// the one at half the time by at most 20 % of itself, and then positive or negative when
+/// beyond `threshold` (1 / time unit) of zero; consistent with zero otherwise.
+pub fn verdict(history: &[(f64, f64)], threshold: f64) -> LyapunovVerdict {
+    let (Some(&(_, end)), Some(&(_, half))) = (history.last(), history.get(history.len() / 2))
+    else {
+        return LyapunovVerdict::ConsistentWithZero;
+    };
+    let converged = end.is_finite() && (end - half).abs() <= 0.2 * end.abs();
+    if converged && end > threshold {
+        LyapunovVerdict::Positive
+    } else if converged && end < -threshold {
+        LyapunovVerdict::Negative
+    } else {
+        LyapunovVerdict::ConsistentWithZero
+    }
+}
+
 /// The estimate and how it converged.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct LyapunovEstimate {
-    /// Largest Lyapunov exponent (1 / time unit).
+    /// Largest Lyapunov exponent (1 / time unit): the running estimate at the end.
     pub exponent: f64,
+    /// What it says: see [`verdict`] (filled by the caller that knows the threshold).
+    pub verdict: LyapunovVerdict,
     /// (time, running estimate) after each renormalisation.
     pub history: Vec<(f64, f64)>,
 }
@@ -112,7 +156,11 @@ pub fn largest_exponent<T: Twin>(
         history.push((t_stop, sum / (t_stop - t0)));
     }
     let exponent = history.last().map_or(f64::NAN, |h| h.1);
-    Ok(LyapunovEstimate { exponent, history })
+    Ok(LyapunovEstimate {
+        exponent,
+        verdict: verdict(&history, 0.0),
+        history,
+    })
 }
 
 #[cfg(test)]
@@ -215,6 +263,18 @@ mod tests {
             "copy b kept its mode across the renormalisation"
         );
         assert_eq!(twin.above, [true, true]);
+    }
+
+    #[test]
+    fn an_estimate_decaying_like_one_over_t_is_consistent_with_zero() {
+        let decaying: Vec<(f64, f64)> = (1..=200).map(|k| (k as f64, 30.0 / k as f64)).collect();
+        assert_eq!(verdict(&decaying, 0.1), LyapunovVerdict::ConsistentWithZero);
+        let chaotic: Vec<(f64, f64)> = (1..=200)
+            .map(|k| (k as f64, 2.0 + 1.0 / k as f64))
+            .collect();
+        assert_eq!(verdict(&chaotic, 0.1), LyapunovVerdict::Positive);
+        let stable: Vec<(f64, f64)> = (1..=200).map(|k| (k as f64, -3.0)).collect();
+        assert_eq!(verdict(&stable, 0.1), LyapunovVerdict::Negative);
     }
 
     #[test]

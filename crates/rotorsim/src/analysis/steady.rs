@@ -215,7 +215,12 @@ pub fn run_steady(
     } else {
         None
     };
-    let response = classify(&pts, lyapunov.as_ref().map(|l| l.exponent), 0.05 * f_rot);
+    // The chaos threshold: 5 % of the rotation frequency (1/s).
+    let lyapunov = lyapunov.map(|mut l| {
+        l.verdict = super::lyapunov::verdict(&l.history, 0.05 * f_rot);
+        l
+    });
+    let response = classify(&pts);
     Ok(SteadyResult {
         speed_rpm: opts.speed_rpm,
         rotation_hz: f_rot,
