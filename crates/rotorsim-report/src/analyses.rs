@@ -288,10 +288,15 @@ pub fn write_sweep(
     dir: &Path,
 ) -> Result<(), PaperError> {
     std::fs::create_dir_all(dir).map_err(io(dir))?;
-    let mut csv = String::from("parameter,x_m,y_m,response,outcome\n");
+    let mut csv = String::from("parameter,x_m,y_m,response,outcome,lyapunov_1_s\n");
     for p in points {
+        // An exponent not asked for (or not computed) is an empty field, never NaN.
+        let l = p
+            .lyapunov_1_s
+            .filter(|l| l.is_finite())
+            .map_or(String::new(), |l| format!("{l:e}"));
         for (x, y) in &p.section {
-            let _ = writeln!(csv, "{},{x:e},{y:e},{},{}", p.value, p.response, p.outcome);
+            let _ = writeln!(csv, "{},{x:e},{y:e},{},{},{l}", p.value, p.response, p.outcome);
         }
     }
     write_atomic(&dir.join("bifurcation.csv"), csv.as_bytes())?;
