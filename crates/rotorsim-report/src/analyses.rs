@@ -296,7 +296,11 @@ pub fn write_sweep(
             .filter(|l| l.is_finite())
             .map_or(String::new(), |l| format!("{l:e}"));
         for (x, y) in &p.section {
-            let _ = writeln!(csv, "{},{x:e},{y:e},{},{},{l}", p.value, p.response, p.outcome);
+            let _ = writeln!(
+                csv,
+                "{},{x:e},{y:e},{},{},{l}",
+                p.value, p.response, p.outcome
+            );
         }
     }
     write_atomic(&dir.join("bifurcation.csv"), csv.as_bytes())?;
