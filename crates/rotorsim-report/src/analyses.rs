@@ -118,14 +118,22 @@ pub fn write_steady(
         render_line_chart(
             &LineChart {
                 title: title(&format!(
-                    "largest Lyapunov exponent, converging to {:.4} 1/s",
-                    l.exponent
+                    "largest Lyapunov exponent: {:.4} 1/s at the end, {}",
+                    l.exponent,
+                    l.verdict.label()
                 )),
-                x_label: "t (s)".into(),
+                // On log time a zero exponent's 1/t decay is a straight fall, a converged one
+                // a plateau.
+                x_label: "log10 of the time since the estimate began (s)".into(),
                 y_label: "running estimate (1/s)".into(),
                 series: vec![Series {
                     label: "estimate".into(),
-                    points: l.history.clone(),
+                    points: l
+                        .history
+                        .iter()
+                        .filter(|&&(t, _)| t > r.summary.stop_time_s)
+                        .map(|&(t, v)| ((t - r.summary.stop_time_s).log10(), v))
+                        .collect(),
                     color: (214, 39, 40),
                 }],
                 marks_x: Vec::new(),
@@ -149,6 +157,15 @@ pub enum SweepParameter {
 }
 
 impl SweepParameter {
+    /// The name on the command line and in folder names: speed, clearance, friction.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Speed => "speed",
+            Self::Clearance => "clearance",
+            Self::Friction => "friction",
+        }
+    }
+
     /// Axis label with unit.
     pub fn label(self) -> &'static str {
         match self {
@@ -172,6 +189,8 @@ pub struct SweepPoint {
     pub section: Vec<(f64, f64)>,
     /// Contacts in the record.
     pub contacts: usize,
+    /// The largest Lyapunov exponent (1/s), if asked for and computed.
+    pub lyapunov_1_s: Option<f64>,
 }
 
 fn point_file(base: &CaseFile, param: SweepParameter, value: f64) -> CaseFile {
@@ -204,6 +223,11 @@ pub fn sweep(
 ) -> Result<Vec<SweepPoint>, CaseError> {
     let one = |value: f64, initial| -> Result<(SweepPoint, SteadyResult), CaseError> {
         let mut o = opts.clone();
+        if o.interrupt
+            .is_some_and(|f| f.load(std::sync::atomic::Ordering::Relaxed))
+        {
+            o.lyapunov = false;
+        }
         if param == SweepParameter::Speed {
             o.speed_rpm = value;
         }
@@ -215,6 +239,7 @@ pub fn sweep(
             outcome: r.summary.outcome.clone(),
             section: r.poincare.iter().map(|q| (q.x_m, q.y_m)).collect(),
             contacts: r.record_contacts,
+            lyapunov_1_s: r.lyapunov.as_ref().map(|l| l.exponent),
         };
         Ok((p, r))
     };
@@ -235,6 +260,26 @@ pub fn sweep(
     }
 }
 
+/// Checks that `dir` holds no results of another sweep (another case or parameter, as
+/// recorded in its `bifurcation.json`); returns the message to show if it does.
+pub fn other_sweep_in(dir: &Path, name: &str, param: SweepParameter) -> Option<String> {
+    let text = std::fs::read_to_string(dir.join("bifurcation.json")).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+    let field = |k: &str| {
+        v.get(k)
+            .and_then(|c| c.as_str())
+            .unwrap_or("unknown")
+            .to_string()
+    };
+    let (case, parameter) = (field("case"), field("parameter"));
+    (case != name || parameter != param.name()).then(|| {
+        format!(
+            "{} holds the {parameter} sweep of case `{case}`; choose another directory or pass --force",
+            dir.display()
+        )
+    })
+}
+
 /// Writes `bifurcation.csv` (one row per Poincare sample) and the diagram of X at the section.
 pub fn write_sweep(
     points: &[SweepPoint],
@@ -243,19 +288,36 @@ pub fn write_sweep(
     dir: &Path,
 ) -> Result<(), PaperError> {
     std::fs::create_dir_all(dir).map_err(io(dir))?;
-    let mut csv = String::from("parameter,x_m,y_m,response,outcome\n");
+    let mut csv = String::from("parameter,x_m,y_m,response,outcome,lyapunov_1_s\n");
     for p in points {
+        // An exponent not asked for (or not computed) is an empty field, never NaN.
+        let l = p
+            .lyapunov_1_s
+            .filter(|l| l.is_finite())
+            .map_or(String::new(), |l| format!("{l:e}"));
         for (x, y) in &p.section {
-            let _ = writeln!(csv, "{},{x:e},{y:e},{},{}", p.value, p.response, p.outcome);
+            let _ = writeln!(
+                csv,
+                "{},{x:e},{y:e},{},{},{l}",
+                p.value, p.response, p.outcome
+            );
         }
     }
     write_atomic(&dir.join("bifurcation.csv"), csv.as_bytes())?;
-    let json = serde_json::to_string_pretty(
-        &points
+    let json = serde_json::to_string_pretty(&serde_json::json!({
+        "case": name,
+        "parameter": param.name(),
+        "points": points
             .iter()
-            .map(|p| (p.value, &p.response, &p.outcome, p.contacts))
+            .map(|p| serde_json::json!({
+                "value": p.value,
+                "response": p.response,
+                "outcome": p.outcome,
+                "contacts": p.contacts,
+                "lyapunov_1_s": p.lyapunov_1_s,
+            }))
             .collect::<Vec<_>>(),
-    )
+    }))
     .map_err(|e| PaperError::Io {
         path: "bifurcation.json".into(),
         source: std::io::Error::other(e),
