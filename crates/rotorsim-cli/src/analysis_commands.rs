@@ -244,7 +244,8 @@ pub(crate) fn waterfall(a: CaseArgs) -> anyhow::Result<ExitCode> {
     };
     let mut sink = rotorsim::simulate::MemorySink::default();
     let s = simulate::run(&case, &mut sink, control)?.summary;
-    if sink.samples.len() < window {
+    let samples = sink.samples();
+    if samples.len() < window {
         eprintln!(
             "{}: the run ended at t = {} s ({}), before one waterfall window of {window_s} s; nothing written",
             if raised(interrupt) { "interrupted" } else { "error" },
@@ -258,9 +259,8 @@ pub(crate) fn waterfall(a: CaseArgs) -> anyhow::Result<ExitCode> {
             code
         });
     }
-    let f_max = 4.0 * sink.samples.iter().fold(0.0f64, |m, r| m.max(r.speed_rpm)) / 60.0;
-    let w =
-        rotorsim::analysis::waterfall::waterfall(&sink.samples, window, window / 4, f_max.max(1.0));
+    let f_max = 4.0 * samples.iter().fold(0.0f64, |m, r| m.max(r.speed_rpm)) / 60.0;
+    let w = rotorsim::analysis::waterfall::waterfall(&samples, window, window / 4, f_max.max(1.0));
     let dir = a
         .out
         .clone()

@@ -78,7 +78,7 @@ fn steady_sweep_and_waterfall_write_their_data_and_plots() {
     let case = Case::from_file(&f, "test").expect("valid");
     let mut sink = MemorySink::default();
     simulate::run(&case, &mut sink, RunControl::default()).expect("run");
-    let w = waterfall(&sink.samples, 500, 125, 100.0);
+    let w = waterfall(&sink.samples(), 500, 125, 100.0);
     assert!(w.time_s.len() > 10);
     let last = w.amplitude_m.last().expect("rows");
     let k = (0..last.len())

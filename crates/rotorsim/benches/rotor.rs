@@ -12,8 +12,8 @@ use std::time::Instant;
 /// Discards the records (the run's own cost is measured, not the disk's).
 struct Discard;
 impl RecordSink for Discard {
-    fn sample(&mut self, s: &rotorsim::simulate::Sample) -> std::io::Result<()> {
-        black_box(s);
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
+        black_box(row);
         Ok(())
     }
     fn contact(&mut self, c: &rotorsim::simulate::ContactRecord) -> std::io::Result<()> {

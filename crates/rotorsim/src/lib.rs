@@ -1,13 +1,14 @@
 //! rotorsim: transient torsional-lateral dynamics of unbalanced rotors with rotor-to-stator
 //! rub, during start-up through a critical speed.
 //!
-//! Data flow: case file ([`case::CaseFile`]) -> validated [`case::Case`] ->
-//! [`model::RotorSystem`] -> [`simulate::run`] (driver loop with contact switching, stop rules
-//! and energy audit over the `ode` integrators) -> time series, contact log and
-//! [`simulate::Summary`].
+//! Data flow: case file ([`case::CaseFile`]) -> validated [`case::Case`] -> a model
+//! implementing [`interface::Model`] (the paper's 4-DOF rotor is [`model::RotorSystem`]) ->
+//! [`simulate::run_model`] (driver loop with contact switching, stop rules and energy audit
+//! over the `ode` integrators) -> recorded rows, contact log and [`simulate::Summary`].
 
 pub mod analysis;
 pub mod case;
+pub mod interface;
 pub mod model;
 pub mod output;
 pub mod simulate;

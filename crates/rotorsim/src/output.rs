@@ -1,7 +1,8 @@
 //! Writing a run's results: files are written under temporary names and renamed when
 //! complete, so that no truncated file ever carries a final name.
 
-use crate::simulate::{ContactRecord, RecordSink, Sample, Summary};
+use crate::interface::{Column, StatorInfo};
+use crate::simulate::{write_csv_row, ContactRecord, RecordSink, Summary};
 use std::fs::{self, File};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -77,24 +78,28 @@ pub struct FileSink {
     dir: PathBuf,
     timeseries: BufWriter<File>,
     contacts: BufWriter<File>,
+    /// The recorded columns, from [`RecordSink::begin`].
+    columns: Vec<Column>,
+    /// Stator labels, when the model names its stators (a `stator` column in contacts.csv).
+    stator_labels: Option<Vec<String>>,
     /// Reused row buffer.
     line: String,
 }
 
 impl FileSink {
-    /// Opens the temporary files in `dir` and writes their headers.
+    /// Opens the temporary files in `dir`; their headers follow at [`RecordSink::begin`].
     pub fn create(dir: &Path) -> Result<Self, OutputError> {
-        let open = |name: &str, header: &str| -> Result<BufWriter<File>, OutputError> {
+        let open = |name: &str| -> Result<BufWriter<File>, OutputError> {
             let path = temp_name(&dir.join(name));
             let f = File::create(&path).map_err(io_err(&path))?;
-            let mut w = BufWriter::with_capacity(1 << 16, f);
-            writeln!(w, "{header}").map_err(io_err(&path))?;
-            Ok(w)
+            Ok(BufWriter::with_capacity(1 << 16, f))
         };
         Ok(Self {
             dir: dir.to_path_buf(),
-            timeseries: open("timeseries.csv", Sample::CSV_HEADER)?,
-            contacts: open("contacts.csv", ContactRecord::CSV_HEADER)?,
+            timeseries: open("timeseries.csv")?,
+            contacts: open("contacts.csv")?,
+            columns: Vec::new(),
+            stator_labels: None,
             line: String::with_capacity(256),
         })
     }
@@ -124,13 +129,31 @@ impl FileSink {
 }
 
 impl RecordSink for FileSink {
-    fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
+    fn begin(&mut self, columns: &[Column], stators: &[StatorInfo]) -> std::io::Result<()> {
+        self.columns = columns.to_vec();
+        let names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
+        writeln!(self.timeseries, "{}", names.join(","))?;
+        let named = stators.iter().any(|s| !s.label.is_empty());
+        self.stator_labels = named.then(|| stators.iter().map(|s| s.label.clone()).collect());
+        let header = if named {
+            ContactRecord::CSV_HEADER_WITH_STATOR
+        } else {
+            ContactRecord::CSV_HEADER
+        };
+        writeln!(self.contacts, "{header}")
+    }
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
         self.line.clear();
-        s.write_csv(&mut self.line);
+        write_csv_row(&self.columns, row, &mut self.line);
         self.line.push('\n');
         self.timeseries.write_all(self.line.as_bytes())
     }
     fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()> {
-        writeln!(self.contacts, "{}", c.csv_row())
+        let label = self
+            .stator_labels
+            .as_ref()
+            .and_then(|l| l.get(c.stator))
+            .map(String::as_str);
+        writeln!(self.contacts, "{}", c.csv_row_labelled(label))
     }
 }

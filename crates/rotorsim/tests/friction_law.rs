@@ -45,7 +45,7 @@ fn sliding_law_equals_the_paper_law_while_the_rim_slides_forward() {
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
     assert!(rel(sliding.r_max_m, paper.r_max_m) < 1e-12);
     assert!(rel(sliding.energy.friction_work_j, paper.energy.friction_work_j) < 1e-12);
-    assert_eq!(paper_rows.samples.len(), sliding_rows.samples.len());
+    assert_eq!(paper_rows.samples().len(), sliding_rows.samples().len());
     assert!(paper.warnings.iter().all(|w| !w.contains("v_rel < 0")));
 }
 
@@ -67,7 +67,7 @@ fn sliding_law_never_does_positive_work_when_the_sliding_reverses() {
     let (paper, paper_rows) = run(&raised(FrictionLawName::Paper));
     let (sliding, sliding_rows) = run(&raised(FrictionLawName::Sliding));
     let reversed = |rows: &MemorySink| {
-        rows.samples
+        rows.samples()
             .iter()
             .filter(|r| r.in_contact && friction_times_sliding(r, disk_radius) < 0.0)
             .count()

@@ -183,7 +183,7 @@ fn arbitrary_case_text_and_overrides_never_panic() {
                 summary.outcome_description
             );
             assert!(
-                sink.samples
+                sink.samples()
                     .iter()
                     .all(|s| s.r_m.is_finite() && s.speed_rpm.is_finite() && s.psi_rad.is_finite()),
                 "non-finite record ({}) for case text:\n{text}\nwith --set {sets:?}",

@@ -23,7 +23,7 @@ fn contact_still_closed_at_the_stop_counts_in_the_maxima() {
     );
     let force_end = st.stiffness_n_per_m * pen_end;
     let grid_max = sink
-        .samples
+        .samples()
         .iter()
         .map(|x| x.normal_force_n)
         .fold(0.0, f64::max);

@@ -167,7 +167,7 @@ fn very_stiff_torsion_reproduces_the_lateral_model() {
         let case = Case::from_file(&f, "test").expect("valid");
         let mut sink = MemorySink::default();
         let res = simulate::run(&case, &mut sink, RunControl::default()).expect("run");
-        (sink.samples, res.summary)
+        (sink.samples(), res.summary)
     };
     let (lt, lt_sum) = run(ModelName::LateralTorsional);
     let (lat, lat_sum) = run(ModelName::Lateral);
@@ -226,7 +226,7 @@ fn rub_run_balances_energy_and_friction_slows_the_rotor() {
     );
     // Every recorded value is finite.
     assert!(sink
-        .samples
+        .samples()
         .iter()
         .all(|r| r.r_m.is_finite() && r.speed_rpm.is_finite()));
 }

@@ -4,6 +4,7 @@
 use super::PaperError;
 use rayon::prelude::*;
 use rotorsim::case::{Case, CaseFile};
+use rotorsim::interface::{Column, StatorInfo};
 use rotorsim::output::{prepare_dir, FileSink};
 use rotorsim::simulate::{self, ContactRecord, RecordSink, RunControl, Sample, Summary};
 use std::path::Path;
@@ -38,12 +39,19 @@ struct Collect {
 }
 
 impl RecordSink for Collect {
-    fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
+    fn begin(&mut self, columns: &[Column], stators: &[StatorInfo]) -> std::io::Result<()> {
+        match &mut self.file {
+            Some(f) => f.begin(columns, stators),
+            None => Ok(()),
+        }
+    }
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
         if let Some(f) = &mut self.file {
-            f.sample(s)?;
+            f.row(row)?;
         }
         if self.keep_samples {
-            self.samples.push(*s);
+            // The paper's cases are the 4-DOF rotor, whose rows are samples.
+            self.samples.push(Sample::from_row(row));
         }
         Ok(())
     }

@@ -81,7 +81,7 @@ pub struct SteadyResult {
     pub summary: Summary,
     /// State at the end (for continuation).
     #[serde(skip)]
-    pub final_state: [f64; state::LEN],
+    pub final_state: Vec<f64>,
 }
 
 /// The case `base` at a constant prescribed speed, long enough for the transient and the record.
@@ -108,9 +108,9 @@ struct After {
 }
 
 impl RecordSink for After {
-    fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
-        if s.t_s >= self.t0 {
-            self.samples.push(*s);
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
+        if row[0] >= self.t0 {
+            self.samples.push(Sample::from_row(row));
         }
         Ok(())
     }
@@ -127,7 +127,7 @@ impl RecordSink for After {
 pub fn run_steady(
     base: &CaseFile,
     opts: &SteadyOptions,
-    initial: Option<[f64; state::LEN]>,
+    initial: Option<Vec<f64>>,
 ) -> Result<SteadyResult, CaseError> {
     if !opts.section_rad.is_finite() {
         return Err(CaseError::Invalid {
@@ -292,7 +292,7 @@ impl Twin for RotorTwin {
 /// psi and psi' likewise with omega_T; the prescribed rotation and the energy audit are left out.
 fn rotor_lyapunov(
     case: &Case,
-    y: &[f64; state::LEN],
+    y: &[f64],
     t0: f64,
     f_rot: f64,
     revs: usize,

@@ -4,6 +4,7 @@
 use super::drive::DrivePhase;
 use super::equations::{EquationsOfMotion, GeneralizedForces};
 use super::rub::ContactForce;
+use crate::interface::{ProbeInfo, StatorInfo};
 use ode::OdeSystem;
 
 /// Layout of the state vector.
@@ -84,6 +85,21 @@ pub struct RotorSystem {
     pub drive_phase: DrivePhase,
     /// Rotor angle of the Poincare section (rad), if one is wanted.
     pub poincare_section_rad: Option<f64>,
+    /// The one probe, the disk centre.
+    pub(crate) probes: Vec<ProbeInfo>,
+    /// The stator, if any, as the driver sees it.
+    pub(crate) stators: Vec<StatorInfo>,
+    /// What the model watches while running (see [`crate::interface::Model::observe`]).
+    pub(crate) watch: Watch,
+}
+
+/// The 4-DOF model's own watch over a run: where its equations stop holding.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Watch {
+    /// The first time the rim slid backward in contact under eq (24) as printed.
+    pub(crate) reverse_sliding_at: Option<f64>,
+    /// Largest |psi| seen at accepted steps and events (rad).
+    pub(crate) psi_max_rad: f64,
 }
 
 /// Splits a state vector into q and q'.
@@ -96,12 +112,28 @@ impl RotorSystem {
     /// The system at t = 0: contact open, drive in its initial phase.
     pub fn new(eom: EquationsOfMotion, runaway_clearance_multiple: f64) -> Self {
         let drive_phase = eom.drive.phase_at(0.0);
+        let stators = eom
+            .params
+            .stator
+            .iter()
+            .map(|s| StatorInfo {
+                label: String::new(),
+                probe: 0,
+                clearance_m: s.clearance_m,
+                stiffness_n_per_m: s.stiffness_n_per_m,
+            })
+            .collect();
         Self {
             eom,
             contact_closed: false,
             runaway_clearance_multiple,
             drive_phase,
             poincare_section_rad: None,
+            probes: vec![ProbeInfo {
+                label: "disk".into(),
+            }],
+            stators,
+            watch: Watch::default(),
         }
     }
 

@@ -2,12 +2,14 @@
 //! release, records the 1 ms grid from the dense output, applies the stop rules, and keeps the
 //! energy audit.
 
+mod bookkeeping;
 mod driver;
 mod outcome;
 mod record;
 mod summary;
 
-pub use driver::{run, PoincarePoint, Progress, RunControl, RunResult};
+pub use crate::interface::EnergyAudit;
+pub use driver::{run, run_model, PoincarePoint, Progress, RunControl, RunResult, RunSettings};
 pub use outcome::Outcome;
-pub use record::{ContactRecord, MemorySink, RecordSink, Sample, Whirl};
-pub use summary::{EnergyAudit, SolverReport, Summary};
+pub use record::{write_csv_row, ContactRecord, MemorySink, RecordSink, Sample, Whirl};
+pub use summary::{ProbeSummary, SolverReport, Summary};

@@ -1,5 +1,6 @@
 //! What the driver records: grid samples and contacts, handed to a sink as they happen.
 
+use crate::interface::{Column, ColumnKind, StatorInfo};
 use serde::Serialize;
 
 /// One row of the time series, on the output grid.
@@ -39,8 +40,42 @@ impl Sample {
     /// CSV header, in field order.
     pub const CSV_HEADER: &'static str = "t_s,theta_rad,speed_rpm,psi_rad,psi_dot_rad_s,x_m,y_m,x_dot_m_s,y_dot_m_s,r_m,in_contact,normal_force_n,motor_torque_nm,friction_torque_nm";
 
+    /// The 4-DOF rotor's recorded columns, in [`Sample`] field order.
+    pub fn columns() -> Vec<Column> {
+        Self::CSV_HEADER
+            .split(',')
+            .map(|n| {
+                if n == "in_contact" {
+                    Column::flag(n)
+                } else {
+                    Column::real(n)
+                }
+            })
+            .collect()
+    }
+
+    /// The sample of a row recorded in [`Sample::columns`] order.
+    pub fn from_row(v: &[f64]) -> Self {
+        Self {
+            t_s: v[0],
+            theta_rad: v[1],
+            speed_rpm: v[2],
+            psi_rad: v[3],
+            psi_dot_rad_s: v[4],
+            x_m: v[5],
+            y_m: v[6],
+            x_dot_m_s: v[7],
+            y_dot_m_s: v[8],
+            r_m: v[9],
+            in_contact: v[10] != 0.0,
+            normal_force_n: v[11],
+            motor_torque_nm: v[12],
+            friction_torque_nm: v[13],
+        }
+    }
+
     /// The numbers of the row in CSV order, `in_contact` as 0 or 1.
-    fn values(&self) -> [f64; 14] {
+    pub fn values(&self) -> [f64; 14] {
         [
             self.t_s,
             self.theta_rad,
@@ -73,17 +108,7 @@ impl Sample {
 
     /// Appends the row as CSV (no line end) to `out`.
     pub fn write_csv(&self, out: &mut String) {
-        let mut buf = ryu::Buffer::new();
-        for (i, v) in self.values().iter().enumerate() {
-            if i > 0 {
-                out.push(',');
-            }
-            if i == 10 {
-                out.push(if self.in_contact { '1' } else { '0' });
-            } else {
-                out.push_str(buf.format(*v));
-            }
-        }
+        write_csv_row(&Self::columns(), &self.values(), out);
     }
 }
 
@@ -112,6 +137,9 @@ impl Whirl {
 /// One closed contact, from onset to release (both located as events).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ContactRecord {
+    /// Index of the stator in the model's list.
+    #[serde(skip)]
+    pub stator: usize,
     /// Onset time (s).
     pub start_s: f64,
     /// Release time (s); the stop time if the run ended in contact.
@@ -131,6 +159,18 @@ impl ContactRecord {
     pub const CSV_HEADER: &'static str =
         "start_s,end_s,speed_rpm,max_penetration_m,max_normal_force_n,whirl";
 
+    /// CSV header with a leading stator column, for models that name their stators.
+    pub const CSV_HEADER_WITH_STATOR: &'static str =
+        "stator,start_s,end_s,speed_rpm,max_penetration_m,max_normal_force_n,whirl";
+
+    /// The row as CSV, after the stator's label and a comma when `label` is given.
+    pub fn csv_row_labelled(&self, label: Option<&str>) -> String {
+        match label {
+            Some(l) => format!("{l},{}", self.csv_row()),
+            None => self.csv_row(),
+        }
+    }
+
     /// The row as CSV.
     pub fn csv_row(&self) -> String {
         format!(
@@ -148,10 +188,29 @@ impl ContactRecord {
     }
 }
 
+/// Writes one recorded row as CSV (no line end) to `out`: reals in shortest round-trip form,
+/// flags as 0 or 1.
+pub fn write_csv_row(columns: &[Column], row: &[f64], out: &mut String) {
+    let mut buf = ryu::Buffer::new();
+    for (i, (c, v)) in columns.iter().zip(row).enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        match c.kind {
+            ColumnKind::Flag => out.push(if *v != 0.0 { '1' } else { '0' }),
+            ColumnKind::Real => out.push_str(buf.format(*v)),
+        }
+    }
+}
+
 /// Where recorded data goes as it is produced (a file writer, memory, ...).
 pub trait RecordSink {
-    /// A grid sample.
-    fn sample(&mut self, s: &Sample) -> std::io::Result<()>;
+    /// The run's columns and stators, before any row.
+    fn begin(&mut self, _columns: &[Column], _stators: &[StatorInfo]) -> std::io::Result<()> {
+        Ok(())
+    }
+    /// A recorded row, one value per column.
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()>;
     /// A finished contact.
     fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()>;
 }
@@ -159,15 +218,52 @@ pub trait RecordSink {
 /// Keeps everything in memory (tests, analyses of short runs).
 #[derive(Debug, Default, Clone)]
 pub struct MemorySink {
-    /// Grid samples.
-    pub samples: Vec<Sample>,
+    /// The recorded columns.
+    pub columns: Vec<Column>,
+    /// The rows, one after another (`columns.len()` values each).
+    pub values: Vec<f64>,
     /// Contacts.
     pub contacts: Vec<ContactRecord>,
 }
 
+impl MemorySink {
+    /// Number of recorded rows.
+    pub fn len(&self) -> usize {
+        self.values.len() / self.columns.len().max(1)
+    }
+
+    /// Whether nothing was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// The rows.
+    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
+        self.values.chunks(self.columns.len().max(1))
+    }
+
+    /// The values of column `name`, if there is one.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.columns.iter().position(|c| c.name == name)?;
+        Some(self.rows().map(|r| r[i]).collect())
+    }
+
+    /// The rows as the 4-DOF rotor's [`Sample`]s (empty for a model with other columns).
+    pub fn samples(&self) -> Vec<Sample> {
+        if self.columns != Sample::columns() {
+            return Vec::new();
+        }
+        self.rows().map(Sample::from_row).collect()
+    }
+}
+
 impl RecordSink for MemorySink {
-    fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
-        self.samples.push(*s);
+    fn begin(&mut self, columns: &[Column], _stators: &[StatorInfo]) -> std::io::Result<()> {
+        self.columns = columns.to_vec();
+        Ok(())
+    }
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
+        self.values.extend_from_slice(row);
         Ok(())
     }
     fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()> {

@@ -1,53 +1,8 @@
 //! The run summary written to `summary.json`.
 
 use super::outcome::Outcome;
+use crate::interface::EnergyAudit;
 use serde::Serialize;
-
-/// Energy audit at the stop time (J). The balance: kinetic + strain - initial energy =
-/// motor work - dissipated + cross-coupling work + friction work + residual.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct EnergyAudit {
-    /// Work done by the motor.
-    pub motor_work_j: f64,
-    /// Kinetic energy, eq (8).
-    pub kinetic_j: f64,
-    /// Shaft strain energy, eq (9), plus contact spring energy if the contact is closed.
-    pub strain_j: f64,
-    /// Energy dissipated by bearing and torsional damping.
-    pub dissipated_j: f64,
-    /// Of which by the direct bearing damping.
-    pub bearing_dissipated_j: f64,
-    /// Of which by the torsional damping.
-    pub torsional_dissipated_j: f64,
-    /// Work done on the rotor by the bearing cross-coupled stiffness.
-    pub cross_coupling_work_j: f64,
-    /// Work done on the rotor by rub friction (negative: dissipated).
-    pub friction_work_j: f64,
-    /// What the balance leaves over: a measure of integration error.
-    pub residual_j: f64,
-    /// The vibration energy scale the residual is to be judged against (J): the largest of
-    /// the lateral kinetic energy 0.5 (M + m_u) |Z'|^2, the torsional kinetic energy
-    /// 0.5 J_D' psi'^2, the strain energy and each dissipated or worked term. The rigid-body
-    /// spin energy is left out: it is many orders larger and would hide the vibration terms.
-    pub vibration_scale_j: f64,
-}
-
-impl EnergyAudit {
-    /// The smallest audited term that is not zero (J): a residual must stay well below it for
-    /// the balance to see that term at all.
-    pub fn smallest_audited_term_j(&self) -> Option<f64> {
-        [
-            self.bearing_dissipated_j,
-            self.torsional_dissipated_j,
-            self.cross_coupling_work_j,
-            self.friction_work_j,
-        ]
-        .into_iter()
-        .map(f64::abs)
-        .filter(|&v| v > 0.0)
-        .min_by(f64::total_cmp)
-    }
-}
 
 /// What the integrator did.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -113,8 +68,25 @@ pub struct Summary {
     pub samples: u64,
     /// Warnings about the case.
     pub warnings: Vec<String>,
-    /// State at the stop time: theta, psi, X, Y (rad, rad, m, m) and their rates.
-    pub final_state: [f64; 8],
+    /// State at the stop time: for the 4-DOF rotor theta, psi, X, Y (rad, rad, m, m) and
+    /// their rates.
+    pub final_state: Vec<f64>,
+    /// R_max with its time and speed at each probe (the first is the one the top-level
+    /// `r_max_m` keys report).
+    pub probes: Vec<ProbeSummary>,
     /// rotorsim version.
     pub version: String,
+}
+
+/// The largest deflection at one probe.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ProbeSummary {
+    /// The probe's name.
+    pub probe: String,
+    /// Largest radial deflection (m), located on the dense output.
+    pub r_max_m: f64,
+    /// When it occurred (s).
+    pub t_at_r_max_s: f64,
+    /// Rotor speed then (rpm).
+    pub speed_at_r_max_rpm: f64,
 }

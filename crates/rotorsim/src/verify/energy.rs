@@ -86,7 +86,7 @@ fn fine_rub_stretch() -> (CaseFile, Summary, MemorySink) {
     f.solver.output_step_s = 2e-6;
     let mut sink = MemorySink::default();
     let control = RunControl {
-        initial_state: Some(y0),
+        initial_state: Some(y0.to_vec()),
         ..RunControl::default()
     };
     let summary = match simulate::run(&case_of(&f), &mut sink, control) {
@@ -115,7 +115,7 @@ pub fn audited_terms_against_quadrature() -> Vec<CheckRow> {
     let whirl = |r: &Sample| r.x_m * r.y_dot_m_s - r.y_m * r.x_dot_m_s;
     let torque = p.rigid_inertia_kg_m2() * rpm_to_rad_s(file.drive.target_speed_rpm)
         / file.drive.ramp_time_s;
-    let samples = &sink.samples;
+    let samples = &sink.samples();
     let terms = [
         (
             "bearing dissipation",

@@ -209,7 +209,7 @@ pub fn cross_coupled_growth_rates() -> Vec<CheckRow> {
         y0[state::Y_DOT] = nu * r0;
         let mut sink = MemorySink::default();
         let control = RunControl {
-            initial_state: Some(y0),
+            initial_state: Some(y0.to_vec()),
             ..RunControl::default()
         };
         let s = match simulate::run(&case, &mut sink, control) {
@@ -217,7 +217,7 @@ pub fn cross_coupled_growth_rates() -> Vec<CheckRow> {
             Err(e) => panic!("memory sink cannot fail: {e}"),
         };
         let last = sink
-            .samples
+            .samples()
             .last()
             .map_or((f64::NAN, f64::NAN), |r| (r.t_s, r.r_m));
         let measured = (last.1 / r0).ln() / last.0;

@@ -12,7 +12,7 @@ pub use friction::sliding_law_converges;
 pub use linear::{cross_coupled_growth_rates, cross_coupled_onset_rad_s, eigenfrequencies};
 
 use crate::case::{paper_case, Case, CaseFile, DriveProfile, ModelName, PAPER_CASES};
-use crate::simulate::{self, ContactRecord, MemorySink, RecordSink, RunControl, Sample, Summary};
+use crate::simulate::{self, ContactRecord, MemorySink, RecordSink, RunControl, Summary};
 use crate::units::rpm_to_rad_s;
 
 /// One row of `verification.md`.
@@ -82,7 +82,7 @@ pub fn steady_unbalance(rpm: f64) -> CheckRow {
     let case = case_of(&f);
     let (_, sink) = run_memory(&case);
     let tail: Vec<f64> = sink
-        .samples
+        .samples()
         .iter()
         .filter(|s| s.t_s > 7.0)
         .map(|s| s.r_m)
@@ -181,17 +181,30 @@ pub fn abm_against_dop853(name: &str) -> CheckRow {
 
 /// Formats every recorded row as CSV, as `timeseries.csv` would hold it.
 #[derive(Default)]
-struct CsvBytes(Vec<u8>);
+struct CsvBytes {
+    columns: Vec<crate::interface::Column>,
+    bytes: Vec<u8>,
+}
 
 impl RecordSink for CsvBytes {
-    fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
-        self.0.extend_from_slice(s.csv_row().as_bytes());
-        self.0.push(b'\n');
+    fn begin(
+        &mut self,
+        columns: &[crate::interface::Column],
+        _stators: &[crate::interface::StatorInfo],
+    ) -> std::io::Result<()> {
+        self.columns = columns.to_vec();
+        Ok(())
+    }
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
+        let mut line = String::new();
+        crate::simulate::write_csv_row(&self.columns, row, &mut line);
+        self.bytes.extend_from_slice(line.as_bytes());
+        self.bytes.push(b'\n');
         Ok(())
     }
     fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()> {
-        self.0.extend_from_slice(c.csv_row().as_bytes());
-        self.0.push(b'\n');
+        self.bytes.extend_from_slice(c.csv_row().as_bytes());
+        self.bytes.push(b'\n');
         Ok(())
     }
 }
@@ -202,7 +215,7 @@ pub fn determinism() -> CheckRow {
     let once = |case: &Case| {
         let mut sink = CsvBytes::default();
         match simulate::run(case, &mut sink, RunControl::default()) {
-            Ok(_) => sink.0,
+            Ok(_) => sink.bytes,
             Err(e) => panic!("in-memory sink cannot fail: {e}"),
         }
     };

@@ -1,0 +1,244 @@
+//! The seam between the driver and the equations: what any rotor model offers so that one
+//! driver can run it, record it, stop it and audit its energy.
+//!
+//! The pattern is diffsol's problem / method / solution split. A model (the problem) is an
+//! [`ode::OdeSystem`] plus the meaning of its state and switching functions, given here by
+//! [`Model`]; the integrators of `ode` (the method) know nothing of rotors; the driver in
+//! `simulate` loops, switches contact modes at located events, applies the stop rules and
+//! hands rows and contacts to a `RecordSink` (the solution). A new model is a new type
+//! implementing [`Model`]: the driver, the records, the summary and the analyses need no edit.
+
+use ode::OdeSystem;
+use serde::Serialize;
+
+/// What a switching function means to the driver.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventRole {
+    /// Penetration R - Delta at stator `stator`: the contact closes where it rises through
+    /// zero and opens where it falls.
+    Contact {
+        /// Index into [`Model::stators`].
+        stator: usize,
+    },
+    /// R R' at probe `probe`: a local maximum of R where it falls through zero.
+    RadiusRate {
+        /// Index into [`Model::probes`].
+        probe: usize,
+    },
+    /// A torsional rate: an extremum of a torsional deflection where it crosses zero.
+    TorsionRate,
+    /// R - (runaway multiple) Delta at stator `stator`: the run stops where it rises.
+    Runaway {
+        /// Index into [`Model::stators`].
+        stator: usize,
+    },
+    /// sin(theta - theta_section): the rotor passes the Poincare section where it rises with
+    /// cos(theta - theta_section) > 0.
+    Section,
+    /// A switching function the driver does not act on (the model may use it itself).
+    Other,
+}
+
+/// A place on the rotor whose lateral motion is recorded and summarised.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ProbeInfo {
+    /// Its name in outputs (`disk` for the 4-DOF rotor, `node2` for a finite-element node).
+    pub label: String,
+}
+
+/// The motion at a probe.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ProbeState {
+    /// Deflection X (m).
+    pub x_m: f64,
+    /// Deflection Y (m).
+    pub y_m: f64,
+    /// Velocity X' (m/s).
+    pub x_dot_m_s: f64,
+    /// Velocity Y' (m/s).
+    pub y_dot_m_s: f64,
+    /// Spin of the rotor section there, theta' + psi' (rad/s).
+    pub spin_rad_s: f64,
+    /// Torsional deflection psi there (rad); 0 where torsion is not modelled.
+    pub psi_rad: f64,
+}
+
+impl ProbeState {
+    /// Radius R = |(X, Y)| (m).
+    pub fn radius_m(&self) -> f64 {
+        self.x_m.hypot(self.y_m)
+    }
+}
+
+/// A stator the rotor can rub.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StatorInfo {
+    /// Its name in outputs; empty for a model with one unnamed stator (the paper's rotor),
+    /// whose `contacts.csv` then has no stator column.
+    pub label: String,
+    /// The probe at the stator's plane.
+    pub probe: usize,
+    /// Radial clearance Delta (m).
+    pub clearance_m: f64,
+    /// Radial contact stiffness k_s (N/m).
+    pub stiffness_n_per_m: f64,
+}
+
+/// Energy audit at the stop time (J). The balance: kinetic + strain - initial energy =
+/// motor work - dissipated + cross-coupling work + friction work + residual.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EnergyAudit {
+    /// Work done by the motor.
+    pub motor_work_j: f64,
+    /// Kinetic energy, eq (8).
+    pub kinetic_j: f64,
+    /// Shaft strain energy, eq (9), plus contact spring energy if the contact is closed.
+    pub strain_j: f64,
+    /// Energy dissipated by bearing and torsional damping.
+    pub dissipated_j: f64,
+    /// Of which by the direct bearing damping.
+    pub bearing_dissipated_j: f64,
+    /// Of which by the torsional damping.
+    pub torsional_dissipated_j: f64,
+    /// Work done on the rotor by the bearing cross-coupled stiffness.
+    pub cross_coupling_work_j: f64,
+    /// Work done on the rotor by rub friction (negative: dissipated).
+    pub friction_work_j: f64,
+    /// What the balance leaves over: a measure of integration error.
+    pub residual_j: f64,
+    /// The vibration energy scale the residual is to be judged against (J): the largest of
+    /// the lateral and torsional kinetic energy, the strain energy and each dissipated or
+    /// worked term. The rigid-body spin energy is left out: it is many orders larger and
+    /// would hide the vibration terms.
+    pub vibration_scale_j: f64,
+}
+
+impl EnergyAudit {
+    /// The smallest audited term that is not zero (J): a residual must stay well below it for
+    /// the balance to see that term at all.
+    pub fn smallest_audited_term_j(&self) -> Option<f64> {
+        [
+            self.bearing_dissipated_j,
+            self.torsional_dissipated_j,
+            self.cross_coupling_work_j,
+            self.friction_work_j,
+        ]
+        .into_iter()
+        .map(f64::abs)
+        .filter(|&v| v > 0.0)
+        .min_by(f64::total_cmp)
+    }
+}
+
+/// How a recorded column is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnKind {
+    /// A real number, in shortest round-trip form.
+    Real,
+    /// A flag, 0 or 1.
+    Flag,
+}
+
+/// A recorded column.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Column {
+    /// Its name, with the unit (`x_m`, `x_node2_m`).
+    pub name: String,
+    /// How it is written.
+    pub kind: ColumnKind,
+}
+
+impl Column {
+    /// A real-valued column.
+    pub fn real(name: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            kind: ColumnKind::Real,
+        }
+    }
+    /// A 0/1 column.
+    pub fn flag(name: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            kind: ColumnKind::Flag,
+        }
+    }
+}
+
+/// A rotor model the driver can run.
+///
+/// State: a flat vector of [`OdeSystem::dimension`] components whose layout the model owns;
+/// the driver reads it only through the methods below. The energy-audit integrals are
+/// trailing quadrature components ([`Model::audit_start`]..), which continuation zeroes.
+/// Switching functions: [`OdeSystem::switching`], each given a meaning by
+/// [`Model::event_role`]. Contact modes are the model's state, switched by the driver at
+/// located events ([`Model::set_contact`]), so that no step straddles a change of force law.
+pub trait Model: OdeSystem {
+    /// The state at t = 0: at rest laterally and torsionally, at the drive's initial speed.
+    fn initial_state(&self) -> Vec<f64>;
+    /// Index of the first energy-audit component.
+    fn audit_start(&self) -> usize;
+    /// The rotor angle theta (rad).
+    fn rotor_angle_rad(&self, y: &[f64]) -> f64;
+    /// The rotor speed theta' (rad/s).
+    fn speed_rad_s(&self, y: &[f64]) -> f64;
+
+    /// The probes, in output order.
+    fn probes(&self) -> &[ProbeInfo];
+    /// The motion at probe `probe`.
+    fn probe(&self, y: &[f64], probe: usize) -> ProbeState;
+
+    /// The stators (none for a run without rub).
+    fn stators(&self) -> &[StatorInfo];
+    /// Whether the contact at stator `stator` is closed.
+    fn contact_closed(&self, stator: usize) -> bool;
+    /// Opens or closes the contact at stator `stator`.
+    fn set_contact(&mut self, stator: usize, closed: bool);
+    /// Sets every contact from the state (for a run that starts from a state other than rest).
+    fn set_contacts_from_state(&mut self, y: &[f64]) {
+        for i in 0..self.stators().len() {
+            let st = &self.stators()[i];
+            let closed = self.probe(y, st.probe).radius_m() >= st.clearance_m;
+            self.set_contact(i, closed);
+        }
+    }
+
+    /// What switching function `index` means.
+    fn event_role(&self, index: usize) -> EventRole;
+    /// Places (or removes) the Poincare section at rotor angle `angle_rad`.
+    fn set_section(&mut self, angle_rad: Option<f64>);
+
+    /// Times where the drive's law changes (s), ascending; the driver restarts there.
+    fn breakpoints_s(&self) -> Vec<f64>;
+    /// Enters the drive phase that follows the breakpoint at `t_s`.
+    fn enter_phase(&mut self, t_s: f64);
+
+    /// Mechanical energy: kinetic, strain and closed contacts' spring energy (J).
+    fn mechanical_energy_j(&self, y: &[f64]) -> f64;
+    /// The energy audit at state `y` for the initial mechanical energy `initial_j`.
+    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit;
+
+    /// The recorded columns (names with units), the first being `t_s`.
+    fn columns(&self) -> Vec<Column>;
+    /// The recorded row at (t, y), one value per column.
+    fn record(&self, t: f64, y: &[f64], row: &mut [f64]);
+    /// The normal force at stator `stator` if its contact is closed (N).
+    fn normal_force_n(&self, y: &[f64], stator: usize) -> f64 {
+        let st = &self.stators()[stator];
+        if self.contact_closed(stator) {
+            st.stiffness_n_per_m * (self.probe(y, st.probe).radius_m() - st.clearance_m)
+        } else {
+            0.0
+        }
+    }
+
+    /// Called after every accepted step or event at (t, y), for the model's own watch
+    /// (warnings about the validity of its equations).
+    fn observe(&mut self, _t: f64, _y: &[f64]) {}
+    /// Warnings gathered while running.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
+    /// The final state's components worth reporting in `summary.json` (`final_state`).
+    fn reported_state(&self, y: &[f64]) -> Vec<f64>;
+}
