@@ -88,6 +88,8 @@ pub struct StatorInfo {
 /// motor work - dissipated + cross-coupling work + friction work + residual.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct EnergyAudit {
+    /// Mechanical energy when the audit began (J): at t = 0, or where counting began.
+    pub initial_j: f64,
     /// Work done by the motor.
     pub motor_work_j: f64,
     /// Kinetic energy, eq (8).

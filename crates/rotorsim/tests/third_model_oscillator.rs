@@ -124,6 +124,7 @@ impl Model for Oscillator {
         let kinetic = 0.5 * y[1] * y[1];
         let strain = self.mechanical_energy_j(y) - kinetic;
         EnergyAudit {
+            initial_j,
             motor_work_j: 0.0,
             kinetic_j: kinetic,
             strain_j: strain,

@@ -167,6 +167,7 @@ pub fn run_steady(
         poincare_section_rad: Some(opts.section_rad),
         initial_state,
         interrupt: opts.interrupt,
+        count_from_s: Some(t0),
         ..RunControl::default()
     };
     let result = match simulate::run(&case, &mut sink, control) {

@@ -135,6 +135,7 @@ impl Model for RotorSystem {
         .into_iter()
         .fold(0.0, f64::max);
         EnergyAudit {
+            initial_j,
             motor_work_j: motor,
             kinetic_j: kinetic,
             strain_j: strain,

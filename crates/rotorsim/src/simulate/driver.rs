@@ -39,6 +39,9 @@ pub struct RunControl<'a> {
     pub poincare_section_rad: Option<f64>,
     /// Start from this state (the model's layout) instead of rest, for continuation.
     pub initial_state: Option<Vec<f64>>,
+    /// Count the summary (extremes, contacts, the energy audit) from this time on (s): a
+    /// steady run's discarded transient stays out of it. The integration stops there exactly.
+    pub count_from_s: Option<f64>,
 }
 
 /// How to run a model: what the case says beyond the model itself.
@@ -159,7 +162,14 @@ pub fn run_model<M: Model>(
         .into_iter()
         .filter(|&b| b > 0.0 && b < end)
         .collect();
+    let count_from = control.count_from_s.filter(|&c| c > 0.0 && c < end);
+    if let Some(c) = count_from {
+        breakpoints.push(c);
+        breakpoints.sort_by(f64::total_cmp);
+        breakpoints.dedup();
+    }
     breakpoints.push(end);
+    let mut e0 = e0;
     let mut segment = 0;
     let mut buf = y0.clone();
     let columns = model.columns();
@@ -298,11 +308,41 @@ pub fn run_model<M: Model>(
                 if segment + 1 == breakpoints.len() {
                     break Outcome::Completed;
                 }
-                // A drive breakpoint (the end of the speed ramp): the torque jumps, so
-                // restart there.
+                let reached = breakpoints[segment];
                 segment += 1;
-                model.enter_phase(t);
                 buf.copy_from_slice(integ.y());
+                if count_from == Some(reached) {
+                    // Counting begins: the audit restarts from zero at the energy here, the
+                    // extremes and contacts from this state (a closed contact counts anew).
+                    let audit = model.audit_start();
+                    buf[audit..].iter_mut().for_each(|v| *v = 0.0);
+                    e0 = model.mechanical_energy_j(&buf);
+                    ext = Extremes::new(&*model, &buf);
+                    for (i, c) in contacts.iter_mut().enumerate() {
+                        let open = c.open.take();
+                        *c = Contacts::default();
+                        if let Some(mut rec) = open {
+                            let speed = rad_s_to_rpm(model.speed_rad_s(&buf));
+                            rec.start_s = reached;
+                            rec.speed_rpm = speed;
+                            rec.max_penetration_m = 0.0;
+                            rec.max_normal_force_n = 0.0;
+                            c.count = 1;
+                            c.first = Some((reached, speed));
+                            c.open = Some(rec);
+                            let st = &stators[i];
+                            c.deepest(
+                                &model.probe(&buf, st.probe),
+                                st.clearance_m,
+                                st.stiffness_n_per_m,
+                            );
+                        }
+                    }
+                }
+                if model.breakpoints_s().contains(&reached) {
+                    // A drive breakpoint (the end of the speed ramp): the torque jumps.
+                    model.enter_phase(t);
+                }
                 integ.restart(&*model, t, &buf);
             }
         }
