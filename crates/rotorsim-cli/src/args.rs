@@ -106,3 +106,13 @@ pub(crate) struct RunArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) max_wall_s: Option<f64>,
 }
+
+#[derive(clap::Args)]
+pub(crate) struct PlotArgs {
+    /// Run folders (from `run`, `paper`, ...); two or more are overlaid, one line per run.
+    #[arg(required = true, num_args = 1..)]
+    pub(crate) dirs: Vec<PathBuf>,
+    /// Output directory (default: DIR/plots for one run, out/overlay for several).
+    #[arg(short = 'o', long)]
+    pub(crate) out: Option<PathBuf>,
+}

@@ -5,7 +5,7 @@ mod args;
 mod progress;
 mod run_commands;
 
-use args::{BifurcationArgs, CaseArgs, RunArgs, SteadyArgs};
+use args::{BifurcationArgs, CaseArgs, PlotArgs, RunArgs, SteadyArgs};
 
 use clap::{Parser, Subcommand};
 use rotorsim::case::{self, Case, CaseError, CaseFile};
@@ -51,6 +51,9 @@ enum Command {
     Bifurcation(BifurcationArgs),
     /// Waterfall of a start-up: spectra of X + iY against speed.
     Waterfall(CaseArgs),
+    /// Plot run folders: deflections, radius with the clearance, orbit, psi, speed, torques
+    /// and the speed deficit, read from the files by column name; several folders overlay.
+    Plot(PlotArgs),
     /// List the built-in cases.
     Cases,
     /// Case-file helpers.
@@ -78,6 +81,7 @@ fn main() -> ExitCode {
         Command::Steady(a) => analysis_commands::steady(a),
         Command::Bifurcation(a) => analysis_commands::bifurcation(a),
         Command::Waterfall(a) => analysis_commands::waterfall(a),
+        Command::Plot(a) => run_commands::plot(a),
         Command::Cases => {
             for (name, what) in case::PAPER_CASES {
                 println!("{name:26} {what}");

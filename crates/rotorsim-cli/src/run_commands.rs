@@ -1,6 +1,6 @@
-//! `run`, `check`, `paper` and `verify`.
+//! `run`, `check`, `paper`, `verify` and `plot`.
 
-use crate::args::RunArgs;
+use crate::args::{PlotArgs, RunArgs};
 use crate::{interrupt_flag, load, progress};
 use anyhow::Context;
 use rotorsim::output::{prepare_dir, FileSink};
@@ -194,4 +194,39 @@ pub(crate) fn verify(out: &std::path::Path, python: bool) -> anyhow::Result<Exit
     } else {
         ExitCode::from(1)
     })
+}
+
+pub(crate) fn plot(args: PlotArgs) -> anyhow::Result<ExitCode> {
+    use rotorsim_report::plot::{plot_runs, PlotRunError, RunFolder};
+    let mut runs = Vec::with_capacity(args.dirs.len());
+    for d in &args.dirs {
+        match RunFolder::load(d) {
+            Ok(r) => runs.push(r),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return Ok(ExitCode::from(2));
+            }
+        }
+    }
+    let out = args.out.unwrap_or_else(|| match args.dirs.as_slice() {
+        [one] => one.join("plots"),
+        _ => PathBuf::from("out/overlay"),
+    });
+    let outcome = match plot_runs(&runs, &out) {
+        Ok(o) => o,
+        Err(e @ PlotRunError::NotARun { .. }) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+        Err(e) => return Err(e.into()),
+    };
+    for s in &outcome.skipped {
+        println!("skipped   {s}");
+    }
+    println!(
+        "wrote {} figures (PNG and SVG) in {}",
+        outcome.written.len(),
+        out.display()
+    );
+    Ok(ExitCode::SUCCESS)
 }

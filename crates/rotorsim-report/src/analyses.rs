@@ -3,8 +3,8 @@
 //! JSON and PNG/SVG plots.
 
 use crate::charts::{
-    render_heat_map, render_line_chart, render_scatter_chart, HeatMap, LineChart, ScatterChart,
-    Series,
+    render_heat_map, render_line_chart, render_scatter_chart, HeatMap, LineChart, PointSet,
+    ScatterChart, Series,
 };
 use crate::paper::PaperError;
 use rayon::prelude::*;
@@ -64,11 +64,12 @@ pub fn write_steady(
             title: title(&format!("Poincare X-Y, {}", r.response.label())),
             x_label: "X (µm)".into(),
             y_label: "Y (µm)".into(),
-            points: r
-                .poincare
-                .iter()
-                .map(|p| (p.x_m * MICRO, p.y_m * MICRO))
-                .collect(),
+            sets: ScatterChart::single(
+                r.poincare
+                    .iter()
+                    .map(|p| (p.x_m * MICRO, p.y_m * MICRO))
+                    .collect(),
+            ),
             equal_axes: true,
             circle: clearance_m.map(|c| c * MICRO),
             size: (640, 640),
@@ -77,14 +78,15 @@ pub fn write_steady(
     )?;
     render_scatter_chart(
         &ScatterChart {
-            title: title("Poincare section, X against X'"),
+            title: title("Poincare section, X' against X"),
             x_label: "X (µm)".into(),
             y_label: "X' (mm/s)".into(),
-            points: r
-                .poincare
-                .iter()
-                .map(|p| (p.x_m * MICRO, p.x_dot_m_s * 1e3))
-                .collect(),
+            sets: ScatterChart::single(
+                r.poincare
+                    .iter()
+                    .map(|p| (p.x_m * MICRO, p.x_dot_m_s * 1e3))
+                    .collect(),
+            ),
             equal_axes: false,
             circle: None,
             size: (700, 460),
@@ -328,23 +330,21 @@ pub fn write_sweep(
     } else {
         1.0
     };
+    let sets = by_response(points, scale);
+    let only = match (sets.len(), points.first()) {
+        (1, Some(p)) => format!(", every point {}", p.response),
+        _ => String::new(),
+    };
     render_scatter_chart(
         &ScatterChart {
-            title: format!("{name}: bifurcation diagram (X at the Poincare section)"),
+            title: format!("{name}: bifurcation diagram (X at the Poincare section{only})"),
             x_label: if param == SweepParameter::Clearance {
                 "clearance (µm)".into()
             } else {
                 param.label().into()
             },
             y_label: "X (µm)".into(),
-            points: points
-                .iter()
-                .flat_map(|p| {
-                    p.section
-                        .iter()
-                        .map(move |s| (p.value * scale, s.0 * MICRO))
-                })
-                .collect(),
+            sets,
             equal_axes: false,
             circle: None,
             size: (900, 520),
@@ -352,6 +352,59 @@ pub fn write_sweep(
         &dir.join("bifurcation"),
     )?;
     Ok(())
+}
+
+/// The 1X, 2X and -1X order lines (frequency = order x speed / 60) over the speeds.
+fn order_lines(speed_rpm: &[f64]) -> Vec<Series> {
+    [
+        (1.0, "1X", (255, 255, 255)),
+        (2.0, "2X", (255, 160, 160)),
+        (-1.0, "-1X (backward)", (170, 200, 255)),
+    ]
+    .iter()
+    .map(|&(order, label, color)| Series {
+        label: label.into(),
+        points: speed_rpm.iter().map(|&n| (n, order * n / 60.0)).collect(),
+        color,
+    })
+    .collect()
+}
+
+/// Colours of the response classes, in order of first appearance.
+const CLASS_COLOURS: [(u8, u8, u8); 6] = [
+    (31, 119, 180),
+    (255, 127, 14),
+    (44, 160, 44),
+    (214, 39, 40),
+    (148, 103, 189),
+    (140, 86, 75),
+];
+
+/// The section points of a sweep as one coloured set per response class (period-1,
+/// period-2, aperiodic, ...), with the parameter scaled by `scale`.
+fn by_response(points: &[SweepPoint], scale: f64) -> Vec<PointSet> {
+    let mut sets: Vec<PointSet> = Vec::new();
+    for p in points {
+        let i = match sets.iter().position(|s| s.label == p.response) {
+            Some(i) => i,
+            None => {
+                sets.push(PointSet {
+                    label: p.response.clone(),
+                    points: Vec::new(),
+                    color: CLASS_COLOURS[sets.len() % CLASS_COLOURS.len()],
+                });
+                sets.len() - 1
+            }
+        };
+        sets[i]
+            .points
+            .extend(p.section.iter().map(|s| (p.value * scale, s.0 * MICRO)));
+    }
+    if sets.len() == 1 {
+        // One class: say it in the title, not in a single-entry legend.
+        sets[0].label.clear();
+    }
+    sets
 }
 
 /// Writes `waterfall.csv` (speed, frequency, amplitude) and its colour map.
@@ -375,7 +428,9 @@ pub fn write_waterfall(w: &Waterfall, name: &str, dir: &Path) -> Result<(), Pape
             y: w.frequency_hz.clone(),
             values: w.amplitude_m.clone(),
             decades: 3.0,
-            size: (900, 560),
+            value_label: "amplitude (m)".into(),
+            overlays: order_lines(&w.speed_rpm),
+            size: (980, 560),
         },
         &dir.join("waterfall"),
     )?;

@@ -9,7 +9,8 @@ mod font;
 pub mod paper;
 
 pub use charts::{
-    render_heat_map, render_line_chart, render_orbit_chart, render_scatter_chart, HeatMap,
-    LineChart, OrbitChart, PlotError, ScatterChart, Series,
+    render_heat_map, render_line_chart, render_orbit_chart, render_scatter_chart, Frame, HeatMap,
+    LineChart, OrbitChart, PlotError, PointSet, Rendered, ScatterChart, Series,
 };
 pub mod analyses;
+pub mod plot;

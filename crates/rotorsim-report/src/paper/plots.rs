@@ -60,11 +60,14 @@ pub(crate) fn case_figures(
     let orbit = OrbitChart {
         title: title(" (b): orbit"),
         unit: "µm".into(),
-        points: run
-            .samples
-            .iter()
-            .map(|s| (s.x_m * MICRO, s.y_m * MICRO))
-            .collect(),
+        orbits: vec![line(
+            "orbit",
+            run.samples
+                .iter()
+                .map(|s| (s.x_m * MICRO, s.y_m * MICRO))
+                .collect(),
+            BLUE,
+        )],
         clearance: run.case.eom.params.stator.map(|s| s.clearance_m * MICRO),
         contacts: contact_points,
         size: 560,
@@ -106,11 +109,14 @@ pub(crate) fn drive_figures(
         source: e,
     })?;
     let torque = LineChart {
-        title: "Fig. 4(a): motor torque (inverse dynamics of the speed ramp)".into(),
+        title: format!(
+            "Fig. 4(a): motor torque of {} (inverse dynamics of the speed ramp)",
+            no_rub.key
+        ),
         x_label: "t (s)".into(),
         y_label: "motor torque (N m)".into(),
         series: vec![line(
-            &no_rub.key,
+            "",
             no_rub
                 .samples
                 .iter()
@@ -137,7 +143,7 @@ pub(crate) fn drive_figures(
                 BLUE,
             ),
             line(
-                &format!("{} (rub friction slows it)", rub.key),
+                &rub.key,
                 rub.samples.iter().map(|s| (s.t_s, s.speed_rpm)).collect(),
                 ORANGE,
             ),
@@ -146,8 +152,35 @@ pub(crate) fn drive_figures(
         size: (900, 380),
     };
     render_line_chart(&speed, &dir.join("rotor_speed"))?;
+    // The deficit against the commanded ramp: a few rpm, invisible on the 10 000 rpm axis.
+    let deficit_of = |r: &RunOutput| -> Vec<(f64, f64)> {
+        let d = &r.case.file.drive;
+        let cmd = crate::plot::Commanded {
+            cycloid: d.profile == rotorsim::case::DriveProfile::Cycloid,
+            initial_rpm: d.initial_speed_rpm,
+            target_rpm: d.target_speed_rpm,
+            ramp_s: d.ramp_time_s,
+        };
+        r.samples
+            .iter()
+            .map(|s| (s.t_s, cmd.speed_rpm(s.t_s) - s.speed_rpm))
+            .collect()
+    };
+    let deficit = LineChart {
+        title: "Fig. 4(c): commanded minus actual speed (rub friction slows the rotor)".into(),
+        x_label: "t (s)".into(),
+        y_label: "speed deficit (rpm)".into(),
+        series: vec![
+            line(&no_rub.key, deficit_of(no_rub), BLUE),
+            line(&rub.key, deficit_of(rub), ORANGE),
+        ],
+        marks_x: Vec::new(),
+        size: (900, 380),
+    };
+    render_line_chart(&deficit, &dir.join("speed_deficit"))?;
     Ok(vec![
         ("fig4-drive/motor_torque.png".into(), torque.title),
         ("fig4-drive/rotor_speed.png".into(), speed.title),
+        ("fig4-drive/speed_deficit.png".into(), deficit.title),
     ])
 }
