@@ -232,10 +232,19 @@ fn rub_run_balances_energy_and_friction_slows_the_rotor() {
 }
 
 #[test]
-fn printed_default_case_parses_to_the_schema_default() {
-    let parsed =
+fn printed_default_case_parses_to_the_schema_default_under_its_own_name() {
+    let mut parsed =
         rotorsim::case::parse_case_text(rotorsim::case::default_case_template(), "template")
             .expect("parses");
+    // An edited template must never write into a built-in case's results folder.
+    assert!(
+        rotorsim::case::PAPER_CASES
+            .iter()
+            .all(|(name, _)| *name != parsed.name),
+        "the template is named {}, a built-in case",
+        parsed.name
+    );
+    parsed.name = CaseFile::default().name;
     assert_eq!(parsed, CaseFile::default());
 }
 

@@ -5,7 +5,7 @@
 pub fn default_case_template() -> &'static str {
     r#"# rotorsim case file. Every field is optional except `name`; the values below are the
 # defaults (Table 1 of the paper, its Fig. 9 case). Units are in the field names.
-name = "fig9-torsion-stiff-rub"
+name = "my-case"                     # not a built-in case's name: its results go to out/my-case
 model = "lateral-torsional"          # "lateral-torsional" (theta, psi, X, Y) or "lateral" (theta, X, Y)
 formulation = "paper"                # "paper" (linearised A(psi), eq 10-21) or "exact-rotation"
 
