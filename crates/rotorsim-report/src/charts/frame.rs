@@ -50,6 +50,9 @@ pub(crate) struct Entry {
     pub swatch: Swatch,
 }
 
+/// A pixel rectangle: left, top, right, bottom (exclusive).
+pub type PixelBox = (i32, i32, i32, i32);
+
 pub(crate) type DrawResult<DB, T = ()> =
     Result<T, DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
@@ -61,11 +64,11 @@ const ROW_PX: i32 = 20;
 
 /// Fills `root` white, draws the title and, with two entries or more, the legend in a band
 /// under it; returns the area left for the chart and the legend box.
-pub(crate) fn titled<'a, DB: DrawingBackend>(
-    root: &'a DrawingArea<DB, Shift>,
+pub(crate) fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     title: &str,
     legend: &[Entry],
-) -> DrawResult<DB, (DrawingArea<DB, Shift>, Option<(i32, i32, i32, i32)>)> {
+) -> DrawResult<DB, (DrawingArea<DB, Shift>, Option<PixelBox>)> {
     root.fill(&WHITE)?;
     let body = root.titled(title, ("sans-serif", TITLE_PX))?;
     if legend.len() < 2 {
