@@ -13,9 +13,9 @@ fn shortened_paper_run_writes_every_figure_and_the_report() {
         ..PaperOptions::default()
     };
     let summary = run_paper(&opts).expect("paper run");
-    // Fig. 4 (2 panels) + lateral cases (a, b) + lateral-torsional cases (a, b, c):
+    // Fig. 4 (3 panels: torque, speed, speed deficit) + lateral cases (a, b) + lateral-torsional cases (a, b, c):
     // fig5, fig6, fig6-scaled: 3 x 2; fig7..fig11 and two scaled: 7 x 3.
-    assert_eq!(summary.figures.len(), 2 + 3 * 2 + 7 * 3);
+    assert_eq!(summary.figures.len(), 3 + 3 * 2 + 7 * 3);
     for png in &summary.figures {
         let bytes = std::fs::read(png).expect("figure written");
         assert!(
