@@ -8,6 +8,7 @@
 
 pub mod analysis;
 pub mod case;
+pub mod fe;
 pub mod model;
 pub mod output;
 pub mod simulate;
