@@ -21,18 +21,23 @@ pub fn parse_case_text(text: &str, file: &str) -> Result<CaseFile, CaseError> {
 /// Reads and parses a case file.
 pub fn load_case_file(path: &std::path::Path) -> Result<CaseFile, CaseError> {
     let file = path.display().to_string();
+    parse_case_text(&read_case_text(path)?, &file)
+}
+
+/// Reads a case file's text (UTF-8), with errors naming the file.
+pub fn read_case_text(path: &std::path::Path) -> Result<String, CaseError> {
+    let file = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|e| CaseError::Read {
         file: file.clone(),
         reason: e.to_string(),
     })?;
-    let text = String::from_utf8(bytes).map_err(|e| CaseError::Read {
+    String::from_utf8(bytes).map_err(|e| CaseError::Read {
         file: file.clone(),
         reason: format!(
             "not UTF-8 text (invalid byte at offset {})",
             e.utf8_error().valid_up_to()
         ),
-    })?;
-    parse_case_text(&text, &file)
+    })
 }
 
 /// Applies `key=value` overrides (dotted keys into the schema, values in TOML syntax, bare
@@ -49,6 +54,16 @@ pub fn apply_overrides(
         file: file.into(),
         message: e.to_string(),
     })?;
+    set_all(&mut root, sets)?;
+    CaseFile::deserialize(root).map_err(|e| CaseError::Parse {
+        file: format!("{file} (with --set)"),
+        message: one_line(&e.to_string()),
+    })
+}
+
+/// Applies every `key=value` of `sets` to the TOML tree `root`. A key is dotted (`solver.rtol`);
+/// a part may index an array (`disk[1].unbalance_kg_m`, `rotor.unbalance_eccentricity_m[0]`).
+pub(super) fn set_all(root: &mut toml::Value, sets: &[String]) -> Result<(), CaseError> {
     for assignment in sets {
         let refuse = |reason: String| CaseError::Override {
             assignment: assignment.clone(),
@@ -61,26 +76,74 @@ pub fn apply_overrides(
         if key.is_empty() || key.split('.').any(str::is_empty) {
             return Err(refuse("the key is empty or has an empty part".into()));
         }
-        let value = parse_value(raw.trim());
-        let mut node = &mut root;
-        let parts: Vec<&str> = key.split('.').collect();
-        for (n, part) in parts.iter().enumerate() {
-            let table = node
-                .as_table_mut()
-                .ok_or_else(|| refuse(format!("`{}` is not a table", parts[..n].join("."))))?;
-            if n + 1 == parts.len() {
-                table.insert((*part).to_string(), value.clone());
-                break;
+        set_one(root, key, parse_value(raw.trim())).map_err(refuse)?;
+    }
+    Ok(())
+}
+
+/// One key part: a name and any indices, `disk[1]` -> ("disk", [1]).
+fn split_indices(part: &str) -> Result<(&str, Vec<usize>), String> {
+    let Some(open) = part.find('[') else {
+        return Ok((part, Vec::new()));
+    };
+    let (name, mut rest) = part.split_at(open);
+    let mut idx = Vec::new();
+    while !rest.is_empty() {
+        let close = rest
+            .find(']')
+            .filter(|_| rest.starts_with('['))
+            .ok_or_else(|| format!("`{part}`: an index is written name[0]"))?;
+        let n = rest[1..close]
+            .trim()
+            .parse::<usize>()
+            .map_err(|_| format!("`{part}`: the index must be a whole number >= 0"))?;
+        idx.push(n);
+        rest = &rest[close + 1..];
+    }
+    if name.is_empty() {
+        return Err(format!("`{part}`: an index needs a name before it"));
+    }
+    Ok((name, idx))
+}
+
+fn set_one(root: &mut toml::Value, key: &str, value: toml::Value) -> Result<(), String> {
+    let parts: Vec<&str> = key.split('.').collect();
+    let mut node = root;
+    for (n, part) in parts.iter().enumerate() {
+        let (name, indices) = split_indices(part)?;
+        let last = n + 1 == parts.len();
+        let table = node
+            .as_table_mut()
+            .ok_or_else(|| format!("`{}` is not a table", parts[..n].join(".")))?;
+        if last && indices.is_empty() {
+            table.insert(name.to_string(), value);
+            return Ok(());
+        }
+        node = if indices.is_empty() {
+            table
+                .entry(name.to_string())
+                .or_insert_with(|| toml::Value::Table(toml::map::Map::new()))
+        } else {
+            table
+                .get_mut(name)
+                .ok_or_else(|| format!("`{name}` is not in the case, so it cannot be indexed"))?
+        };
+        for (k, &i) in indices.iter().enumerate() {
+            let array = node
+                .as_array_mut()
+                .ok_or_else(|| format!("`{name}` is not an array, so it cannot be indexed"))?;
+            let len = array.len();
+            let entry = array.get_mut(i).ok_or_else(|| {
+                format!("`{name}` has {len} entries (indices 0 to {}); index {i} is out of range", len.saturating_sub(1))
+            })?;
+            if last && k + 1 == indices.len() {
+                *entry = value;
+                return Ok(());
             }
-            node = table
-                .entry((*part).to_string())
-                .or_insert_with(|| toml::Value::Table(toml::map::Map::new()));
+            node = entry;
         }
     }
-    CaseFile::deserialize(root).map_err(|e| CaseError::Parse {
-        file: format!("{file} (with --set)"),
-        message: one_line(&e.to_string()),
-    })
+    Ok(())
 }
 
 /// A TOML value from its text; a bare word that is not TOML becomes a string.
@@ -95,7 +158,7 @@ fn parse_value(raw: &str) -> toml::Value {
 }
 
 /// Folds a multi-line parser message into one line.
-fn one_line(s: &str) -> String {
+pub(super) fn one_line(s: &str) -> String {
     s.lines()
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' '))

@@ -2,6 +2,9 @@
 //! overrides, and validation into a checked [`Case`] in SI units.
 
 mod error;
+mod fe_load;
+mod fe_schema;
+mod fe_validate;
 mod load;
 mod paper_cases;
 mod schema;
@@ -9,7 +12,16 @@ mod template;
 mod validate;
 
 pub use error::CaseError;
-pub use load::{apply_overrides, load_case_file, parse_case_text};
+pub use fe_load::{
+    apply_fe_overrides, is_finite_element_text, load_any_case_file, parse_fe_case_text,
+    AnyCaseFile, FINITE_ELEMENT_MODEL,
+};
+pub use fe_schema::{
+    BearingEntry, CoefficientValue, DiskEntry, FeCaseFile, FiniteElementModel, MaterialEntry,
+    MotorEntry, PointMassEntry, ShaftSection, TamEntry,
+};
+pub use fe_validate::FeCase;
+pub use load::{apply_overrides, load_case_file, parse_case_text, read_case_text};
 pub use paper_cases::{paper_case, PAPER_CASES};
 pub use schema::{
     BearingSection, CaseFile, CrossCouplingSetting, CrossCouplingTable, DriveProfile, DriveSection,

@@ -61,12 +61,12 @@ pub struct Case {
     pub file: CaseFile,
 }
 
-struct Check<'a> {
-    file: &'a str,
+pub(super) struct Check<'a> {
+    pub(super) file: &'a str,
 }
 
 impl Check<'_> {
-    fn fail<T>(
+    pub(super) fn fail<T>(
         &self,
         field: &str,
         value: impl std::fmt::Display,
@@ -79,21 +79,21 @@ impl Check<'_> {
             allowed: allowed.into(),
         })
     }
-    fn positive(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
+    pub(super) fn positive(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
         if v.is_finite() && v > 0.0 {
             Ok(v)
         } else {
             self.fail(field, v, &format!("must be a finite number > 0 ({unit})"))
         }
     }
-    fn non_negative(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
+    pub(super) fn non_negative(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
         if v.is_finite() && v >= 0.0 {
             Ok(v)
         } else {
             self.fail(field, v, &format!("must be a finite number >= 0 ({unit})"))
         }
     }
-    fn within(
+    pub(super) fn within(
         &self,
         field: &str,
         v: f64,
@@ -114,7 +114,7 @@ impl Check<'_> {
             self.fail(field, v, &format!("must lie in {l}{lo}, {hi}{r}"))
         }
     }
-    fn finite(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
+    pub(super) fn finite(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
         if v.is_finite() {
             Ok(v)
         } else {

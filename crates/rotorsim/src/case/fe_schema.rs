@@ -1,0 +1,209 @@
+//! The case-file schema of `model = "finite-element"`: materials, shaft sections, disks,
+//! bearings, point masses and the motor, in ROSS's vocabulary with units in the field names.
+
+use serde::{Deserialize, Serialize};
+
+/// A finite-element case file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeCaseFile {
+    /// Case name, used for the output directory.
+    pub name: String,
+    /// Always `finite-element`.
+    pub model: FiniteElementModel,
+    /// Materials the sections and disks name.
+    #[serde(default)]
+    pub material: Vec<MaterialEntry>,
+    /// Shaft sections laid end to end from node 0.
+    #[serde(default)]
+    pub shaft: Vec<ShaftSection>,
+    /// Rigid disks at nodes.
+    #[serde(default)]
+    pub disk: Vec<DiskEntry>,
+    /// Linear bearings (and dampers) at nodes.
+    #[serde(default)]
+    pub bearing: Vec<BearingEntry>,
+    /// Point masses at nodes.
+    #[serde(default)]
+    pub point_mass: Vec<PointMassEntry>,
+    /// The drive motor and its coupling; omit for none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motor: Option<MotorEntry>,
+}
+
+/// The keyword `finite-element`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FiniteElementModel {
+    /// The only value.
+    FiniteElement,
+}
+
+/// An isotropic material.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialEntry {
+    /// Name the sections and disks use.
+    pub name: String,
+    /// Density (kg/m^3).
+    pub density_kg_m3: f64,
+    /// Young's modulus E (Pa).
+    pub youngs_modulus_pa: f64,
+    /// Shear modulus G (Pa); Poisson's ratio is E / (2 G) - 1.
+    pub shear_modulus_pa: f64,
+}
+
+fn one() -> usize {
+    1
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// A uniform shaft section, divided into `elements` equal Timoshenko elements.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShaftSection {
+    /// Length of the section (m).
+    pub length_m: f64,
+    /// Outer diameter (m).
+    pub outer_diameter_m: f64,
+    /// Inner diameter (m); default 0 (solid).
+    #[serde(default)]
+    pub inner_diameter_m: f64,
+    /// Material name.
+    pub material: String,
+    /// Equal elements in this section; default 1.
+    #[serde(default = "one")]
+    pub elements: usize,
+    /// Mass-proportional (Rayleigh) damping alpha (1/s); default 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub rayleigh_alpha_per_s: f64,
+    /// Stiffness-proportional (Rayleigh) damping beta (s); default 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub rayleigh_beta_s: f64,
+}
+
+/// A rigid disk: either by inertias (`mass_kg`, `polar_inertia_kg_m2`,
+/// `diametral_inertia_kg_m2`) or by geometry (`width_m`, `outer_diameter_m`,
+/// `inner_diameter_m`, `material`).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DiskEntry {
+    /// Node it sits on.
+    pub node: usize,
+    /// Mass (kg).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_kg: Option<f64>,
+    /// Polar moment of inertia (kg m^2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub polar_inertia_kg_m2: Option<f64>,
+    /// Diametral moment of inertia (kg m^2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub diametral_inertia_kg_m2: Option<f64>,
+    /// Axial width (m), for a disk by geometry.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub width_m: Option<f64>,
+    /// Outer diameter (m), for a disk by geometry.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_diameter_m: Option<f64>,
+    /// Bore (m), for a disk by geometry; default 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_diameter_m: Option<f64>,
+    /// Material name, for a disk by geometry.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub material: Option<String>,
+    /// Unbalance m_u e (kg m); default 0.
+    #[serde(default)]
+    pub unbalance_kg_m: f64,
+    /// Angular position of the unbalance (rad); default 0.
+    #[serde(default)]
+    pub unbalance_phase_rad: f64,
+}
+
+/// A coefficient: one number, or one per entry of the bearing's `speed_rpm` table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum CoefficientValue {
+    /// The same at every speed.
+    Value(f64),
+    /// One value per `speed_rpm` entry.
+    Table(Vec<f64>),
+}
+
+/// The cross-coupling of Tam et al. (the paper's eq 25).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TamEntry {
+    /// Average circumferential fluid velocity ratio lambda (-).
+    pub lambda: f64,
+    /// Fluid inertia m_f (kg).
+    pub fluid_mass_kg: f64,
+}
+
+/// A linear bearing at a node; force on the shaft -K q - C q', K = [[kxx, kxy], [kyx, kyy]].
+/// Every coefficient defaults to 0, so a bearing with damping only is a damper.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BearingEntry {
+    /// Node.
+    pub node: usize,
+    /// Speeds of a coefficient table (rpm, increasing); coefficients given as arrays have one
+    /// value per speed and are interpolated linearly (held constant beyond the ends).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_rpm: Option<Vec<f64>>,
+    /// k_xx (N/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kxx_n_per_m: Option<CoefficientValue>,
+    /// k_xy (N/m): x force per y displacement.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kxy_n_per_m: Option<CoefficientValue>,
+    /// k_yx (N/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kyx_n_per_m: Option<CoefficientValue>,
+    /// k_yy (N/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kyy_n_per_m: Option<CoefficientValue>,
+    /// c_xx (N s/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cxx_n_s_per_m: Option<CoefficientValue>,
+    /// c_xy (N s/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cxy_n_s_per_m: Option<CoefficientValue>,
+    /// c_yx (N s/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cyx_n_s_per_m: Option<CoefficientValue>,
+    /// c_yy (N s/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cyy_n_s_per_m: Option<CoefficientValue>,
+    /// Speed-dependent cross-coupling k_xy = -k_yx = D lambda Omega, c_xy = -c_yx =
+    /// 2 m_f lambda Omega, D = c_xx = c_yy (added to any kxy, ... given).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tam: Option<TamEntry>,
+}
+
+/// A point mass at a node.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointMassEntry {
+    /// Node.
+    pub node: usize,
+    /// Mass (kg).
+    pub mass_kg: f64,
+}
+
+/// The drive motor: its inertia and its coupling to a node.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorEntry {
+    /// Node the coupling attaches to.
+    pub node: usize,
+    /// Motor inertia J_M (kg m^2).
+    pub inertia_kg_m2: f64,
+    /// Coupling torsional stiffness (N m/rad).
+    pub coupling_stiffness_nm_per_rad: f64,
+    /// Coupling torsional damping (N m s/rad); default 0.
+    #[serde(default)]
+    pub coupling_damping_nm_s_per_rad: f64,
+}

@@ -1,0 +1,306 @@
+//! Validation of finite-element cases: an [`FeCaseFile`] becomes an [`FeCase`] (a checked
+//! [`RotorDescription`] in SI) or a [`CaseError`] naming the field, the value and what is
+//! allowed.
+
+use super::error::CaseError;
+use super::fe_schema::{BearingEntry, CoefficientValue, DiskEntry, FeCaseFile};
+use super::validate::Check;
+use crate::fe::{
+    Bearing, BearingLaw, Coefficients, Disk, DiskGeometry, Material, Motor, PointMass,
+    RotorDescription, ShaftElement,
+};
+use crate::model::CrossCoupling;
+use crate::units::rpm_to_rad_s;
+
+/// A finite-element case ready for analysis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeCase {
+    /// Case name.
+    pub name: String,
+    /// Where it came from.
+    pub source: String,
+    /// The rotor, checked.
+    pub rotor: RotorDescription,
+    /// The case file it was built from.
+    pub file: FeCaseFile,
+}
+
+/// Most elements a case may have (a dense eigenproblem of 10 per element).
+const MAX_ELEMENTS: usize = 2000;
+
+impl FeCase {
+    /// Checks `cf` (read from `source`) and converts it to SI.
+    pub fn from_file(cf: &FeCaseFile, source: &str) -> Result<Self, CaseError> {
+        let c = Check { file: source };
+        check_name(&c, &cf.name)?;
+        let mut materials: Vec<Material> = Vec::new();
+        for (i, m) in cf.material.iter().enumerate() {
+            let f = |k: &str| format!("material[{i}].{k}");
+            if m.name.is_empty() || materials.iter().any(|o| o.name == m.name) {
+                return c.fail(&f("name"), format!("{:?}", m.name), "must be a non-empty name used by no other material");
+            }
+            let density = c.positive(&f("density_kg_m3"), m.density_kg_m3, "kg/m^3")?;
+            let e = c.positive(&f("youngs_modulus_pa"), m.youngs_modulus_pa, "Pa")?;
+            let g = c.positive(&f("shear_modulus_pa"), m.shear_modulus_pa, "Pa")?;
+            if !(g >= e / 3.0 && g < e / 2.0) {
+                return c.fail(&f("shear_modulus_pa"), g, &format!("must lie in [E/3, E/2) = [{}, {}) so that Poisson's ratio E/(2G) - 1 lies in (0, 0.5]", e / 3.0, e / 2.0));
+            }
+            materials.push(Material {
+                name: m.name.clone(),
+                density_kg_m3: density,
+                youngs_modulus_pa: e,
+                shear_modulus_pa: g,
+            });
+        }
+        let material = |field: &str, name: &str| -> Result<Material, CaseError> {
+            match materials.iter().find(|m| m.name == name) {
+                Some(m) => Ok(m.clone()),
+                None => {
+                    let names: Vec<&str> = materials.iter().map(|m| m.name.as_str()).collect();
+                    c.fail(field, format!("{name:?}"), &if names.is_empty() {
+                        "must name a [[material]]; the case defines none".to_string()
+                    } else {
+                        format!("must name a [[material]]: one of {}", names.join(", "))
+                    })
+                }
+            }
+        };
+        if cf.shaft.is_empty() {
+            return c.fail("shaft", "[]", "a finite-element rotor needs at least one [[shaft]] section");
+        }
+        let mut shaft = Vec::new();
+        for (i, s) in cf.shaft.iter().enumerate() {
+            let f = |k: &str| format!("shaft[{i}].{k}");
+            let length = c.positive(&f("length_m"), s.length_m, "m")?;
+            let outer = c.positive(&f("outer_diameter_m"), s.outer_diameter_m, "m")?;
+            let inner = c.non_negative(&f("inner_diameter_m"), s.inner_diameter_m, "m")?;
+            if inner >= outer {
+                return c.fail(&f("inner_diameter_m"), inner, &format!("must be less than outer_diameter_m = {outer}"));
+            }
+            let mat = material(&f("material"), &s.material)?;
+            if s.elements == 0 || shaft.len() + s.elements > MAX_ELEMENTS {
+                return c.fail(&f("elements"), s.elements, &format!("must be at least 1, and all sections together at most {MAX_ELEMENTS}"));
+            }
+            let alpha = c.non_negative(&f("rayleigh_alpha_per_s"), s.rayleigh_alpha_per_s, "1/s")?;
+            let beta = c.non_negative(&f("rayleigh_beta_s"), s.rayleigh_beta_s, "s")?;
+            for _ in 0..s.elements {
+                let mut el = ShaftElement::new(length / s.elements as f64, outer, inner, mat.clone());
+                el.rayleigh_alpha_per_s = alpha;
+                el.rayleigh_beta_s = beta;
+                shaft.push(el);
+            }
+        }
+        let nodes = shaft.len() + 1;
+        let node = |field: &str, n: usize| -> Result<usize, CaseError> {
+            if n < nodes {
+                Ok(n)
+            } else {
+                c.fail(field, n, &format!("must be a node of the shaft: 0 to {} (the sections give {} elements)", nodes - 1, nodes - 1))
+            }
+        };
+        let mut disks = Vec::new();
+        for (i, d) in cf.disk.iter().enumerate() {
+            disks.push(disk(&c, i, d, &node, &material)?);
+        }
+        let mut bearings = Vec::new();
+        for (i, b) in cf.bearing.iter().enumerate() {
+            bearings.push(bearing(&c, i, b, &node)?);
+        }
+        let mut point_masses = Vec::new();
+        for (i, p) in cf.point_mass.iter().enumerate() {
+            point_masses.push(PointMass {
+                node: node(&format!("point_mass[{i}].node"), p.node)?,
+                mass_kg: c.positive(&format!("point_mass[{i}].mass_kg"), p.mass_kg, "kg")?,
+            });
+        }
+        let motor = match &cf.motor {
+            None => None,
+            Some(m) => Some(Motor {
+                node: node("motor.node", m.node)?,
+                inertia_kg_m2: c.positive("motor.inertia_kg_m2", m.inertia_kg_m2, "kg m^2")?,
+                coupling_stiffness_nm_per_rad: c.positive("motor.coupling_stiffness_nm_per_rad", m.coupling_stiffness_nm_per_rad, "N m/rad")?,
+                coupling_damping_nm_s_per_rad: c.non_negative("motor.coupling_damping_nm_s_per_rad", m.coupling_damping_nm_s_per_rad, "N m s/rad")?,
+            }),
+        };
+        Ok(Self {
+            name: cf.name.clone(),
+            source: source.into(),
+            rotor: RotorDescription {
+                name: cf.name.clone(),
+                shaft,
+                disks,
+                point_masses,
+                bearings,
+                motor,
+            },
+            file: cf.clone(),
+        })
+    }
+}
+
+fn check_name(c: &Check<'_>, name: &str) -> Result<(), CaseError> {
+    let ok = !name.is_empty()
+        && name.len() <= 100
+        && name.chars().all(|ch| ch.is_ascii_alphanumeric() || "-_.".contains(ch))
+        && !name.starts_with('.');
+    if ok {
+        Ok(())
+    } else {
+        c.fail("name", format!("{name:?}"), "must be 1-100 characters of letters, digits, '-', '_' or '.', not starting with '.'")
+    }
+}
+
+fn disk(
+    c: &Check<'_>,
+    i: usize,
+    d: &DiskEntry,
+    node: &dyn Fn(&str, usize) -> Result<usize, CaseError>,
+    material: &dyn Fn(&str, &str) -> Result<Material, CaseError>,
+) -> Result<Disk, CaseError> {
+    let f = |k: &str| format!("disk[{i}].{k}");
+    let n = node(&f("node"), d.node)?;
+    let by_inertia = [d.mass_kg, d.polar_inertia_kg_m2, d.diametral_inertia_kg_m2];
+    let by_geometry = [d.width_m, d.outer_diameter_m, d.inner_diameter_m];
+    let any_inertia = by_inertia.iter().any(Option::is_some);
+    let any_geometry = by_geometry.iter().any(Option::is_some) || d.material.is_some();
+    let (mass, ip, id) = match (any_inertia, any_geometry) {
+        (true, true) => {
+            return c.fail(&f("mass_kg"), "given with geometry", "give either mass_kg, polar_inertia_kg_m2 and diametral_inertia_kg_m2, or width_m, outer_diameter_m, inner_diameter_m and material, not both");
+        }
+        (false, false) => {
+            return c.fail(&f("mass_kg"), "missing", "give either mass_kg, polar_inertia_kg_m2 and diametral_inertia_kg_m2, or width_m, outer_diameter_m, inner_diameter_m and material");
+        }
+        (true, false) => {
+            let need = |k: &str, v: Option<f64>| v.ok_or(()).or_else(|()| c.fail(&f(k), "missing", "a disk by inertias needs mass_kg, polar_inertia_kg_m2 and diametral_inertia_kg_m2"));
+            (
+                c.positive(&f("mass_kg"), need("mass_kg", d.mass_kg)?, "kg")?,
+                c.non_negative(&f("polar_inertia_kg_m2"), need("polar_inertia_kg_m2", d.polar_inertia_kg_m2)?, "kg m^2")?,
+                c.non_negative(&f("diametral_inertia_kg_m2"), need("diametral_inertia_kg_m2", d.diametral_inertia_kg_m2)?, "kg m^2")?,
+            )
+        }
+        (false, true) => {
+            let need = |k: &str, v: Option<f64>| v.ok_or(()).or_else(|()| c.fail(&f(k), "missing", "a disk by geometry needs width_m, outer_diameter_m and material (inner_diameter_m defaults to 0)"));
+            let width = c.positive(&f("width_m"), need("width_m", d.width_m)?, "m")?;
+            let outer = c.positive(&f("outer_diameter_m"), need("outer_diameter_m", d.outer_diameter_m)?, "m")?;
+            let inner = c.non_negative(&f("inner_diameter_m"), d.inner_diameter_m.unwrap_or(0.0), "m")?;
+            if inner >= outer {
+                return c.fail(&f("inner_diameter_m"), inner, &format!("must be less than outer_diameter_m = {outer}"));
+            }
+            let Some(name) = d.material.as_deref() else {
+                return c.fail(&f("material"), "missing", "a disk by geometry needs width_m, outer_diameter_m and material (inner_diameter_m defaults to 0)");
+            };
+            let material = material(&f("material"), name)?;
+            DiskGeometry {
+                width_m: width,
+                outer_diameter_m: outer,
+                inner_diameter_m: inner,
+                material,
+            }
+            .inertias()
+        }
+    };
+    Ok(Disk {
+        node: n,
+        mass_kg: mass,
+        polar_inertia_kg_m2: ip,
+        diametral_inertia_kg_m2: id,
+        unbalance_kg_m: c.non_negative(&f("unbalance_kg_m"), d.unbalance_kg_m, "kg m")?,
+        unbalance_phase_rad: c.finite(&f("unbalance_phase_rad"), d.unbalance_phase_rad, "rad")?,
+    })
+}
+
+fn bearing(
+    c: &Check<'_>,
+    i: usize,
+    b: &BearingEntry,
+    node: &dyn Fn(&str, usize) -> Result<usize, CaseError>,
+) -> Result<Bearing, CaseError> {
+    let f = |k: &str| format!("bearing[{i}].{k}");
+    let n = node(&f("node"), b.node)?;
+    let fields = [
+        ("kxx_n_per_m", &b.kxx_n_per_m, true),
+        ("kxy_n_per_m", &b.kxy_n_per_m, false),
+        ("kyx_n_per_m", &b.kyx_n_per_m, false),
+        ("kyy_n_per_m", &b.kyy_n_per_m, true),
+        ("cxx_n_s_per_m", &b.cxx_n_s_per_m, true),
+        ("cxy_n_s_per_m", &b.cxy_n_s_per_m, false),
+        ("cyx_n_s_per_m", &b.cyx_n_s_per_m, false),
+        ("cyy_n_s_per_m", &b.cyy_n_s_per_m, true),
+    ];
+    let speeds = match &b.speed_rpm {
+        None => None,
+        Some(s) => {
+            if s.is_empty() {
+                return c.fail(&f("speed_rpm"), "[]", "a coefficient table needs at least one speed");
+            }
+            for (k, v) in s.iter().enumerate() {
+                c.non_negative(&format!("{}[{k}]", f("speed_rpm")), *v, "rpm")?;
+                if k > 0 && *v <= s[k - 1] {
+                    return c.fail(&f("speed_rpm"), format!("{s:?}"), "must be strictly increasing");
+                }
+            }
+            Some(s.clone())
+        }
+    };
+    let rows = speeds.as_ref().map_or(1, Vec::len);
+    let mut table = vec![Coefficients::default(); rows];
+    for (name, value, direct) in fields {
+        let field = f(name);
+        let unit = if name.starts_with('k') { "N/m" } else { "N s/m" };
+        let values: Vec<f64> = match value {
+            None => vec![0.0; rows],
+            Some(CoefficientValue::Value(v)) => vec![*v; rows],
+            Some(CoefficientValue::Table(vs)) => {
+                if speeds.is_none() {
+                    return c.fail(&field, format!("{vs:?}"), "an array of coefficients needs the bearing's speed_rpm table");
+                }
+                if vs.len() != rows {
+                    return c.fail(&field, format!("{vs:?}"), &format!("must have one value per speed_rpm entry ({rows})"));
+                }
+                vs.clone()
+            }
+        };
+        for (k, v) in values.iter().enumerate() {
+            let v = if direct {
+                c.non_negative(&field, *v, unit)?
+            } else {
+                c.finite(&field, *v, unit)?
+            };
+            let row = &mut table[k];
+            match name {
+                "kxx_n_per_m" => row.kxx = v,
+                "kxy_n_per_m" => row.kxy = v,
+                "kyx_n_per_m" => row.kyx = v,
+                "kyy_n_per_m" => row.kyy = v,
+                "cxx_n_s_per_m" => row.cxx = v,
+                "cxy_n_s_per_m" => row.cxy = v,
+                "cyx_n_s_per_m" => row.cyx = v,
+                _ => row.cyy = v,
+            }
+        }
+    }
+    let law = match (&b.tam, speeds) {
+        (Some(_), Some(_)) => {
+            return c.fail(&f("tam"), "given with speed_rpm", "the Tam cross-coupling is its own speed law: give constant coefficients with it, not a table");
+        }
+        (Some(t), None) => {
+            let direct = table[0];
+            if direct.cxx != direct.cyy {
+                return c.fail(&f("cyy_n_s_per_m"), direct.cyy, &format!("with `tam` the direct damping D = cxx = cyy (eq 25); cxx = {}", direct.cxx));
+            }
+            BearingLaw::Tam {
+                direct,
+                coupling: CrossCoupling {
+                    lambda: c.within(&f("tam.lambda"), t.lambda, 0.0, 1.0, false, false)?,
+                    fluid_mass_kg: c.non_negative(&f("tam.fluid_mass_kg"), t.fluid_mass_kg, "kg")?,
+                },
+            }
+        }
+        (None, None) => BearingLaw::Constant(table[0]),
+        (None, Some(s)) => BearingLaw::Table {
+            speeds_rad_s: s.iter().map(|&v| rpm_to_rad_s(v)).collect(),
+            coefficients: table,
+        },
+    };
+    Ok(Bearing { node: n, law })
+}
