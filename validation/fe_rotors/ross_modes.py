@@ -21,9 +21,12 @@ import tomllib
 import warnings
 from pathlib import Path
 
-import numpy as np
-import scipy
-import scipy.linalg as sla
+# One BLAS thread unless the caller says otherwise: on the shared 2-core machine a multi-threaded
+# OpenBLAS eig of the 612 x 612 state matrix ran 5 to 30 times slower under load than one thread.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import numpy as np  # noqa: E402
+import scipy  # noqa: E402
+import scipy.linalg as sla  # noqa: E402
 
 warnings.filterwarnings("ignore")
 import ross as rs  # noqa: E402
@@ -116,6 +119,7 @@ def modes_at(rotor, speed_rpm):
     modal = rotor.run_modal(speed=speed, num_modes=4 * rotor.ndof, sparse=False)
     whirl = modal.whirl_direction()
     lateral, torsional, axial, real = [], [], [], []
+    all_wn = np.sort(modal.wn[modal.wd > 0])
     for i, lam in enumerate(modal.evalues[: len(modal.wn)]):
         if modal.wd[i] < 0:
             continue  # the conjugate of a mode listed already
@@ -151,9 +155,11 @@ def modes_at(rotor, speed_rpm):
         fr = family_fractions(evec[:, j], n_nodes)
         family = max(fr, key=fr.get)
         rigid.append({"abs_eigenvalue_rad_s": float(abs(ev[j])), "family": family,
-                      "family_fraction": round(fr[family], 12)})
+                      "family_fractions": {k: round(v, 6) for k, v in fr.items()}})
     rigid.sort(key=lambda m: m["abs_eigenvalue_rad_s"])
-    return modal, {
+    top = max(m["wn_rad_s"] for m in lateral[:N_LATERAL] + torsional[:N_TORSIONAL])
+    n_below = int(np.sum(all_wn <= top * (1 + 1e-9)))
+    return n_below, {
         "speed_rpm": speed_rpm,
         "speed_rad_s": speed,
         "lateral": lateral[:N_LATERAL],
@@ -164,11 +170,12 @@ def modes_at(rotor, speed_rpm):
     }
 
 
-def sparse_check(rotor, speed_rpm, dense):
-    """ROSS's default path (ARPACK, shift 1) must find the same low frequencies."""
+def sparse_check(rotor, speed_rpm, dense, n_below):
+    """ROSS's default path (ARPACK, shift 1) must find the same low frequencies. n_below: how many
+    modes (any family, Im lambda > 0) have wn up to the highest one listed; run_modal returns the
+    first num_modes // 2 by Im lambda, so num_modes must be at least twice that."""
     rotor.run_modal.cache_clear()
-    k = 2 * (N_LATERAL + N_TORSIONAL) + 16
-    sp = rotor.run_modal(speed=speed_rpm * RPM, num_modes=k, sparse=True)
+    sp = rotor.run_modal(speed=speed_rpm * RPM, num_modes=2 * n_below + 8, sparse=True)
     wn_sparse = np.sort(sp.wn[sp.wd > 0])
     worst = 0.0
     for m in dense["lateral"] + dense["torsional"]:
@@ -184,7 +191,13 @@ def pinned_pinned_check():
     L, d, n_el, E, G, rho = 1.5, 0.05, 40, 2.11e11, 8.12e10, 7810.0
     mat = rs.Material(name="steel_check", rho=rho, E=E, G_s=G)
     closed = (np.pi / L) ** 2 * np.sqrt(E * (np.pi * d**4 / 64) / (rho * np.pi * d**2 / 4))
-    out = {"closed_form_euler_bernoulli_rad_s": float(closed), "length_m": L, "diameter_m": d, "elements": n_el}
+    nu = E / (2 * G) - 1
+    kappa = 6 * (1 + nu) / (7 + 6 * nu)  # Cowper, solid section
+    r_g2 = d**2 / 16  # radius of gyration squared, I / A
+    timo_est = 1 - 0.5 * (np.pi**2 * r_g2 / L**2) * (1 + E / (kappa * G))
+    out = {"closed_form_euler_bernoulli_rad_s": float(closed), "length_m": L, "diameter_m": d, "elements": n_el,
+           "timoshenko_first_order_ratio": float(timo_est),
+           "timoshenko_first_order_ratio_formula": "1 - (1/2) (pi r_g / L)^2 (1 + E / (kappa G)), r_g^2 = I / A"}
     for label, timo in (("euler_bernoulli_element", False), ("timoshenko_element", True)):
         sh = [rs.ShaftElement(L=L / n_el, idl=0.0, odl=d, material=mat, n=i, shear_effects=timo,
                               rotary_inertia=timo, gyroscopic=True) for i in range(n_el)]
@@ -241,16 +254,21 @@ def element_matrices():
 def timing(repeats):
     rotor = build_rotor(load_case(TIMING_CASE))
     speed = 10000 * RPM
-    out = {}
-    for label, kwargs in (("dense", dict(num_modes=4 * rotor.ndof, sparse=False)),
-                          ("ross_default", dict(num_modes=12, sparse=True))):
+    rotor.run_modal(speed=speed, num_modes=2 * (N_LATERAL + N_TORSIONAL), sparse=False)  # warm-up (numba JIT)
+    out = {"load_average_1min_before": os.getloadavg()[0]}
+    for label, kwargs, reps in (
+        ("dense", dict(num_modes=2 * (N_LATERAL + N_TORSIONAL), sparse=False), repeats),
+        ("ross_default", dict(num_modes=12, sparse=True), repeats),
+        ("dense_all_shapes", dict(num_modes=4 * rotor.ndof, sparse=False), min(repeats, 3)),
+    ):
         times = []
-        for _ in range(repeats):
+        for _ in range(reps):
             rotor.run_modal.cache_clear()  # run_modal is lru_cached
             t0 = time.perf_counter()
             rotor.run_modal(speed=speed, **kwargs)
             times.append(time.perf_counter() - t0)
-        out[label] = {"median_s": statistics.median(times), "min_s": min(times), "repeats": repeats}
+        out[f"load_average_1min_after_{label}"] = os.getloadavg()[0]
+        out[label] = {"median_s": statistics.median(times), "min_s": min(times), "repeats": reps, **{k: v for k, v in kwargs.items()}}
     return rotor, out
 
 
@@ -274,9 +292,9 @@ def main():
             "speeds": [],
         }
         for s in SPEEDS_RPM:
-            _, res = modes_at(rotor, s)
+            n_below, res = modes_at(rotor, s)
             entry["speeds"].append(res)
-            checks[f"{name}@{s:g}rpm_sparse_vs_dense_max_rel"] = sparse_check(rotor, s, res)
+            checks[f"{name}@{s:g}rpm_sparse_vs_dense_max_rel"] = sparse_check(rotor, s, res, n_below)
         rotors[name] = entry
         print(f"{name}: m = {rotor.m:.4f} kg")
         for res in entry["speeds"]:
@@ -333,7 +351,7 @@ def main():
         "checks": {
             "sparse_vs_dense": (
                 "largest relative difference between the listed wn and the nearest wn found by ROSS's "
-                "default ARPACK path (run_modal(sparse=True, num_modes=48))"
+                "default ARPACK path (run_modal(sparse=True), num_modes large enough to reach them)"
             ),
             **checks,
             "rotor_example_wd_0rpm": rotor_example_wd,
@@ -348,14 +366,21 @@ def main():
             "what": (
                 "wall time of Rotor.run_modal alone (rotor already built and its speed-independent "
                 "matrices assembled by the Rotor constructor), lru_cache cleared before each call; "
-                "'dense' (the headline number) = sparse=False, all eigenpairs, as used for the references; "
-                "'ross_default' = sparse=True, num_modes=12 (ARPACK)"
+                "'dense' (the headline run_modal_50_elements_median_s) = sparse=False, num_modes=32: the "
+                "full dense eigendecomposition of the 2 ndof state matrix (scipy.linalg.eig), mode shapes "
+                "and whirl built for the 16 lowest; 'ross_default' = run_modal's defaults sparse=True, "
+                "num_modes=12 (ARPACK, 6 modes returned); 'dense_all_shapes' = sparse=False with every "
+                "mode's shape built, as used for the references (ROSS's per-mode Shape/orbit "
+                "post-processing then dominates)"
             ),
             **t,
             "machine_note": (
                 "measured on the project's development machine (2 shared cores, "
                 f"os.cpu_count() = {os.cpu_count()}); only meaningful as a side-by-side ratio with "
-                "rotorsim's modes timed in the same bench run on the same machine"
+                "rotorsim's modes timed in the same bench run on the same machine; the 1-minute load averages "
+                "recorded beside show how busy the machine was (above 2 the timings are inflated); one "
+                "untimed warm-up call first (ROSS JIT-compiles its orbit helper with numba on first use); "
+                f"OPENBLAS_NUM_THREADS = {os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}"
             ),
         },
     }
