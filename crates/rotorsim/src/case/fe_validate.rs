@@ -37,7 +37,11 @@ impl FeCase {
         for (i, m) in cf.material.iter().enumerate() {
             let f = |k: &str| format!("material[{i}].{k}");
             if m.name.is_empty() || materials.iter().any(|o| o.name == m.name) {
-                return c.fail(&f("name"), format!("{:?}", m.name), "must be a non-empty name used by no other material");
+                return c.fail(
+                    &f("name"),
+                    format!("{:?}", m.name),
+                    "must be a non-empty name used by no other material",
+                );
             }
             let density = c.positive(&f("density_kg_m3"), m.density_kg_m3, "kg/m^3")?;
             let e = c.positive(&f("youngs_modulus_pa"), m.youngs_modulus_pa, "Pa")?;
@@ -57,16 +61,24 @@ impl FeCase {
                 Some(m) => Ok(m.clone()),
                 None => {
                     let names: Vec<&str> = materials.iter().map(|m| m.name.as_str()).collect();
-                    c.fail(field, format!("{name:?}"), &if names.is_empty() {
-                        "must name a [[material]]; the case defines none".to_string()
-                    } else {
-                        format!("must name a [[material]]: one of {}", names.join(", "))
-                    })
+                    c.fail(
+                        field,
+                        format!("{name:?}"),
+                        &if names.is_empty() {
+                            "must name a [[material]]; the case defines none".to_string()
+                        } else {
+                            format!("must name a [[material]]: one of {}", names.join(", "))
+                        },
+                    )
                 }
             }
         };
         if cf.shaft.is_empty() {
-            return c.fail("shaft", "[]", "a finite-element rotor needs at least one [[shaft]] section");
+            return c.fail(
+                "shaft",
+                "[]",
+                "a finite-element rotor needs at least one [[shaft]] section",
+            );
         }
         let mut shaft = Vec::new();
         for (i, s) in cf.shaft.iter().enumerate() {
@@ -75,16 +87,28 @@ impl FeCase {
             let outer = c.positive(&f("outer_diameter_m"), s.outer_diameter_m, "m")?;
             let inner = c.non_negative(&f("inner_diameter_m"), s.inner_diameter_m, "m")?;
             if inner >= outer {
-                return c.fail(&f("inner_diameter_m"), inner, &format!("must be less than outer_diameter_m = {outer}"));
+                return c.fail(
+                    &f("inner_diameter_m"),
+                    inner,
+                    &format!("must be less than outer_diameter_m = {outer}"),
+                );
             }
             let mat = material(&f("material"), &s.material)?;
             if s.elements == 0 || shaft.len() + s.elements > MAX_ELEMENTS {
-                return c.fail(&f("elements"), s.elements, &format!("must be at least 1, and all sections together at most {MAX_ELEMENTS}"));
+                return c.fail(
+                    &f("elements"),
+                    s.elements,
+                    &format!(
+                        "must be at least 1, and all sections together at most {MAX_ELEMENTS}"
+                    ),
+                );
             }
-            let alpha = c.non_negative(&f("rayleigh_alpha_per_s"), s.rayleigh_alpha_per_s, "1/s")?;
+            let alpha =
+                c.non_negative(&f("rayleigh_alpha_per_s"), s.rayleigh_alpha_per_s, "1/s")?;
             let beta = c.non_negative(&f("rayleigh_beta_s"), s.rayleigh_beta_s, "s")?;
             for _ in 0..s.elements {
-                let mut el = ShaftElement::new(length / s.elements as f64, outer, inner, mat.clone());
+                let mut el =
+                    ShaftElement::new(length / s.elements as f64, outer, inner, mat.clone());
                 el.rayleigh_alpha_per_s = alpha;
                 el.rayleigh_beta_s = beta;
                 shaft.push(el);
@@ -95,7 +119,15 @@ impl FeCase {
             if n < nodes {
                 Ok(n)
             } else {
-                c.fail(field, n, &format!("must be a node of the shaft: 0 to {} (the sections give {} elements)", nodes - 1, nodes - 1))
+                c.fail(
+                    field,
+                    n,
+                    &format!(
+                        "must be a node of the shaft: 0 to {} (the sections give {} elements)",
+                        nodes - 1,
+                        nodes - 1
+                    ),
+                )
             }
         };
         let mut disks = Vec::new();
@@ -118,8 +150,16 @@ impl FeCase {
             Some(m) => Some(Motor {
                 node: node("motor.node", m.node)?,
                 inertia_kg_m2: c.positive("motor.inertia_kg_m2", m.inertia_kg_m2, "kg m^2")?,
-                coupling_stiffness_nm_per_rad: c.positive("motor.coupling_stiffness_nm_per_rad", m.coupling_stiffness_nm_per_rad, "N m/rad")?,
-                coupling_damping_nm_s_per_rad: c.non_negative("motor.coupling_damping_nm_s_per_rad", m.coupling_damping_nm_s_per_rad, "N m s/rad")?,
+                coupling_stiffness_nm_per_rad: c.positive(
+                    "motor.coupling_stiffness_nm_per_rad",
+                    m.coupling_stiffness_nm_per_rad,
+                    "N m/rad",
+                )?,
+                coupling_damping_nm_s_per_rad: c.non_negative(
+                    "motor.coupling_damping_nm_s_per_rad",
+                    m.coupling_damping_nm_s_per_rad,
+                    "N m s/rad",
+                )?,
             }),
         };
         Ok(Self {
@@ -141,12 +181,18 @@ impl FeCase {
 fn check_name(c: &Check<'_>, name: &str) -> Result<(), CaseError> {
     let ok = !name.is_empty()
         && name.len() <= 100
-        && name.chars().all(|ch| ch.is_ascii_alphanumeric() || "-_.".contains(ch))
+        && name
+            .chars()
+            .all(|ch| ch.is_ascii_alphanumeric() || "-_.".contains(ch))
         && !name.starts_with('.');
     if ok {
         Ok(())
     } else {
-        c.fail("name", format!("{name:?}"), "must be 1-100 characters of letters, digits, '-', '_' or '.', not starting with '.'")
+        c.fail(
+            "name",
+            format!("{name:?}"),
+            "must be 1-100 characters of letters, digits, '-', '_' or '.', not starting with '.'",
+        )
     }
 }
 
@@ -171,20 +217,44 @@ fn disk(
             return c.fail(&f("mass_kg"), "missing", "give either mass_kg, polar_inertia_kg_m2 and diametral_inertia_kg_m2, or width_m, outer_diameter_m, inner_diameter_m and material");
         }
         (true, false) => {
-            let need = |k: &str, v: Option<f64>| v.ok_or(()).or_else(|()| c.fail(&f(k), "missing", "a disk by inertias needs mass_kg, polar_inertia_kg_m2 and diametral_inertia_kg_m2"));
+            let need = |k: &str, v: Option<f64>| {
+                v.ok_or(()).or_else(|()| c.fail(&f(k), "missing", "a disk by inertias needs mass_kg, polar_inertia_kg_m2 and diametral_inertia_kg_m2"))
+            };
             (
                 c.positive(&f("mass_kg"), need("mass_kg", d.mass_kg)?, "kg")?,
-                c.non_negative(&f("polar_inertia_kg_m2"), need("polar_inertia_kg_m2", d.polar_inertia_kg_m2)?, "kg m^2")?,
-                c.non_negative(&f("diametral_inertia_kg_m2"), need("diametral_inertia_kg_m2", d.diametral_inertia_kg_m2)?, "kg m^2")?,
+                c.non_negative(
+                    &f("polar_inertia_kg_m2"),
+                    need("polar_inertia_kg_m2", d.polar_inertia_kg_m2)?,
+                    "kg m^2",
+                )?,
+                c.non_negative(
+                    &f("diametral_inertia_kg_m2"),
+                    need("diametral_inertia_kg_m2", d.diametral_inertia_kg_m2)?,
+                    "kg m^2",
+                )?,
             )
         }
         (false, true) => {
-            let need = |k: &str, v: Option<f64>| v.ok_or(()).or_else(|()| c.fail(&f(k), "missing", "a disk by geometry needs width_m, outer_diameter_m and material (inner_diameter_m defaults to 0)"));
+            let need = |k: &str, v: Option<f64>| {
+                v.ok_or(()).or_else(|()| c.fail(&f(k), "missing", "a disk by geometry needs width_m, outer_diameter_m and material (inner_diameter_m defaults to 0)"))
+            };
             let width = c.positive(&f("width_m"), need("width_m", d.width_m)?, "m")?;
-            let outer = c.positive(&f("outer_diameter_m"), need("outer_diameter_m", d.outer_diameter_m)?, "m")?;
-            let inner = c.non_negative(&f("inner_diameter_m"), d.inner_diameter_m.unwrap_or(0.0), "m")?;
+            let outer = c.positive(
+                &f("outer_diameter_m"),
+                need("outer_diameter_m", d.outer_diameter_m)?,
+                "m",
+            )?;
+            let inner = c.non_negative(
+                &f("inner_diameter_m"),
+                d.inner_diameter_m.unwrap_or(0.0),
+                "m",
+            )?;
             if inner >= outer {
-                return c.fail(&f("inner_diameter_m"), inner, &format!("must be less than outer_diameter_m = {outer}"));
+                return c.fail(
+                    &f("inner_diameter_m"),
+                    inner,
+                    &format!("must be less than outer_diameter_m = {outer}"),
+                );
             }
             let Some(name) = d.material.as_deref() else {
                 return c.fail(&f("material"), "missing", "a disk by geometry needs width_m, outer_diameter_m and material (inner_diameter_m defaults to 0)");
@@ -231,12 +301,20 @@ fn bearing(
         None => None,
         Some(s) => {
             if s.is_empty() {
-                return c.fail(&f("speed_rpm"), "[]", "a coefficient table needs at least one speed");
+                return c.fail(
+                    &f("speed_rpm"),
+                    "[]",
+                    "a coefficient table needs at least one speed",
+                );
             }
             for (k, v) in s.iter().enumerate() {
                 c.non_negative(&format!("{}[{k}]", f("speed_rpm")), *v, "rpm")?;
                 if k > 0 && *v <= s[k - 1] {
-                    return c.fail(&f("speed_rpm"), format!("{s:?}"), "must be strictly increasing");
+                    return c.fail(
+                        &f("speed_rpm"),
+                        format!("{s:?}"),
+                        "must be strictly increasing",
+                    );
                 }
             }
             Some(s.clone())
@@ -246,16 +324,28 @@ fn bearing(
     let mut table = vec![Coefficients::default(); rows];
     for (name, value, direct) in fields {
         let field = f(name);
-        let unit = if name.starts_with('k') { "N/m" } else { "N s/m" };
+        let unit = if name.starts_with('k') {
+            "N/m"
+        } else {
+            "N s/m"
+        };
         let values: Vec<f64> = match value {
             None => vec![0.0; rows],
             Some(CoefficientValue::Value(v)) => vec![*v; rows],
             Some(CoefficientValue::Table(vs)) => {
                 if speeds.is_none() {
-                    return c.fail(&field, format!("{vs:?}"), "an array of coefficients needs the bearing's speed_rpm table");
+                    return c.fail(
+                        &field,
+                        format!("{vs:?}"),
+                        "an array of coefficients needs the bearing's speed_rpm table",
+                    );
                 }
                 if vs.len() != rows {
-                    return c.fail(&field, format!("{vs:?}"), &format!("must have one value per speed_rpm entry ({rows})"));
+                    return c.fail(
+                        &field,
+                        format!("{vs:?}"),
+                        &format!("must have one value per speed_rpm entry ({rows})"),
+                    );
                 }
                 vs.clone()
             }
@@ -286,13 +376,24 @@ fn bearing(
         (Some(t), None) => {
             let direct = table[0];
             if direct.cxx != direct.cyy {
-                return c.fail(&f("cyy_n_s_per_m"), direct.cyy, &format!("with `tam` the direct damping D = cxx = cyy (eq 25); cxx = {}", direct.cxx));
+                return c.fail(
+                    &f("cyy_n_s_per_m"),
+                    direct.cyy,
+                    &format!(
+                        "with `tam` the direct damping D = cxx = cyy (eq 25); cxx = {}",
+                        direct.cxx
+                    ),
+                );
             }
             BearingLaw::Tam {
                 direct,
                 coupling: CrossCoupling {
                     lambda: c.within(&f("tam.lambda"), t.lambda, 0.0, 1.0, false, false)?,
-                    fluid_mass_kg: c.non_negative(&f("tam.fluid_mass_kg"), t.fluid_mass_kg, "kg")?,
+                    fluid_mass_kg: c.non_negative(
+                        &f("tam.fluid_mass_kg"),
+                        t.fluid_mass_kg,
+                        "kg",
+                    )?,
                 },
             }
         }

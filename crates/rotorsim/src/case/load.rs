@@ -134,7 +134,10 @@ fn set_one(root: &mut toml::Value, key: &str, value: toml::Value) -> Result<(), 
                 .ok_or_else(|| format!("`{name}` is not an array, so it cannot be indexed"))?;
             let len = array.len();
             let entry = array.get_mut(i).ok_or_else(|| {
-                format!("`{name}` has {len} entries (indices 0 to {}); index {i} is out of range", len.saturating_sub(1))
+                format!(
+                    "`{name}` has {len} entries (indices 0 to {}); index {i} is out of range",
+                    len.saturating_sub(1)
+                )
             })?;
             if last && k + 1 == indices.len() {
                 *entry = value;

@@ -20,7 +20,9 @@ pub mod static_deflection;
 pub use bearing::{Bearing, BearingLaw, Coefficients};
 pub use disk::{Disk, DiskGeometry, Motor, PointMass};
 pub use material::Material;
-pub use modes::{eigenpairs, modes, EigenError, ModalResults, Mode, ModeKind, NodeShape, Whirl};
+pub use modes::{
+    eigenpairs, modes, EigenError, EigenFailure, ModalResults, Mode, ModeKind, NodeShape, Whirl,
+};
 pub use rotor::{FeRotor, RotorDescription};
 pub use shaft::ShaftElement;
 pub use static_deflection::{static_deflection, BearingReaction, StaticError, StaticResults};

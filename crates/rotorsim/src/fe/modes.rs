@@ -103,14 +103,48 @@ pub struct EigenError {
     pub speed_rad_s: f64,
 }
 
-/// Eigenpairs (lambda, q) of M q'' + D q' + K q = 0 with Im lambda >= 0, the infinite ones
-/// (massless DOFs) dropped. `q` is the displacement part of the state eigenvector.
+/// Eigenpairs (lambda, q) of M q'' + D q' + K q = 0 with Im lambda >= 0. `q` is the
+/// displacement part of the state eigenvector.
+///
+/// When M is positive definite the standard eigenproblem is solved by faer's real Schur form,
+/// on a scaled state so that its matrix is balanced: each DOF is scaled by 1 / sqrt(M_ii)
+/// (q = S q~, M~ = S M S, ...), and the velocities by a frequency c (the square root of the
+/// largest row sum of M~^-1 K~): A = [[0, c I], [-M~^-1 K~ / c, -M~^-1 D~]], whose norm is
+/// then about the highest frequency instead of its square, so the low modes keep their
+/// accuracy on fine meshes. Otherwise (a massless DOF) the generalised problem A z = lambda B z,
+/// B = diag(I, M), is solved by QZ and its infinite eigenvalues are dropped.
 pub fn eigenpairs(
     m: &Mat<f64>,
     d: &Mat<f64>,
     k: &Mat<f64>,
-) -> Result<Vec<(c64, Vec<c64>)>, faer::linalg::gevd::GevdError> {
+) -> Result<Vec<(c64, Vec<c64>)>, EigenFailure> {
     let n = m.nrows();
+    let scale: Vec<f64> = (0..n)
+        .map(|i| 1.0 / m[(i, i)].max(f64::MIN_POSITIVE).sqrt())
+        .collect();
+    let scaled = |x: &Mat<f64>| Mat::from_fn(n, n, |i, j| scale[i] * x[(i, j)] * scale[j]);
+    if let Ok(llt) = scaled(m).llt(faer::Side::Lower) {
+        use faer::linalg::solvers::Solve;
+        let (mk, md) = (llt.solve(scaled(k)), llt.solve(scaled(d)));
+        let row_sum = (0..n)
+            .map(|i| (0..n).map(|j| mk[(i, j)].abs()).sum::<f64>())
+            .fold(0.0, f64::max);
+        let c = if row_sum > 0.0 { row_sum.sqrt() } else { 1.0 };
+        let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
+        for i in 0..n {
+            a[(i, n + i)] = c;
+            for j in 0..n {
+                a[(n + i, j)] = -mk[(i, j)] / c;
+                a[(n + i, n + j)] = -md[(i, j)];
+            }
+        }
+        let evd = a.eigen().map_err(|_| EigenFailure)?;
+        let (s, u) = (evd.S(), evd.U());
+        return Ok((0..2 * n)
+            .filter(|&j| s[j].im >= 0.0 && s[j].re.is_finite() && s[j].im.is_finite())
+            .map(|j| (s[j], (0..n).map(|i| u[(i, j)] * scale[i]).collect()))
+            .collect());
+    }
     let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
     let mut b = Mat::<f64>::zeros(2 * n, 2 * n);
     for i in 0..n {
@@ -122,7 +156,8 @@ pub fn eigenpairs(
             b[(n + i, n + j)] = m[(i, j)];
         }
     }
-    let gevd = faer::linalg::solvers::GeneralizedEigen::new_from_real(a.as_ref(), b.as_ref())?;
+    let gevd = faer::linalg::solvers::GeneralizedEigen::new_from_real(a.as_ref(), b.as_ref())
+        .map_err(|_| EigenFailure)?;
     let (sa, sb, u) = (gevd.S_a(), gevd.S_b(), gevd.U());
     let beta_max = (0..2 * n).map(|j| sb[j].norm()).fold(0.0, f64::max);
     let mut out = Vec::new();
@@ -138,6 +173,11 @@ pub fn eigenpairs(
     }
     Ok(out)
 }
+
+/// The eigenvalue iteration did not converge.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("the eigenvalue iteration did not converge")]
+pub struct EigenFailure;
 
 /// The damped modes of `rotor` at speed `omega_rad_s`.
 pub fn modes(rotor: &FeRotor, omega_rad_s: f64) -> Result<ModalResults, EigenError> {
