@@ -9,9 +9,15 @@ use super::rotor::FeRotor;
 use faer::{c64, Mat};
 use serde::Serialize;
 
-/// Modes whose |lambda| is below this (rad/s) are rigid-body modes (free torsion, a free
-/// rotor): listed apart, with no frequency-based quantities.
+/// Modes whose |lambda| is below this (rad/s), or below [`RIGID_BODY_RELATIVE`] times the
+/// highest natural frequency of the model, are rigid-body modes (free torsion, a free rotor),
+/// listed apart.
 pub const RIGID_BODY_RAD_S: f64 = 1e-2;
+
+/// A rigid-body mode is a double zero eigenvalue (a Jordan block); in double precision it
+/// comes out as a pair about sqrt(eps) = 1.5e-8 times the highest frequency |lambda|_max from
+/// zero, so anything below 1e-6 |lambda|_max is taken for zero.
+pub const RIGID_BODY_RELATIVE: f64 = 1e-6;
 
 /// Precession of a lateral mode, from the orbits of its nodes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -88,8 +94,8 @@ pub struct Mode {
 pub struct ModalResults {
     /// Rotor speed (rad/s).
     pub speed_rad_s: f64,
-    /// Modes with |lambda| >= [`RIGID_BODY_RAD_S`], one per complex-conjugate pair, sorted by
-    /// natural frequency.
+    /// Modes that are not rigid-body ones ([`RIGID_BODY_RAD_S`]), one per complex-conjugate
+    /// pair, sorted by natural frequency.
     pub modes: Vec<Mode>,
     /// Rigid-body (zero-frequency) modes.
     pub rigid_body_modes: Vec<Mode>,
@@ -193,9 +199,11 @@ pub fn modes(rotor: &FeRotor, omega_rad_s: f64) -> Result<ModalResults, EigenErr
         speed_rad_s: omega_rad_s,
     })?;
     let (mut modes, mut rigid_body_modes) = (Vec::new(), Vec::new());
+    let highest = pairs.iter().map(|p| p.0.norm()).fold(0.0, f64::max);
+    let rigid = RIGID_BODY_RAD_S.max(RIGID_BODY_RELATIVE * highest);
     for (lambda, q) in pairs {
         let mode = describe(rotor, lambda, q);
-        if mode.natural_frequency_rad_s < RIGID_BODY_RAD_S {
+        if mode.natural_frequency_rad_s < rigid {
             rigid_body_modes.push(mode);
         } else {
             modes.push(mode);
