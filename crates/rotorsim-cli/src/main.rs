@@ -2,6 +2,7 @@
 
 mod analysis_commands;
 mod args;
+mod fe_commands;
 mod progress;
 mod run_commands;
 
@@ -50,6 +51,10 @@ enum Command {
     Bifurcation(BifurcationArgs),
     /// Waterfall of a start-up: spectra of X + iY against speed.
     Waterfall(CaseArgs),
+    /// Damped modes of a finite-element rotor at a speed: modes.json, modes.csv, plots.
+    Modes(fe_commands::ModesArgs),
+    /// Static deflection of a finite-element rotor under gravity, with bearing reactions.
+    Static(fe_commands::FeCaseArgs),
     /// List the built-in cases.
     Cases,
     /// Case-file helpers.
@@ -77,6 +82,8 @@ fn main() -> ExitCode {
         Command::Steady(a) => analysis_commands::steady(a),
         Command::Bifurcation(a) => analysis_commands::bifurcation(a),
         Command::Waterfall(a) => analysis_commands::waterfall(a),
+        Command::Modes(a) => fe_commands::modes(a),
+        Command::Static(a) => fe_commands::static_deflection(a),
         Command::Cases => {
             for (name, what) in case::PAPER_CASES {
                 println!("{name:26} {what}");

@@ -10,6 +10,20 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 pub(crate) fn check(path: &PathBuf, sets: &[String]) -> anyhow::Result<ExitCode> {
+    if let Ok(text) = rotorsim::case::read_case_text(path) {
+        if rotorsim::case::is_finite_element_text(&text) {
+            return Ok(match crate::fe_commands::load_fe(path, sets) {
+                Ok(case) => {
+                    println!("{}: case `{}` is valid", path.display(), case.name);
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(2)
+                }
+            });
+        }
+    }
     match load(Some(path), None, sets) {
         Ok(case) => {
             for w in &case.warnings {

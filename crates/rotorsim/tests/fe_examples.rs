@@ -6,7 +6,9 @@ use rotorsim::fe::{self, FeRotor, ModeKind};
 use std::path::PathBuf;
 
 fn example(name: &str) -> FeRotor {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/rotors").join(name);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/rotors")
+        .join(name);
     let AnyCaseFile::FiniteElement(cf) = load_any_case_file(&path).expect("case") else {
         panic!("{name} is not a finite-element case");
     };
@@ -25,7 +27,8 @@ fn jeffcott_fe_lowest_frequencies_equal_the_four_dof_omega_l_and_omega_t() {
             .natural_frequency_rad_s
     };
     // The 4-DOF model's frequencies (CONVENTIONS.md), from Table 1.
-    let (k, mass, k_t, j_m, j_d, m_u, e): (f64, f64, f64, f64, f64, f64, f64) = (5e5, 16.47 + 1e-4, 25e3, 0.36, 0.1861, 1e-4, 0.15);
+    let (k, mass, k_t, j_m, j_d, m_u, e): (f64, f64, f64, f64, f64, f64, f64) =
+        (5e5, 16.47 + 1e-4, 25e3, 0.36, 0.1861, 1e-4, 0.15);
     let j_d_prime = j_d + m_u * e * e;
     let j_red = j_m * j_d_prime / (j_m + j_d_prime);
     let (omega_l, omega_t) = ((k / mass).sqrt(), (k_t / j_red).sqrt());
@@ -44,13 +47,23 @@ fn example_rotors_load_and_have_modes() {
     for entry in std::fs::read_dir(&dir).expect("examples") {
         let path = entry.expect("entry").path();
         if path.extension().is_some_and(|e| e == "toml") {
-            let name = path.file_name().expect("name").to_string_lossy().to_string();
+            let name = path
+                .file_name()
+                .expect("name")
+                .to_string_lossy()
+                .to_string();
             let r = example(&name);
             let res = fe::modes(&r, 500.0).expect("modes");
             assert!(res.modes.len() > 4, "{name}");
-            assert!(fe::static_deflection(&r).is_ok(), "{name} carries its weight");
+            assert!(
+                fe::static_deflection(&r).is_ok(),
+                "{name} carries its weight"
+            );
             count += 1;
         }
     }
-    assert!(count >= 3, "jeffcott-fe, a two-disk and a compressor-like rotor");
+    assert!(
+        count >= 3,
+        "jeffcott-fe, a two-disk and a compressor-like rotor"
+    );
 }

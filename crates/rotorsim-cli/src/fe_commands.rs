@@ -1,0 +1,292 @@
+//! `modes` and `static`: linear analyses of finite-element rotors.
+
+use anyhow::Context;
+use rotorsim::case::{self, CaseError, FeCase};
+use rotorsim::fe::{self, FeRotor, ModalResults, Mode};
+use rotorsim::units::rpm_to_rad_s;
+use rotorsim_report::{render_line_chart, LineChart, Series};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// A finite-element case, with overrides.
+#[derive(clap::Args)]
+pub(crate) struct FeCaseArgs {
+    /// Case file (TOML) with `model = "finite-element"`.
+    pub(crate) case: PathBuf,
+    /// Override a field: dotted key, array entries by index (`disk[1].mass_kg=20`), TOML value
+    /// (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub(crate) sets: Vec<String>,
+    /// Output directory (default: out/<case name>-<analysis>).
+    #[arg(short = 'o', long)]
+    pub(crate) out: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+pub(crate) struct ModesArgs {
+    #[command(flatten)]
+    pub(crate) case: FeCaseArgs,
+    /// Rotor speed (rpm).
+    #[arg(long, default_value_t = 0.0)]
+    pub(crate) speed_rpm: f64,
+    /// Modes to plot (the lowest).
+    #[arg(long, default_value_t = 6)]
+    pub(crate) plot_modes: usize,
+}
+
+/// Loads and validates a finite-element case.
+pub(crate) fn load_fe(path: &Path, sets: &[String]) -> Result<FeCase, CaseError> {
+    let source = path.display().to_string();
+    let text = case::read_case_text(path)?;
+    if !case::is_finite_element_text(&text) {
+        return Err(CaseError::Invalid {
+            file: source,
+            field: "model".into(),
+            value: "not \"finite-element\"".into(),
+            allowed: "this analysis needs a finite-element rotor (model = \"finite-element\"); see examples/rotors/".into(),
+        });
+    }
+    let file = case::parse_fe_case_text(&text, &source)?;
+    let file = case::apply_fe_overrides(&file, sets, &source)?;
+    FeCase::from_file(&file, &source)
+}
+
+fn out_dir(args: &FeCaseArgs, name: &str, analysis: &str) -> anyhow::Result<PathBuf> {
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}-{analysis}")));
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    Ok(dir)
+}
+
+/// Writes `text` under a temporary name and renames it when complete.
+fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
+    std::fs::rename(&tmp, path).with_context(|| format!("renaming to {}", path.display()))
+}
+
+pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
+    if !(args.speed_rpm.is_finite() && args.speed_rpm >= 0.0) {
+        eprintln!(
+            "error: --speed-rpm = {}: must be a finite speed >= 0 (rpm)",
+            args.speed_rpm
+        );
+        return Ok(ExitCode::from(2));
+    }
+    let case = match load_fe(&args.case.case, &args.case.sets) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let rotor = FeRotor::new(case.rotor.clone());
+    let res = fe::modes(&rotor, rpm_to_rad_s(args.speed_rpm))?;
+    let dir = out_dir(&args.case, &case.name, "modes")?;
+    let json = serde_json::json!({
+        "case": case.name,
+        "speed_rpm": args.speed_rpm,
+        "speed_rad_s": res.speed_rad_s,
+        "dofs": rotor.dofs(),
+        "nodes": rotor.nodes(),
+        "modes": res.modes,
+        "rigid_body_modes": res.rigid_body_modes,
+        "version": rotorsim::VERSION,
+    });
+    write_atomic(
+        &dir.join("modes.json"),
+        &serde_json::to_string_pretty(&json)?,
+    )?;
+    write_atomic(&dir.join("modes.csv"), &modes_csv(&res))?;
+    for (k, m) in res.modes.iter().take(args.plot_modes).enumerate() {
+        plot_mode(&dir, k, m)?;
+    }
+    println!(
+        "case      {} at {} rpm ({} DOFs)",
+        case.name,
+        args.speed_rpm,
+        rotor.dofs()
+    );
+    println!("  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind");
+    for (k, m) in res.modes.iter().take(20).enumerate() {
+        println!(
+            "{k:3} {:14.4} {:15.4} {:14.3e} {:9.4}  {:9} {}",
+            m.natural_frequency_rad_s,
+            m.damped_frequency_rad_s,
+            m.damping_ratio,
+            m.log_decrement.unwrap_or(f64::NAN),
+            format!("{:?}", m.whirl).to_lowercase(),
+            format!("{:?}", m.kind).to_lowercase(),
+        );
+    }
+    if res.modes.len() > 20 {
+        println!("    ... {} modes in all", res.modes.len());
+    }
+    println!("rigid-body modes: {}", res.rigid_body_modes.len());
+    println!("results   {}", dir.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn modes_csv(res: &ModalResults) -> String {
+    let mut s = String::from(
+        "mode,natural_frequency_rad_s,damped_frequency_rad_s,damping_ratio,log_decrement,whirl,kind\n",
+    );
+    for (k, m) in res.modes.iter().enumerate() {
+        s.push_str(&format!(
+            "{k},{},{},{},{},{},{}\n",
+            m.natural_frequency_rad_s,
+            m.damped_frequency_rad_s,
+            m.damping_ratio,
+            m.log_decrement.map(|v| v.to_string()).unwrap_or_default(),
+            format!("{:?}", m.whirl).to_lowercase(),
+            format!("{:?}", m.kind).to_lowercase(),
+        ));
+    }
+    s
+}
+
+const BLUE: (u8, u8, u8) = (31, 119, 180);
+const ORANGE: (u8, u8, u8) = (255, 127, 14);
+
+/// The mode shape in each plane (real parts, at the phase where the largest component peaks)
+/// and the whirl orbits along the shaft: each node's orbit drawn at its axial position, x
+/// scaled to a tenth of the shaft length, joined at phase 0 (the deflected line).
+fn plot_mode(dir: &Path, k: usize, m: &Mode) -> anyhow::Result<()> {
+    let f = m.natural_frequency_rad_s;
+    let title = format!(
+        "mode {k}: {f:.2} rad/s, {} {}",
+        format!("{:?}", m.whirl).to_lowercase(),
+        format!("{:?}", m.kind).to_lowercase()
+    );
+    let pts = |g: &dyn Fn(&fe::NodeShape) -> f64| -> Vec<(f64, f64)> {
+        m.shape.iter().map(|n| (n.position_m, g(n))).collect()
+    };
+    let series = match m.kind {
+        fe::ModeKind::Lateral => vec![
+            Series {
+                label: "x (x-z plane)".into(),
+                points: pts(&|n| n.x[0]),
+                color: BLUE,
+            },
+            Series {
+                label: "y (y-z plane)".into(),
+                points: pts(&|n| n.y[0]),
+                color: ORANGE,
+            },
+        ],
+        fe::ModeKind::Torsional => vec![Series {
+            label: "torsion".into(),
+            points: pts(&|n| n.torsion[0]),
+            color: BLUE,
+        }],
+    };
+    render_line_chart(
+        &LineChart {
+            title: title.clone(),
+            x_label: "axial position (m)".into(),
+            y_label: "normalised amplitude (-)".into(),
+            series,
+            marks_x: vec![],
+            size: (900, 450),
+        },
+        &dir.join(format!("mode_{k}_shape")),
+    )?;
+    if m.kind == fe::ModeKind::Lateral {
+        let length = m
+            .shape
+            .last()
+            .map_or(1.0, |n| n.position_m)
+            .max(f64::MIN_POSITIVE);
+        let scale = 0.1 * length;
+        let mut orbit = Vec::new();
+        for n in &m.shape {
+            for s in 0..=48 {
+                let t = std::f64::consts::TAU * s as f64 / 48.0;
+                let (c, sn) = (t.cos(), t.sin());
+                let x = n.x[0] * c - n.x[1] * sn;
+                let y = n.y[0] * c - n.y[1] * sn;
+                orbit.push((n.position_m + scale * x, y));
+            }
+        }
+        render_line_chart(
+            &LineChart {
+                title: format!("{title}: orbits along the shaft"),
+                x_label: "axial position (m), + x amplitude".into(),
+                y_label: "y amplitude (-)".into(),
+                series: vec![Series {
+                    label: "orbit".into(),
+                    points: orbit,
+                    color: BLUE,
+                }],
+                marks_x: vec![],
+                size: (900, 450),
+            },
+            &dir.join(format!("mode_{k}_orbits")),
+        )?;
+    }
+    Ok(())
+}
+
+pub(crate) fn static_deflection(args: FeCaseArgs) -> anyhow::Result<ExitCode> {
+    let case = match load_fe(&args.case, &args.sets) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let rotor = FeRotor::new(case.rotor.clone());
+    let res = match fe::static_deflection(&rotor) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {}: {e}", case.source);
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let dir = out_dir(&args, &case.name, "static")?;
+    let json =
+        serde_json::json!({ "case": case.name, "static": res, "version": rotorsim::VERSION });
+    write_atomic(
+        &dir.join("static.json"),
+        &serde_json::to_string_pretty(&json)?,
+    )?;
+    render_line_chart(
+        &LineChart {
+            title: format!("{}: static deflection under gravity", case.name),
+            x_label: "axial position (m)".into(),
+            y_label: "y deflection (µm)".into(),
+            series: vec![Series {
+                label: "y".into(),
+                points: res
+                    .position_m
+                    .iter()
+                    .zip(&res.y_m)
+                    .map(|(&z, &y)| (z, 1e6 * y))
+                    .collect(),
+                color: BLUE,
+            }],
+            marks_x: vec![],
+            size: (900, 450),
+        },
+        &dir.join("static_deflection"),
+    )?;
+    let (i, ymin) = res.y_m.iter().enumerate().fold(
+        (0, 0.0),
+        |acc, (i, &y)| if y < acc.1 { (i, y) } else { acc },
+    );
+    println!("case      {} (weight {:.3} N)", case.name, res.weight_n);
+    println!(
+        "largest sag {:.4e} m at node {i} ({:.4} m)",
+        -ymin, res.position_m[i]
+    );
+    for r in &res.reactions {
+        println!(
+            "bearing {} at node {}: Fx {:.4} N, Fy {:.4} N",
+            r.bearing, r.node, r.fx_n, r.fy_n
+        );
+    }
+    println!("results   {}", dir.display());
+    Ok(ExitCode::SUCCESS)
+}
