@@ -3,6 +3,7 @@
 //! tolerance, another method, another run) and says whether it is within its tolerance.
 
 mod eigen;
+mod fe;
 
 use crate::case::{paper_case, Case, CaseFile, DriveProfile, ModelName, PAPER_CASES};
 use crate::model::ModelKind;
@@ -341,6 +342,8 @@ pub fn all_checks() -> Vec<CheckRow> {
         rows.push(abm_against_dop853(n));
     }
     rows.push(determinism());
+    rows.extend(fe::jeffcott_fe());
+    rows.extend(fe::against_ross());
     rows
 }
 
