@@ -58,7 +58,7 @@ fn one() -> usize {
 }
 
 fn is_zero(v: &f64) -> bool {
-    *v == 0.0
+    v.abs() <= 0.0
 }
 
 /// A uniform shaft section, divided into `elements` equal Timoshenko elements.

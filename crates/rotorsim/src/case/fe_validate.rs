@@ -375,7 +375,7 @@ fn bearing(
         }
         (Some(t), None) => {
             let direct = table[0];
-            if direct.cxx != direct.cyy {
+            if (direct.cxx - direct.cyy).abs() > 1e-12 * direct.cxx.abs().max(direct.cyy.abs()) {
                 return c.fail(
                     &f("cyy_n_s_per_m"),
                     direct.cyy,

@@ -234,7 +234,7 @@ impl ShaftElement {
 
     /// Whether the element has proportional damping.
     pub fn is_damped(&self) -> bool {
-        self.rayleigh_alpha_per_s != 0.0 || self.rayleigh_beta_s != 0.0
+        self.rayleigh_alpha_per_s.abs() > 0.0 || self.rayleigh_beta_s.abs() > 0.0
     }
 }
 
