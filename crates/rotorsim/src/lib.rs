@@ -9,6 +9,7 @@
 pub mod analysis;
 pub mod case;
 pub mod interface;
+pub mod fe;
 pub mod model;
 pub mod output;
 pub mod simulate;

@@ -10,6 +10,7 @@ mod linear;
 pub use energy::{audited_terms_against_quadrature, free_rotor_energy};
 pub use friction::sliding_law_converges;
 pub use linear::{cross_coupled_growth_rates, cross_coupled_onset_rad_s, eigenfrequencies};
+mod fe;
 
 use crate::case::{paper_case, Case, CaseFile, DriveProfile, ModelName, PAPER_CASES};
 use crate::simulate::{self, ContactRecord, MemorySink, RecordSink, RunControl, Summary};
@@ -262,6 +263,8 @@ pub fn all_checks() -> Vec<CheckRow> {
         rows.push(abm_against_dop853(n));
     }
     rows.push(determinism());
+    rows.extend(fe::jeffcott_fe());
+    rows.extend(fe::against_ross());
     rows
 }
 
