@@ -236,6 +236,12 @@ fn printed_default_case_parses_to_the_schema_default() {
     let parsed =
         rotorsim::case::parse_case_text(rotorsim::case::default_case_template(), "template")
             .expect("parses");
+    // The template writes every field; the schema default was written by no one.
+    assert!(parsed.written.contains("drive.ramp_time_s"));
+    let parsed = CaseFile {
+        written: Default::default(),
+        ..parsed
+    };
     assert_eq!(parsed, CaseFile::default());
 }
 

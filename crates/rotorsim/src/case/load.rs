@@ -3,6 +3,7 @@
 use super::error::CaseError;
 use super::schema::CaseFile;
 use serde::Deserialize;
+use std::collections::BTreeSet;
 
 /// Parses case-file text; `file` names it in messages.
 pub fn parse_case_text(text: &str, file: &str) -> Result<CaseFile, CaseError> {
@@ -12,10 +13,26 @@ pub fn parse_case_text(text: &str, file: &str) -> Result<CaseFile, CaseError> {
             message: "the file is empty; a case needs at least `name = \"...\"`".into(),
         });
     }
-    toml::from_str(text).map_err(|e| CaseError::Parse {
+    let mut case: CaseFile = toml::from_str(text).map_err(|e| CaseError::Parse {
         file: file.into(),
         message: one_line(&e.to_string()),
-    })
+    })?;
+    if let Ok(table) = text.parse::<toml::Table>() {
+        for (key, value) in &table {
+            note_written(&mut case.written, key, value);
+        }
+    }
+    Ok(case)
+}
+
+/// Adds `key` and, when `value` is a table, every dotted key inside it to `written`.
+fn note_written(written: &mut BTreeSet<String>, key: &str, value: &toml::Value) {
+    if let toml::Value::Table(table) = value {
+        for (k, v) in table {
+            note_written(written, &format!("{key}.{k}"), v);
+        }
+    }
+    written.insert(key.to_string());
 }
 
 /// Reads and parses a case file.
@@ -45,6 +62,7 @@ pub fn apply_overrides(
     if sets.is_empty() {
         return Ok(case.clone());
     }
+    let mut written = case.written.clone();
     let mut root = toml::Value::try_from(case).map_err(|e| CaseError::Parse {
         file: file.into(),
         message: e.to_string(),
@@ -62,8 +80,12 @@ pub fn apply_overrides(
             return Err(refuse("the key is empty or has an empty part".into()));
         }
         let value = parse_value(raw.trim());
+        note_written(&mut written, key, &value);
         let mut node = &mut root;
         let parts: Vec<&str> = key.split('.').collect();
+        for n in 1..parts.len() {
+            written.insert(parts[..n].join("."));
+        }
         for (n, part) in parts.iter().enumerate() {
             let table = node
                 .as_table_mut()
@@ -77,10 +99,12 @@ pub fn apply_overrides(
                 .or_insert_with(|| toml::Value::Table(toml::map::Map::new()));
         }
     }
-    CaseFile::deserialize(root).map_err(|e| CaseError::Parse {
+    let mut overridden = CaseFile::deserialize(root).map_err(|e| CaseError::Parse {
         file: format!("{file} (with --set)"),
         message: one_line(&e.to_string()),
-    })
+    })?;
+    overridden.written = written;
+    Ok(overridden)
 }
 
 /// A TOML value from its text; a bare word that is not TOML becomes a string.

@@ -33,6 +33,12 @@ pub struct CaseFile {
     /// Rules that end a run early.
     #[serde(default)]
     pub stop: StopSection,
+    /// The dotted keys the user wrote, tables included (`drive`, `drive.ramp_time_s`), in the
+    /// file and in `--set` overrides; empty for a built-in case. Not part of
+    /// the schema: filled by [`super::parse_case_text`] and [`super::apply_overrides`], read by
+    /// validation to warn about a written field that the chosen options ignore.
+    #[serde(skip)]
+    pub written: std::collections::BTreeSet<String>,
 }
 
 /// Model choice.
@@ -335,6 +341,7 @@ impl Default for CaseFile {
             drive: DriveSection::default(),
             solver: SolverSection::default(),
             stop: StopSection::default(),
+            written: std::collections::BTreeSet::new(),
         }
     }
 }

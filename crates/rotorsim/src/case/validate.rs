@@ -124,6 +124,79 @@ impl Check<'_> {
     }
 }
 
+/// One warning for each field the user wrote (`CaseFile::written`, never a default) that the
+/// options chosen ignore: its key, its value and why it has no effect.
+fn ignored_fields(cf: &CaseFile) -> Vec<String> {
+    let (d, s) = (&cf.drive, &cf.solver);
+    let profile = match d.profile {
+        DriveProfile::Ramp => "ramp",
+        DriveProfile::Cycloid => "cycloid",
+        DriveProfile::ConstantTorque => "constant-torque",
+        DriveProfile::PrescribedSpeed => "prescribed-speed",
+    };
+    // (key, its value, whether the chosen options ignore it, why)
+    let mut rules: Vec<(&str, String, bool, String)> = vec![
+        (
+            "drive.target_speed_rpm",
+            d.target_speed_rpm.to_string(),
+            d.profile == DriveProfile::ConstantTorque,
+            "profile = \"constant-torque\" applies drive.torque_nm; the speed follows from the dynamics".into(),
+        ),
+        (
+            "drive.ramp_time_s",
+            d.ramp_time_s.to_string(),
+            d.profile == DriveProfile::ConstantTorque,
+            "profile = \"constant-torque\" has no speed ramp".into(),
+        ),
+        (
+            "drive.torque_nm",
+            d.torque_nm.unwrap_or_default().to_string(),
+            d.profile != DriveProfile::ConstantTorque,
+            format!("profile = \"{profile}\" sets the motor torque from its speed profile; only \"constant-torque\" reads drive.torque_nm"),
+        ),
+        (
+            "drive.initial_speed_rpm",
+            d.initial_speed_rpm.to_string(),
+            d.profile == DriveProfile::PrescribedSpeed && d.ramp_time_s == 0.0,
+            "with profile = \"prescribed-speed\" and drive.ramp_time_s = 0 the rotor turns at drive.target_speed_rpm from t = 0".into(),
+        ),
+        (
+            "solver.max_step_s",
+            s.max_step_s.unwrap_or_default().to_string(),
+            s.method == MethodName::Rk4,
+            "method = \"rk4\" steps at solver.fixed_step_s".into(),
+        ),
+    ];
+    match &cf.stator {
+        Some(st) => rules.push((
+            "stator.sliding_velocity_scale_m_s",
+            st.sliding_velocity_scale_m_s.to_string(),
+            st.friction_law == FrictionLawName::Paper,
+            "it is the width of friction_law = \"sliding\"; friction_law = \"paper\" (eq 24 as printed) has none".into(),
+        )),
+        None => {
+            let why = "both stop rules concern the contact, and there is no [stator] table";
+            rules.push((
+                "stop.runaway_clearance_multiple",
+                cf.stop.runaway_clearance_multiple.to_string(),
+                true,
+                why.into(),
+            ));
+            rules.push((
+                "stop.dry_whip_contact_s",
+                cf.stop.dry_whip_contact_s.to_string(),
+                true,
+                why.into(),
+            ));
+        }
+    }
+    rules
+        .into_iter()
+        .filter(|(key, _, ignored, _)| *ignored && cf.written.contains(*key))
+        .map(|(key, value, _, why)| format!("{key} = {value} is ignored: {why}"))
+        .collect()
+}
+
 impl Case {
     /// Checks `file` (read from `source`) and converts it to SI.
     pub fn from_file(cf: &CaseFile, source: &str) -> Result<Self, CaseError> {
@@ -342,6 +415,7 @@ impl Case {
                 ));
             }
         }
+        warnings.extend(ignored_fields(cf));
         Ok(Self {
             name: cf.name.clone(),
             source: source.into(),
