@@ -256,6 +256,11 @@ fn the_two_readme_sweeps_write_separate_folders_and_refuse_to_mix() {
 /// Starts `args`, waits `after`, sends `signal`, and checks a clean end: status 130 within
 /// 5 s, a message, no temporary file left in `dir`.
 fn interrupt(args: &[&str], dir: &Path, after: Duration, signal: &str) {
+    interrupt_within(args, dir, after, signal, Duration::from_secs(5));
+}
+
+/// As [`interrupt`], with the end due within `deadline` of the signal.
+fn interrupt_within(args: &[&str], dir: &Path, after: Duration, signal: &str, deadline: Duration) {
     let mut child = bin()
         .args(args)
         .stdout(Stdio::null())
@@ -277,10 +282,11 @@ fn interrupt(args: &[&str], dir: &Path, after: Duration, signal: &str) {
         if let Some(s) = child.try_wait().expect("status") {
             break s;
         }
-        assert!(
-            signalled.elapsed() < Duration::from_secs(5),
-            "{args:?} still running 5 s after {signal}"
-        );
+        if signalled.elapsed() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{args:?} still running {deadline:?} after {signal}");
+        }
         std::thread::sleep(Duration::from_millis(20));
     };
     let mut err = String::new();
@@ -330,6 +336,31 @@ fn steady_bifurcation_and_waterfall_end_cleanly_on_sigint_and_sigterm() {
             interrupt(args, &dir, Duration::from_millis(700), signal);
         }
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn steady_lyapunov_ends_at_once_on_sigint_while_the_exponent_is_integrated() {
+    let dir = temp("lyapunov");
+    let d = dir.to_str().expect("path");
+    let plain = ["steady", "--speed-rpm", "1663", "--discard-revs", "1", "--revs", "8000", "-o", d];
+    // The same run without the exponent, outputs included: once that much time has passed,
+    // the run with --lyapunov is integrating the exponent (about 3 s more for 8000
+    // renormalisations), so the signal arrives there.
+    let started = Instant::now();
+    let (code, err) = run(&plain);
+    assert_eq!(code, Some(0), "{err}");
+    let plain_time = started.elapsed();
+    let _ = std::fs::remove_dir_all(&dir);
+    let with_exponent = [&plain[..], &["--lyapunov"]].concat();
+    interrupt_within(
+        &with_exponent,
+        &dir,
+        plain_time + Duration::from_millis(300),
+        "-INT",
+        Duration::from_secs(1),
+    );
+    assert!(!dir.join("steady.json").exists(), "nothing written");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -4,6 +4,7 @@
 //! logarithmic growth rate.
 
 use ode::{Direction, Event, Integrator, Method, OdeError, OdeSystem, Options, StepOutcome};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A system made of two copies of one system, state `[copy a | copy b]`.
 pub trait Twin: OdeSystem {
@@ -70,10 +71,14 @@ pub struct LyapunovEstimate {
     pub verdict: LyapunovVerdict,
     /// (time, running estimate) after each renormalisation.
     pub history: Vec<(f64, f64)>,
+    /// Whether the interrupt flag ended the estimate early (its history is then partial).
+    #[serde(skip)]
+    pub interrupted: bool,
 }
 
 /// Benettin's method for `twin`, from reference state `y_a` perturbed along `direction` by
 /// `d0` (in the weighted norm), renormalised every `interval` for `intervals` intervals.
+/// `interrupt`, polled after every step, ends it early (`interrupted` set).
 #[allow(clippy::too_many_arguments)]
 pub fn largest_exponent<T: Twin>(
     twin: &mut T,
@@ -85,7 +90,10 @@ pub fn largest_exponent<T: Twin>(
     intervals: usize,
     method: Method,
     opts: Options,
+    interrupt: Option<&AtomicBool>,
 ) -> Result<LyapunovEstimate, OdeError> {
+    let raised = || interrupt.is_some_and(|f| f.load(Ordering::Relaxed));
+    let mut interrupted = false;
     let n = twin.copy_len();
     let w = twin.separation_weights();
     let norm = |d: &[f64]| {
@@ -106,9 +114,13 @@ pub fn largest_exponent<T: Twin>(
     let mut sep = vec![0.0; n];
     let (mut g_before, mut g_after) =
         (vec![0.0; twin.event_count()], vec![0.0; twin.event_count()]);
-    for k in 1..=intervals {
+    'intervals: for k in 1..=intervals {
         let t_stop = t0 + k as f64 * interval;
         loop {
+            if raised() {
+                interrupted = true;
+                break 'intervals;
+            }
             match integ.step(&*twin, t_stop)? {
                 StepOutcome::Event(e) => {
                     y.copy_from_slice(integ.y());
@@ -160,6 +172,7 @@ pub fn largest_exponent<T: Twin>(
         exponent,
         verdict: verdict(&history, 0.0),
         history,
+        interrupted,
     })
 }
 
@@ -251,6 +264,7 @@ mod tests {
             3,
             Method::Dop853,
             Options::default(),
+            None,
         )
         .expect("runs");
         assert!(
@@ -278,6 +292,29 @@ mod tests {
     }
 
     #[test]
+    fn a_raised_interrupt_flag_ends_the_renormalisation_loop_at_once() {
+        // 10^6 intervals of Lorenz would take minutes; the flag must end it at the first poll.
+        let flag = AtomicBool::new(true);
+        let started = std::time::Instant::now();
+        let est = largest_exponent(
+            &mut LorenzTwin,
+            0.0,
+            &[1.0, 1.0, 1.0],
+            &[1.0, 0.0, 0.0],
+            1e-8,
+            0.5,
+            1_000_000,
+            Method::Dop853,
+            Options::default(),
+            Some(&flag),
+        )
+        .expect("runs");
+        assert!(est.interrupted, "the estimate ran to its end");
+        assert!(est.history.is_empty(), "{} intervals", est.history.len());
+        assert!(started.elapsed() < std::time::Duration::from_secs(1));
+    }
+
+    #[test]
     fn lorenz_exponent_is_the_published_0_906() {
         // Start on the attractor (after a transient from (1, 1, 1)).
         let mut y = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
@@ -302,6 +339,7 @@ mod tests {
             2000,
             Method::Dop853,
             opts,
+            None,
         )
         .expect("runs");
         assert!(

@@ -11,7 +11,7 @@ use super::spectrum::{full_spectrum, order_amplitudes, Spectrum};
 use crate::case::{Case, CaseError, CaseFile, DriveProfile};
 use crate::model::{state, RotorSystem, SwitchingFunction};
 use crate::simulate::{
-    self, ContactRecord, PoincarePoint, RecordSink, RunControl, Sample, Summary, Whirl,
+    self, ContactRecord, Outcome, PoincarePoint, RecordSink, RunControl, Sample, Summary, Whirl,
 };
 use ode::{Direction, Event, OdeSystem};
 
@@ -30,7 +30,8 @@ pub struct SteadyOptions {
     pub samples_per_rev: usize,
     /// Whether to compute the largest Lyapunov exponent (one renormalisation per revolution).
     pub lyapunov: bool,
-    /// Stop (outcome `interrupted`, no exponent) when this becomes true.
+    /// Stop (outcome `interrupted`, no exponent) when this becomes true, in the run or in the
+    /// exponent's integration.
     pub interrupt: Option<&'static std::sync::atomic::AtomicBool>,
 }
 
@@ -203,17 +204,32 @@ pub fn run_steady(
         .map(|c| c.end_s.min(t0 + duration) - c.start_s.max(t0))
         .sum();
     let pattern = contact_pattern(sink.contacts.len(), in_contact, duration.max(0.0));
-    let lyapunov = if opts.lyapunov && result.summary.outcome == "completed" {
+    let mut summary = result.summary;
+    let lyapunov = if opts.lyapunov && summary.outcome == "completed" {
         rotor_lyapunov(
             &case,
             &result.final_state,
-            result.summary.stop_time_s,
+            summary.stop_time_s,
             f_rot,
             opts.record_revs.round() as usize,
+            opts.interrupt,
         )
         .ok()
     } else {
         None
+    };
+    // Interrupted while estimating the exponent: the run ends as interrupted, without one.
+    let lyapunov = match lyapunov {
+        Some(l) if l.interrupted => {
+            let outcome = Outcome::Interrupted {
+                time_s: summary.stop_time_s,
+            };
+            summary.outcome = outcome.code().into();
+            summary.outcome_description = outcome.describe();
+            summary.outcome_detail = outcome;
+            None
+        }
+        other => other,
     };
     // The chaos threshold: 5 % of the rotation frequency (1/s).
     let lyapunov = lyapunov.map(|mut l| {
@@ -234,7 +250,7 @@ pub fn run_steady(
         whirl,
         contact_pattern: pattern,
         lyapunov,
-        summary: result.summary,
+        summary,
         final_state: result.final_state,
     })
 }
@@ -296,6 +312,7 @@ fn rotor_lyapunov(
     t0: f64,
     f_rot: f64,
     revs: usize,
+    interrupt: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<LyapunovEstimate, ode::OdeError> {
     let mut a = RotorSystem::new(case.eom.clone(), case.stop.runaway_clearance_multiple);
     a.set_contact_from_state(y);
@@ -334,5 +351,6 @@ fn rotor_lyapunov(
         revs.max(1),
         case.solver.method,
         opts,
+        interrupt,
     )
 }
