@@ -234,28 +234,68 @@ fn refuses_to_overwrite_another_cases_results_without_force() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Waits up to `deadline` for `child` to exit; kills it and fails if it does not.
+fn exit_within(child: &mut std::process::Child, deadline: Duration, what: &str) -> i32 {
+    let since = Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().expect("status") {
+            return s.code().unwrap_or(-1);
+        }
+        if since.elapsed() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("still running {deadline:?} after {what}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 #[test]
 fn second_sigint_exits_at_once_without_a_truncated_final_file() {
     let dir = temp("sigint2");
+    std::fs::create_dir_all(&dir).expect("dir");
+    // The graceful finish after the first signal writes case.toml through case.toml.tmp; made
+    // a FIFO with no reader, that open blocks for ever where no flag can be polled (as a
+    // stalled file system would). Only the second signal can end the process then.
+    let fifo = dir.join("case.toml.tmp");
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .expect("mkfifo")
+        .success());
     let mut child = spawn_streaming_run(&dir);
     let pid = child.id().to_string();
-    for _ in 0..2 {
+    let sigint = || {
         assert!(Command::new("kill")
             .args(["-INT", &pid])
             .status()
             .expect("kill")
             .success());
+    };
+    sigint();
+    // The first signal ends the integration; the time series gets its final name, then the
+    // finish blocks on the FIFO.
+    let started = Instant::now();
+    while !dir.join("timeseries.csv").exists() {
+        assert!(
+            started.elapsed() < Duration::from_secs(10),
+            "the run did not stop after the first SIGINT"
+        );
+        std::thread::sleep(Duration::from_millis(20));
     }
-    let status = child.wait().expect("exits");
-    assert_eq!(status.code(), Some(130));
-    // Whichever signal won the race, a file under its final name is complete: either the run
-    // finished writing (summary and rows agree) or nothing has its final name yet.
-    if dir.join("summary.json").exists() {
-        let s = summary(&dir);
-        assert_eq!(s["outcome"], "interrupted");
-        assert_eq!(s["samples"].as_u64(), Some(rows(&dir).len() as u64));
-    } else {
-        assert!(!dir.join("timeseries.csv").exists() || rows(&dir).last().is_some());
-    }
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(
+        child.try_wait().expect("status").is_none(),
+        "the graceful finish was expected to block on the FIFO"
+    );
+    sigint();
+    assert_eq!(
+        exit_within(&mut child, Duration::from_secs(5), "the second SIGINT"),
+        130
+    );
+    // Every file under a final name is complete; the unfinished ones have none.
+    assert!(!rows(&dir).is_empty());
+    assert!(!dir.join("summary.json").exists());
+    assert!(!dir.join("case.toml").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
