@@ -343,7 +343,17 @@ fn steady_bifurcation_and_waterfall_end_cleanly_on_sigint_and_sigterm() {
 fn steady_lyapunov_ends_at_once_on_sigint_while_the_exponent_is_integrated() {
     let dir = temp("lyapunov");
     let d = dir.to_str().expect("path");
-    let plain = ["steady", "--speed-rpm", "1663", "--discard-revs", "1", "--revs", "8000", "-o", d];
+    let plain = [
+        "steady",
+        "--speed-rpm",
+        "1663",
+        "--discard-revs",
+        "1",
+        "--revs",
+        "8000",
+        "-o",
+        d,
+    ];
     // The same run without the exponent, outputs included: once that much time has passed,
     // the run with --lyapunov is integrating the exponent (about 3 s more for 8000
     // renormalisations), so the signal arrives there.

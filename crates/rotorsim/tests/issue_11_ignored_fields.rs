@@ -10,13 +10,14 @@ fn warnings(text: &str, sets: &[&str]) -> Vec<String> {
     let file = parse_case_text(text, "case.toml").expect("parses");
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let file = apply_overrides(&file, &sets, "case.toml").expect("overrides apply");
-    Case::from_file(&file, "case.toml")
-        .expect("valid")
-        .warnings
+    Case::from_file(&file, "case.toml").expect("valid").warnings
 }
 
 fn ignored(warnings: &[String]) -> Vec<&String> {
-    warnings.iter().filter(|w| w.contains("is ignored")).collect()
+    warnings
+        .iter()
+        .filter(|w| w.contains("is ignored"))
+        .collect()
 }
 
 fn warns_about(warnings: &[String], field_and_value: &str) -> bool {
@@ -70,7 +71,8 @@ fn overrides_count_as_written_and_defaults_do_not() {
 
 #[test]
 fn paper_friction_law_warns_about_a_written_sliding_width() {
-    let text = "name = \"t\"\n[stator]\nfriction_law = \"paper\"\nsliding_velocity_scale_m_s = 2e-3\n";
+    let text =
+        "name = \"t\"\n[stator]\nfriction_law = \"paper\"\nsliding_velocity_scale_m_s = 2e-3\n";
     let w = warnings(text, &[]);
     assert!(
         warns_about(&w, "stator.sliding_velocity_scale_m_s = 0.002"),
@@ -112,7 +114,11 @@ fn stop_rules_without_a_stator_warn_when_written() {
 fn built_in_paper_cases_and_the_template_warn_about_no_ignored_field() {
     for (name, _) in PAPER_CASES {
         let case = Case::from_file(&paper_case(name).expect("case"), "built-in").expect("valid");
-        assert!(ignored(&case.warnings).is_empty(), "{name}: {:?}", case.warnings);
+        assert!(
+            ignored(&case.warnings).is_empty(),
+            "{name}: {:?}",
+            case.warnings
+        );
     }
     assert!(ignored(&warnings(default_case_template(), &[])).is_empty());
 }
