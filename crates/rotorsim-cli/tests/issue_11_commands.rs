@@ -256,11 +256,7 @@ fn the_two_readme_sweeps_write_separate_folders_and_refuse_to_mix() {
 /// Starts `args`, waits `after`, sends `signal`, and checks a clean end: status 130 within
 /// 5 s, a message, no temporary file left in `dir`.
 fn interrupt(args: &[&str], dir: &Path, after: Duration, signal: &str) {
-    interrupt_within(args, dir, after, signal, Duration::from_secs(5));
-}
-
-/// As [`interrupt`], with the end due within `deadline` of the signal.
-fn interrupt_within(args: &[&str], dir: &Path, after: Duration, signal: &str, deadline: Duration) {
+    let deadline = Duration::from_secs(5);
     let mut child = bin()
         .args(args)
         .stdout(Stdio::null())
@@ -339,6 +335,14 @@ fn steady_bifurcation_and_waterfall_end_cleanly_on_sigint_and_sigterm() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// CPU time (user + system, s) used so far by process `pid`, from /proc; None once it is gone.
+fn cpu_s(pid: u32) -> Option<f64> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0) // USER_HZ, 100 on Linux
+}
+
 #[test]
 fn steady_lyapunov_ends_at_once_on_sigint_while_the_exponent_is_integrated() {
     let dir = temp("lyapunov");
@@ -350,27 +354,65 @@ fn steady_lyapunov_ends_at_once_on_sigint_while_the_exponent_is_integrated() {
         "--discard-revs",
         "1",
         "--revs",
-        "8000",
+        "10000",
         "-o",
         d,
     ];
-    // The same run without the exponent, outputs included: once that much time has passed,
-    // the run with --lyapunov is integrating the exponent (about 3 s more for 8000
-    // renormalisations), so the signal arrives there.
-    let started = Instant::now();
-    let (code, err) = run(&plain);
-    assert_eq!(code, Some(0), "{err}");
-    let plain_time = started.elapsed();
+    // The CPU time of the same run without the exponent, outputs included (CPU time, not wall
+    // time, so that other tests running alongside do not shift it). Once the run with
+    // --lyapunov has used more, it is integrating the exponent (about as long again).
+    let mut child = bin()
+        .args(plain)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("starts");
+    let mut plain_cpu = 0.0;
+    while child.try_wait().expect("status").is_none() {
+        plain_cpu = cpu_s(child.id()).unwrap_or(plain_cpu);
+        std::thread::sleep(Duration::from_millis(10));
+    }
     let _ = std::fs::remove_dir_all(&dir);
     let with_exponent = [&plain[..], &["--lyapunov"]].concat();
-    interrupt_within(
-        &with_exponent,
-        &dir,
-        plain_time + Duration::from_millis(300),
-        "-INT",
-        Duration::from_secs(1),
+    let mut child = bin()
+        .args(&with_exponent)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starts");
+    while cpu_s(child.id()).unwrap_or(0.0) < plain_cpu + 0.3 {
+        assert!(
+            child.try_wait().expect("status").is_none(),
+            "ended before the signal"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    assert!(Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill")
+        .success());
+    let signalled = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("status") {
+            break s;
+        }
+        if signalled.elapsed() > Duration::from_secs(1) {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("still integrating the exponent 1 s after SIGINT");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let mut err = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut err)
+        .expect("stderr");
+    assert_eq!(status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    assert!(
+        files(&dir).is_empty(),
+        "steady writes nothing when interrupted"
     );
-    assert!(!dir.join("steady.json").exists(), "nothing written");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
