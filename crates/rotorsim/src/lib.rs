@@ -8,8 +8,8 @@
 
 pub mod analysis;
 pub mod case;
-pub mod interface;
 pub mod fe;
+pub mod interface;
 pub mod model;
 pub mod output;
 pub mod simulate;
