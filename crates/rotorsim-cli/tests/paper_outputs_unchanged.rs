@@ -50,6 +50,24 @@ fn run_case(case: &str, dir: &Path) -> serde_json::Value {
     })
 }
 
+/// Every value recorded in `golden` must be in `now` unchanged; keys added since (new
+/// outputs) are allowed, since they move no recorded result.
+fn compare(path: &str, golden: &serde_json::Value, now: &serde_json::Value, out: &mut Vec<String>) {
+    match (golden.as_object(), now.as_object()) {
+        (Some(g), Some(n)) => {
+            for (key, value) in g {
+                let here = format!("{path}.{key}");
+                match n.get(key) {
+                    Some(v) => compare(&here, value, v, out),
+                    None => out.push(format!("{here} {value} -> missing")),
+                }
+            }
+        }
+        _ if golden != now => out.push(format!("{path} {golden} -> {now}")),
+        _ => {}
+    }
+}
+
 #[test]
 fn paper_case_outputs_are_bit_identical_to_the_recorded_version() {
     let golden_path =
@@ -76,15 +94,12 @@ fn paper_case_outputs_are_bit_identical_to_the_recorded_version() {
                 differences.push(format!("{case}: {key} {} -> {}", a[key], b[key]));
             }
         }
-        let (sa, sb) = (&a["summary"], &b["summary"]);
-        for (field, va) in sa.as_object().expect("object") {
-            if sb.get(field) != Some(va) {
-                differences.push(format!(
-                    "{case}: summary.{field} {va} -> {}",
-                    sb.get(field).unwrap_or(&serde_json::Value::Null)
-                ));
-            }
-        }
+        compare(
+            &format!("{case}: summary"),
+            &a["summary"],
+            &b["summary"],
+            &mut differences,
+        );
     }
     assert!(
         differences.is_empty(),
