@@ -85,7 +85,7 @@ pub struct StatorInfo {
 }
 
 /// Energy audit at the stop time (J). The balance: kinetic + strain - initial energy =
-/// motor work - dissipated + cross-coupling work + friction work + residual.
+/// motor work + load work - dissipated + cross-coupling work + friction work + residual.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct EnergyAudit {
     /// Work done by the motor.
@@ -104,6 +104,10 @@ pub struct EnergyAudit {
     pub cross_coupling_work_j: f64,
     /// Work done on the rotor by rub friction (negative: dissipated).
     pub friction_work_j: f64,
+    /// Work done on the rotor by a load torque (negative), if the model has one; it enters
+    /// the balance with the motor work.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub load_work_j: Option<f64>,
     /// What the balance leaves over: a measure of integration error.
     pub residual_j: f64,
     /// The vibration energy scale the residual is to be judged against (J): the largest of

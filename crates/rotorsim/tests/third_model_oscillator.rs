@@ -132,6 +132,7 @@ impl Model for Oscillator {
             torsional_dissipated_j: 0.0,
             cross_coupling_work_j: 0.0,
             friction_work_j: 0.0,
+            load_work_j: None,
             residual_j: kinetic + strain - initial_j,
             vibration_scale_j: initial_j,
         }

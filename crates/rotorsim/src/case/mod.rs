@@ -12,6 +12,7 @@ pub use error::CaseError;
 pub use load::{apply_overrides, load_case_file, parse_case_text};
 pub use paper_cases::{paper_case, PAPER_CASES};
 pub use schema::{
+    InitialOrbitName, LoadSection, ReferenceProfile,
     BearingSection, CaseFile, CrossCouplingSetting, CrossCouplingTable, DriveProfile, DriveSection,
     FormulationName, FrictionLawName, MethodName, ModelName, RotorSection, SolverSection,
     StatorSection, StopSection, TorsionalStiffness, TunedToLateral,

@@ -218,13 +218,44 @@ pub enum DriveProfile {
     ConstantTorque,
     /// theta(t) prescribed: a linear speed ramp from `initial_speed_rpm` to `target_speed_rpm`.
     PrescribedSpeed,
+    /// T = stall_torque_nm (1 - speed / no_load_speed_rpm).
+    LinearTorqueSpeed,
+    /// Kloss curve of an induction motor.
+    InductionMotor,
+    /// PI speed control tracking the ramp or cycloid `reference`, with a torque limit.
+    PiSpeedControl,
+    /// Torque or speed against time from the CSV file `table_file`.
+    Table,
+}
+
+/// The speed reference a PI controller tracks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ReferenceProfile {
+    /// Linear ramp (a step when `ramp_time_s` = 0).
+    #[default]
+    Ramp,
+    /// Cycloidal ramp.
+    Cycloid,
+}
+
+/// Where the lateral motion starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum InitialOrbitName {
+    /// At rest.
+    #[default]
+    Rest,
+    /// On the linear steady unbalance orbit at `initial_speed_rpm`.
+    Steady,
 }
 
 /// The motor drive.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DriveSection {
-    /// `ramp`, `cycloid`, `constant-torque` or `prescribed-speed`.
+    /// `ramp`, `cycloid`, `constant-torque`, `prescribed-speed`, `linear-torque-speed`,
+    /// `induction-motor`, `pi-speed-control` or `table`.
     pub profile: DriveProfile,
     /// Speed at the end of the ramp (rpm).
     pub target_speed_rpm: f64,
@@ -235,6 +266,71 @@ pub struct DriveSection {
     /// Motor torque for `constant-torque` (N m).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub torque_nm: Option<f64>,
+    /// `rest` (default) or `steady`: the lateral motion starts on the linear steady unbalance
+    /// orbit at `initial_speed_rpm` (for run-downs).
+    #[serde(skip_serializing_if = "is_default")]
+    pub initial_orbit: InitialOrbitName,
+    /// Torque at rest for `linear-torque-speed` (N m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stall_torque_nm: Option<f64>,
+    /// Speed of zero torque for `linear-torque-speed` (rpm).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub no_load_speed_rpm: Option<f64>,
+    /// Synchronous speed for `induction-motor` (rpm).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub synchronous_speed_rpm: Option<f64>,
+    /// Breakdown torque for `induction-motor` (N m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub breakdown_torque_nm: Option<f64>,
+    /// Slip at the breakdown torque for `induction-motor` (-).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub breakdown_slip: Option<f64>,
+    /// What `pi-speed-control` tracks: `ramp` (default) or `cycloid`.
+    #[serde(skip_serializing_if = "is_default")]
+    pub reference: ReferenceProfile,
+    /// K_p for `pi-speed-control` (N m s/rad).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub proportional_gain_nm_s_per_rad: Option<f64>,
+    /// K_i for `pi-speed-control` (N m/rad).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub integral_gain_nm_per_rad: Option<f64>,
+    /// Torque limit for `pi-speed-control` (N m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub torque_limit_nm: Option<f64>,
+    /// CSV file for `table` (relative to the case file): a header `t_s,torque_nm` or
+    /// `t_s,speed_rpm`, then rows with strictly ascending times from 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub table_file: Option<String>,
+    /// A load torque opposing the rotation; none when omitted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub load: Option<LoadSection>,
+}
+
+fn is_default<T: Default + PartialEq>(v: &T) -> bool {
+    *v == T::default()
+}
+
+/// A load torque T_L = constant_torque_nm tanh(speed / zero_speed_band) +
+/// quadratic_coefficient speed |speed|, opposing the rotation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LoadSection {
+    /// Constant part (N m), >= 0: friction, a brake.
+    pub constant_torque_nm: f64,
+    /// Speed band over which the constant part fades to zero at rest (rpm), > 0.
+    pub zero_speed_band_rpm: f64,
+    /// Quadratic part k_q (N m per (rad/s)^2), >= 0: fans, pumps.
+    pub quadratic_coefficient_nm_s2: f64,
+}
+
+impl Default for LoadSection {
+    fn default() -> Self {
+        Self {
+            constant_torque_nm: 0.0,
+            zero_speed_band_rpm: 10.0,
+            quadratic_coefficient_nm_s2: 0.0,
+        }
+    }
 }
 
 impl Default for DriveSection {
@@ -245,6 +341,18 @@ impl Default for DriveSection {
             initial_speed_rpm: 0.0,
             ramp_time_s: 20.0,
             torque_nm: None,
+            initial_orbit: InitialOrbitName::Rest,
+            stall_torque_nm: None,
+            no_load_speed_rpm: None,
+            synchronous_speed_rpm: None,
+            breakdown_torque_nm: None,
+            breakdown_slip: None,
+            reference: ReferenceProfile::Ramp,
+            proportional_gain_nm_s_per_rad: None,
+            integral_gain_nm_per_rad: None,
+            torque_limit_nm: None,
+            table_file: None,
+            load: None,
         }
     }
 }

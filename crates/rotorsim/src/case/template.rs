@@ -38,11 +38,36 @@ cross_coupling = false               # false, true (Tam et al.: lambda 0.125, m_
 [drive]
 profile = "ramp"                     # "ramp" | "cycloid": torque by inverse dynamics of the
                                      # speed profile; "constant-torque" (needs torque_nm);
-                                     # "prescribed-speed": theta(t) prescribed, linear ramp
+                                     # "prescribed-speed": theta(t) prescribed, linear ramp;
+                                     # real motors (docs/drives.md): "linear-torque-speed",
+                                     # "induction-motor", "pi-speed-control", "table"
 target_speed_rpm = 10000.0           # speed at the end of the ramp
 initial_speed_rpm = 0.0              # speed at t = 0
 ramp_time_s = 20.0                   # duration of the speed ramp
+initial_orbit = "rest"               # "rest", or "steady": start on the linear steady unbalance
+                                     # orbit at initial_speed_rpm (a run-down without transient)
 # torque_nm = 1.0                    # motor torque for "constant-torque"
+# "linear-torque-speed": T = stall_torque_nm (1 - speed / no_load_speed_rpm)
+# stall_torque_nm = 10.0             # torque at rest, > 0
+# no_load_speed_rpm = 2000.0         # speed of zero torque, > 0
+# "induction-motor": Kloss curve T = 2 T_b s s_b / (s^2 + s_b^2), s = 1 - speed / synchronous
+# synchronous_speed_rpm = 3000.0     # > 0
+# breakdown_torque_nm = 50.0         # T_b, > 0
+# breakdown_slip = 0.2               # s_b, in (0, 1]
+# "pi-speed-control": T = clamp(K_p (ref - speed) + K_i (integral of ref - speed), +-limit),
+# tracking a ramp from initial_speed_rpm to target_speed_rpm over ramp_time_s (0: a step)
+# reference = "ramp"                 # "ramp" or "cycloid"
+# proportional_gain_nm_s_per_rad = 7.6   # K_p, >= 0
+# integral_gain_nm_per_rad = 55.0    # K_i, >= 0
+# torque_limit_nm = 100.0            # |T| <= limit, > 0
+# "table": CSV with header `t_s,torque_nm` or `t_s,speed_rpm`, times ascending from 0,
+# linear between rows, covering solver.end_time_s (a speed table: torque J_rb dOmega/dt)
+# table_file = "drive.csv"           # relative to the case file
+
+# [drive.load]                       # a load torque opposing the rotation, for every profile:
+# constant_torque_nm = 0.0           # T_c tanh(speed / band), >= 0 (friction, a brake)
+# zero_speed_band_rpm = 10.0         # band over which T_c fades to 0 at rest, > 0
+# quadratic_coefficient_nm_s2 = 0.0  # + k_q speed |speed| (N m per (rad/s)^2), fans and pumps
 
 [solver]
 method = "dop853"                    # "dop853" | "dopri5" | "abm" (Adams PECE) | "rk4"

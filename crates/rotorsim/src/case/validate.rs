@@ -3,13 +3,13 @@
 
 use super::error::CaseError;
 use super::schema::{
-    CaseFile, CrossCouplingSetting, DriveProfile, FormulationName, FrictionLawName, MethodName,
-    ModelName, TorsionalStiffness,
+    CaseFile, CrossCouplingSetting, DriveProfile, FormulationName, FrictionLawName,
+    InitialOrbitName, MethodName, ModelName, ReferenceProfile, TorsionalStiffness,
 };
 use crate::model::FrictionLaw;
 use crate::model::{
-    state, CrossCoupling, Drive, EquationsOfMotion, Formulation, ModelKind, RotorParameters,
-    SpeedProfile, Stator,
+    state, CrossCoupling, Drive, DriveTable, EquationsOfMotion, Formulation, InitialOrbit,
+    LoadTorque, ModelKind, RotorParameters, SpeedProfile, Stator, TableKind,
 };
 use crate::units::rpm_to_rad_s;
 
@@ -115,6 +115,94 @@ impl Check<'_> {
             self.fail(field, v, &format!("must lie in {l}{lo}, {hi}{r}"))
         }
     }
+    /// The value of an optional field that `profile` needs.
+    fn given(&self, field: &str, v: Option<f64>, profile: &str) -> Result<f64, CaseError> {
+        match v {
+            Some(v) => Ok(v),
+            None => self.fail(
+                field,
+                "none",
+                &format!("must be given for profile = \"{profile}\""),
+            ),
+        }
+    }
+
+    /// Reads the drive table `name` (relative to the case file's folder).
+    fn table(&self, name: &str, rigid_inertia: f64) -> Result<DriveTable, CaseError> {
+        let field = "drive.table_file";
+        let shown = format!("{name:?}");
+        let path = std::path::Path::new(self.file)
+            .parent()
+            .map_or_else(|| name.into(), |dir| dir.join(name));
+        let text = match std::fs::read_to_string(&path) {
+            Ok(t) => t,
+            Err(e) => return self.fail(field, &shown, &format!("cannot be read ({}): {e}", path.display())),
+        };
+        let mut lines = text
+            .lines()
+            .map(str::trim)
+            .enumerate()
+            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+        let header: Vec<&str> = lines
+            .next()
+            .map(|(_, l)| l.split(',').map(str::trim).collect())
+            .unwrap_or_default();
+        let kind = match header.as_slice() {
+            ["t_s", "torque_nm"] => TableKind::Torque,
+            ["t_s", "speed_rpm"] => TableKind::Speed,
+            _ => {
+                return self.fail(
+                    field,
+                    &shown,
+                    &format!(
+                        "needs the header `t_s,torque_nm` or `t_s,speed_rpm`, found `{}`",
+                        header.join(",")
+                    ),
+                )
+            }
+        };
+        let (mut times, mut values) = (Vec::new(), Vec::new());
+        for (i, line) in lines {
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            let parsed: Vec<f64> = cells.iter().filter_map(|x| x.parse().ok()).collect();
+            if cells.len() != 2 || parsed.len() != 2 || !parsed.iter().all(|v| v.is_finite()) {
+                return self.fail(
+                    field,
+                    &shown,
+                    &format!("line {}: needs two finite numbers, found `{line}`", i + 1),
+                );
+            }
+            if times.last().is_some_and(|&t: &f64| parsed[0] <= t) {
+                return self.fail(
+                    field,
+                    &shown,
+                    &format!("line {}: times must be strictly ascending, found {} after {}", i + 1, parsed[0], times.last().copied().unwrap_or_default()),
+                );
+            }
+            if times.is_empty() && parsed[0] != 0.0 {
+                return self.fail(
+                    field,
+                    &shown,
+                    &format!("line {}: the first time must be 0, found {}", i + 1, parsed[0]),
+                );
+            }
+            times.push(parsed[0]);
+            values.push(match kind {
+                TableKind::Torque => parsed[1],
+                TableKind::Speed => rpm_to_rad_s(parsed[1]),
+            });
+        }
+        if times.len() < 2 {
+            return self.fail(field, &shown, "needs at least two rows");
+        }
+        Ok(DriveTable {
+            times_s: times,
+            values,
+            kind,
+            rigid_inertia_kg_m2: rigid_inertia,
+        })
+    }
+
     fn finite(&self, field: &str, v: f64, unit: &str) -> Result<f64, CaseError> {
         if v.is_finite() {
             Ok(v)
@@ -258,8 +346,25 @@ impl Case {
             cross_coupling,
         };
         let drive = Self::drive(&c, cf, params.rigid_inertia_kg_m2())?;
+        let load = Self::load(&c, cf)?;
+        let initial_orbit = match cf.drive.initial_orbit {
+            InitialOrbitName::Rest => InitialOrbit::Rest,
+            InitialOrbitName::Steady => InitialOrbit::Steady,
+        };
         let s = &cf.solver;
         let end = c.positive("solver.end_time_s", s.end_time_s, "s")?;
+        if let Drive::Table { table, .. } = &drive {
+            let last = table.times_s.last().copied().unwrap_or(0.0);
+            if last < end {
+                return c.fail(
+                    "drive.table_file",
+                    format!("{:?}", cf.drive.table_file.as_deref().unwrap_or("")),
+                    &format!(
+                        "ends at t = {last} s, before solver.end_time_s = {end} s: the table must cover the run"
+                    ),
+                );
+            }
+        }
         let rtol = c.within("solver.rtol", s.rtol, 0.0, 0.1, true, true)?;
         let dt = c.positive("solver.output_step_s", s.output_step_s, "s")?;
         if dt > end {
@@ -345,7 +450,12 @@ impl Case {
         Ok(Self {
             name: cf.name.clone(),
             source: source.into(),
-            eom: EquationsOfMotion { params, drive },
+            eom: EquationsOfMotion {
+                params,
+                drive,
+                load,
+                initial_orbit,
+            },
             solver: SolverSettings {
                 method: match s.method {
                     MethodName::Dop853 => ode::Method::Dop853,
@@ -416,7 +526,146 @@ impl Case {
                     )
                 }
             },
+            DriveProfile::LinearTorqueSpeed => Drive::LinearTorqueSpeed {
+                stall_torque_nm: c.positive(
+                    "drive.stall_torque_nm",
+                    c.given("drive.stall_torque_nm", d.stall_torque_nm, "linear-torque-speed")?,
+                    "N m",
+                )?,
+                no_load_speed_rad_s: rpm_to_rad_s(c.positive(
+                    "drive.no_load_speed_rpm",
+                    c.given(
+                        "drive.no_load_speed_rpm",
+                        d.no_load_speed_rpm,
+                        "linear-torque-speed",
+                    )?,
+                    "rpm",
+                )?),
+                initial_rad_s: w0,
+            },
+            DriveProfile::InductionMotor => Drive::InductionMotor {
+                synchronous_rad_s: rpm_to_rad_s(c.positive(
+                    "drive.synchronous_speed_rpm",
+                    c.given(
+                        "drive.synchronous_speed_rpm",
+                        d.synchronous_speed_rpm,
+                        "induction-motor",
+                    )?,
+                    "rpm",
+                )?),
+                breakdown_torque_nm: c.positive(
+                    "drive.breakdown_torque_nm",
+                    c.given(
+                        "drive.breakdown_torque_nm",
+                        d.breakdown_torque_nm,
+                        "induction-motor",
+                    )?,
+                    "N m",
+                )?,
+                breakdown_slip: c.within(
+                    "drive.breakdown_slip",
+                    c.given("drive.breakdown_slip", d.breakdown_slip, "induction-motor")?,
+                    0.0,
+                    1.0,
+                    true,
+                    false,
+                )?,
+                initial_rad_s: w0,
+            },
+            DriveProfile::PiSpeedControl => {
+                let ramp = c.non_negative("drive.ramp_time_s", d.ramp_time_s, "s")?;
+                let profile = match (d.reference, ramp > 0.0) {
+                    (_, false) => SpeedProfile::Ramp {
+                        initial_rad_s: w1,
+                        target_rad_s: w1,
+                        ramp_time_s: 0.0,
+                    },
+                    (ReferenceProfile::Ramp, true) => SpeedProfile::Ramp {
+                        initial_rad_s: w0,
+                        target_rad_s: w1,
+                        ramp_time_s: ramp,
+                    },
+                    (ReferenceProfile::Cycloid, true) => SpeedProfile::Cycloid {
+                        initial_rad_s: w0,
+                        target_rad_s: w1,
+                        ramp_time_s: ramp,
+                    },
+                };
+                let pi = "pi-speed-control";
+                Drive::PiSpeedControl {
+                    profile,
+                    initial_rad_s: w0,
+                    proportional_gain: c.non_negative(
+                        "drive.proportional_gain_nm_s_per_rad",
+                        c.given(
+                            "drive.proportional_gain_nm_s_per_rad",
+                            d.proportional_gain_nm_s_per_rad,
+                            pi,
+                        )?,
+                        "N m s/rad",
+                    )?,
+                    integral_gain: c.non_negative(
+                        "drive.integral_gain_nm_per_rad",
+                        c.given(
+                            "drive.integral_gain_nm_per_rad",
+                            d.integral_gain_nm_per_rad,
+                            pi,
+                        )?,
+                        "N m/rad",
+                    )?,
+                    torque_limit_nm: c.positive(
+                        "drive.torque_limit_nm",
+                        c.given("drive.torque_limit_nm", d.torque_limit_nm, pi)?,
+                        "N m",
+                    )?,
+                }
+            }
+            DriveProfile::Table => {
+                let name = match &d.table_file {
+                    Some(n) => n,
+                    None => {
+                        return c.fail(
+                            "drive.table_file",
+                            "none",
+                            "must be given (a CSV file) for profile = \"table\"",
+                        )
+                    }
+                };
+                let table = c.table(name, rigid_inertia)?;
+                // A speed table starts the rotor at its first speed.
+                let initial_rad_s = match table.kind {
+                    TableKind::Speed => table.values[0],
+                    TableKind::Torque => w0,
+                };
+                Drive::Table {
+                    table,
+                    initial_rad_s,
+                }
+            }
         })
+    }
+
+    fn load(c: &Check<'_>, cf: &CaseFile) -> Result<Option<LoadTorque>, CaseError> {
+        let Some(l) = &cf.drive.load else {
+            return Ok(None);
+        };
+        Ok(Some(LoadTorque {
+            constant_nm: c.non_negative(
+                "drive.load.constant_torque_nm",
+                l.constant_torque_nm,
+                "N m",
+            )?,
+            zero_speed_band_rad_s: rpm_to_rad_s(c.positive(
+                "drive.load.zero_speed_band_rpm",
+                l.zero_speed_band_rpm,
+                "rpm",
+            )?),
+            quadratic_nm_s2_per_rad2: c.non_negative(
+                "drive.load.quadratic_coefficient_nm_s2",
+                l.quadratic_coefficient_nm_s2,
+                "N m s^2/rad^2",
+            )?,
+        }))
     }
 
     /// Integrator options: the case's tolerance, and absolute tolerances of rtol times the
@@ -429,7 +678,7 @@ impl Case {
         let (length, angle, energy) = (1e-6, 1e-6, 1e-6);
         let w_l = p.lateral_natural_frequency_rad_s();
         let w_t = p.torsional_natural_frequency_rad_s().max(w_l);
-        let mut atol = vec![0.0; state::LEN];
+        let mut atol = vec![0.0; state::LEN + usize::from(self.eom.load.is_some())];
         atol[state::THETA] = 1.0;
         atol[state::PSI] = angle;
         atol[state::X] = length;
@@ -438,7 +687,7 @@ impl Case {
         atol[state::PSI_DOT] = angle * w_t;
         atol[state::X_DOT] = length * w_l;
         atol[state::Y_DOT] = length * w_l;
-        for i in state::MOTOR_WORK..state::LEN {
+        for i in state::MOTOR_WORK..atol.len() {
             atol[i] = energy;
         }
         for a in &mut atol {

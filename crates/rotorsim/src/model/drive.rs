@@ -1,5 +1,12 @@
-//! Motor drives: torque by inverse dynamics of a speed profile, constant torque, or a
-//! prescribed (kinematic) rotation.
+//! Motor drives: torque by inverse dynamics of a speed profile (the paper's), constant torque,
+//! a prescribed (kinematic) rotation, and real motors that see the state: a linear
+//! torque-speed curve, an induction motor (Kloss), a PI speed controller, a torque table;
+//! and a load torque that opposes the rotation.
+//!
+//! A drive is evaluated on a [`DriveInput`] (time, rotor angle and speed theta'), so the same
+//! drive serves any model whose state has a rotor angle and speed. None of the drives here
+//! needs a state of its own: the PI controller's integral of the speed error is the angle
+//! error theta_ref(t) - theta, read from the state exactly.
 
 use std::f64::consts::PI;
 
@@ -79,7 +86,7 @@ impl SpeedProfile {
     pub fn acceleration_in(&self, t: f64, phase: DrivePhase) -> f64 {
         let (w0, w1, ramp) = self.parts();
         match (phase, self) {
-            (DrivePhase::Hold, _) => 0.0,
+            (DrivePhase::Hold | DrivePhase::Segment(_), _) => 0.0,
             (DrivePhase::Ramp, Self::Ramp { .. }) => (w1 - w0) / ramp,
             (DrivePhase::Ramp, Self::Cycloid { .. }) => {
                 (w1 - w0) / ramp * (1.0 - (2.0 * PI * t.min(ramp) / ramp).cos())
@@ -100,6 +107,7 @@ impl SpeedProfile {
     pub fn angle_rad(&self, t: f64) -> f64 {
         let (w0, w1, ramp) = self.parts();
         let on_ramp = |t: f64| match self {
+            Self::Ramp { .. } if ramp <= 0.0 => 0.0,
             Self::Ramp { .. } => w0 * t + (w1 - w0) * t * t / (2.0 * ramp),
             Self::Cycloid { .. } => {
                 w0 * t
@@ -125,10 +133,67 @@ pub enum DrivePhase {
     Ramp,
     /// After it, at constant reference speed.
     Hold,
+    /// In segment `i` of a table (between its knots i and i + 1).
+    Segment(usize),
+}
+
+/// What a drive sees of the state at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DriveInput {
+    /// Time (s).
+    pub t_s: f64,
+    /// Rotor angle theta (rad), 0 at t = 0.
+    pub angle_rad: f64,
+    /// Rotor speed theta' (rad/s).
+    pub speed_rad_s: f64,
+}
+
+/// A motor torque against time or speed from a table, interpolated linearly between knots.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DriveTable {
+    /// Knot times (s), strictly ascending, the first 0.
+    pub times_s: Vec<f64>,
+    /// Values at the knots: torque (N m) or speed (rad/s), as `kind` says.
+    pub values: Vec<f64>,
+    /// What the values are.
+    pub kind: TableKind,
+    /// Rigid-rotor inertia (kg m^2), for the inverse dynamics of a speed table.
+    pub rigid_inertia_kg_m2: f64,
+}
+
+/// What a [`DriveTable`] tabulates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TableKind {
+    /// Motor torque (N m), linear between knots.
+    Torque,
+    /// Reference speed (rad/s), linear between knots: the torque is J_rb dOmega/dt, constant
+    /// on each segment (open loop, like the paper's ramp).
+    Speed,
+}
+
+impl DriveTable {
+    /// The segment holding `t`: the last knot at or before it (the knot itself starts a
+    /// segment); the last segment beyond the final knot is never asked for (validation
+    /// refuses a case that outlasts the table).
+    pub fn segment_at(&self, t: f64) -> usize {
+        let n = self.times_s.len();
+        let i = self.times_s.partition_point(|&k| k <= t);
+        i.saturating_sub(1).min(n.saturating_sub(2))
+    }
+
+    /// The table's torque (N m) at `t` on segment `seg`.
+    pub fn torque_nm(&self, t: f64, seg: usize) -> f64 {
+        let (t0, t1) = (self.times_s[seg], self.times_s[seg + 1]);
+        let (v0, v1) = (self.values[seg], self.values[seg + 1]);
+        match self.kind {
+            TableKind::Torque => v0 + (v1 - v0) * (t - t0) / (t1 - t0),
+            TableKind::Speed => self.rigid_inertia_kg_m2 * (v1 - v0) / (t1 - t0),
+        }
+    }
 }
 
 /// How the rotor is driven.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Drive {
     /// Motor torque J_rb dOmega_ref/dt for the rigid rotor, applied open-loop: rub torque and
     /// unbalance reaction are not compensated, so the speed can sag in a rub.
@@ -151,13 +216,63 @@ pub enum Drive {
         /// The prescribed speed profile.
         profile: SpeedProfile,
     },
+    /// A DC-motor-like line T = T_stall (1 - theta' / Omega_0): limited power, so a weak motor
+    /// can stay captured at a resonance (the Sommerfeld effect; Kononenko 1969, ch. 1).
+    LinearTorqueSpeed {
+        /// Torque at rest T_stall (N m).
+        stall_torque_nm: f64,
+        /// Speed where the torque vanishes Omega_0 (rad/s).
+        no_load_speed_rad_s: f64,
+        /// Speed at t = 0 (rad/s).
+        initial_rad_s: f64,
+    },
+    /// Induction motor, steady-state Kloss curve T = 2 T_b s s_b / (s^2 + s_b^2) with the slip
+    /// s = 1 - theta' / Omega_s (Kloss 1904; e.g. Fitzgerald & Kingsley, Electric Machinery,
+    /// ch. 6). Written this way it is smooth through s = 0 and brakes above Omega_s.
+    InductionMotor {
+        /// Synchronous speed Omega_s (rad/s).
+        synchronous_rad_s: f64,
+        /// Breakdown (pull-out) torque T_b (N m).
+        breakdown_torque_nm: f64,
+        /// Slip at the breakdown torque s_b (-).
+        breakdown_slip: f64,
+        /// Speed at t = 0 (rad/s).
+        initial_rad_s: f64,
+    },
+    /// PI control of theta' tracking `profile`, T = clamp(K_p (Omega_ref - theta')
+    /// + K_i (theta_ref - theta), -T_max, T_max), where theta_ref(t) is the integral of
+    /// Omega_ref from 0, so K_i (theta_ref - theta) is K_i times the integral of the speed
+    /// error (theta(0) = 0). No anti-windup: saturation winds the integral up, as a plain PI
+    /// does. On the rigid rotor J the loop is J e'' + K_p e' + K_i e = 0 for the error
+    /// e = Omega_ref - theta' after a speed step: omega_n = sqrt(K_i / J),
+    /// zeta = K_p / (2 sqrt(K_i J)).
+    PiSpeedControl {
+        /// The reference speed profile (a step when its ramp time is 0).
+        profile: SpeedProfile,
+        /// Speed at t = 0 (rad/s).
+        initial_rad_s: f64,
+        /// K_p (N m s/rad).
+        proportional_gain: f64,
+        /// K_i (N m/rad).
+        integral_gain: f64,
+        /// T_max (N m).
+        torque_limit_nm: f64,
+    },
+    /// Torque from a table against time, or the inverse dynamics of a speed table.
+    Table {
+        /// The table.
+        table: DriveTable,
+        /// Speed at t = 0 (rad/s).
+        initial_rad_s: f64,
+    },
 }
 
 impl Drive {
-    /// Motor torque for the torque-driven drives (N m) in `phase`; `None` for a prescribed
-    /// rotation.
+    /// Motor torque for the torque-driven drives (N m) at `input` in `phase`; `None` for a
+    /// prescribed rotation.
     #[inline]
-    pub fn motor_torque_nm(&self, t: f64, phase: DrivePhase) -> Option<f64> {
+    pub fn motor_torque_nm(&self, input: DriveInput, phase: DrivePhase) -> Option<f64> {
+        let t = input.t_s;
         match self {
             Self::InverseDynamics {
                 profile,
@@ -165,10 +280,45 @@ impl Drive {
             } => Some(rigid_inertia_kg_m2 * profile.acceleration_in(t, phase)),
             Self::ConstantTorque { torque_nm, .. } => Some(*torque_nm),
             Self::PrescribedSpeed { .. } => None,
+            Self::LinearTorqueSpeed {
+                stall_torque_nm,
+                no_load_speed_rad_s,
+                ..
+            } => Some(stall_torque_nm * (1.0 - input.speed_rad_s / no_load_speed_rad_s)),
+            Self::InductionMotor {
+                synchronous_rad_s,
+                breakdown_torque_nm,
+                breakdown_slip,
+                ..
+            } => Some(kloss_torque_nm(
+                1.0 - input.speed_rad_s / synchronous_rad_s,
+                *breakdown_torque_nm,
+                *breakdown_slip,
+            )),
+            Self::PiSpeedControl {
+                profile,
+                proportional_gain,
+                integral_gain,
+                torque_limit_nm,
+                ..
+            } => {
+                let speed_error = profile.speed_rad_s(t) - input.speed_rad_s;
+                let angle_error = profile.angle_rad(t) - input.angle_rad;
+                let torque = proportional_gain * speed_error + integral_gain * angle_error;
+                Some(torque.clamp(-torque_limit_nm, *torque_limit_nm))
+            }
+            Self::Table { table, .. } => {
+                let seg = match phase {
+                    DrivePhase::Segment(i) => i,
+                    _ => table.segment_at(t),
+                };
+                Some(table.torque_nm(t, seg))
+            }
         }
     }
 
-    /// Times where the drive's torque or acceleration jumps: the integration restarts there.
+    /// Times where the drive's torque or acceleration jumps or kinks: the integration
+    /// restarts there.
     pub fn breakpoints_s(&self) -> Vec<f64> {
         match self {
             Self::InverseDynamics {
@@ -177,18 +327,34 @@ impl Drive {
             }
             | Self::PrescribedSpeed {
                 profile: p @ SpeedProfile::Ramp { .. },
+            }
+            | Self::PiSpeedControl {
+                profile: p @ SpeedProfile::Ramp { .. },
+                ..
             } if p.ramp_time_s() > 0.0 => vec![p.ramp_time_s()],
+            Self::Table { table, .. } => table.times_s[1..table.times_s.len() - 1].to_vec(),
             _ => Vec::new(),
         }
     }
 
-    /// The phase at `t` (constant torque is always in `Hold`).
+    /// The phase at `t` (constant torque and the motor curves are always in `Hold`).
     pub fn phase_at(&self, t: f64) -> DrivePhase {
         match self {
-            Self::InverseDynamics { profile, .. } | Self::PrescribedSpeed { profile } => {
-                profile.phase_at(t)
-            }
-            Self::ConstantTorque { .. } => DrivePhase::Hold,
+            Self::InverseDynamics { profile, .. }
+            | Self::PrescribedSpeed { profile }
+            | Self::PiSpeedControl { profile, .. } => profile.phase_at(t),
+            Self::Table { table, .. } => DrivePhase::Segment(table.segment_at(t)),
+            Self::ConstantTorque { .. }
+            | Self::LinearTorqueSpeed { .. }
+            | Self::InductionMotor { .. } => DrivePhase::Hold,
+        }
+    }
+
+    /// The phase that follows the breakpoint at `t_s`.
+    pub fn phase_after(&self, t_s: f64) -> DrivePhase {
+        match self {
+            Self::Table { table, .. } => DrivePhase::Segment(table.segment_at(t_s)),
+            _ => DrivePhase::Hold,
         }
     }
 
@@ -198,9 +364,57 @@ impl Drive {
             Self::InverseDynamics { profile, .. } | Self::PrescribedSpeed { profile } => {
                 profile.speed_rad_s(0.0)
             }
-            Self::ConstantTorque { initial_rad_s, .. } => *initial_rad_s,
+            Self::ConstantTorque { initial_rad_s, .. }
+            | Self::LinearTorqueSpeed { initial_rad_s, .. }
+            | Self::InductionMotor { initial_rad_s, .. }
+            | Self::PiSpeedControl { initial_rad_s, .. }
+            | Self::Table { initial_rad_s, .. } => *initial_rad_s,
         }
     }
+}
+
+/// The Kloss curve T = 2 T_b s s_b / (s^2 + s_b^2) at slip `s` (N m).
+#[inline]
+pub fn kloss_torque_nm(s: f64, breakdown_torque_nm: f64, breakdown_slip: f64) -> f64 {
+    2.0 * breakdown_torque_nm * s * breakdown_slip / (s * s + breakdown_slip * breakdown_slip)
+}
+
+/// A load torque opposing the rotation, T_L = T_c tanh(theta' / Omega_band) + k_q theta'
+/// |theta'|: a constant (friction, a brake, a generator at fixed torque) that fades to zero
+/// at rest over the band Omega_band, so that it stops the rotor without driving it backwards,
+/// plus a quadratic part (fans, pumps: T ~ Omega^2, e.g. Kononenko 1969 sec. 1.1).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LoadTorque {
+    /// T_c (N m), >= 0.
+    pub constant_nm: f64,
+    /// Omega_band (rad/s), > 0.
+    pub zero_speed_band_rad_s: f64,
+    /// k_q (N m s^2/rad^2), >= 0.
+    pub quadratic_nm_s2_per_rad2: f64,
+}
+
+impl LoadTorque {
+    /// The load torque at speed `speed_rad_s` (N m), positive opposing positive rotation.
+    #[inline]
+    pub fn torque_nm(&self, speed_rad_s: f64) -> f64 {
+        let constant = if self.constant_nm > 0.0 {
+            self.constant_nm * (speed_rad_s / self.zero_speed_band_rad_s).tanh()
+        } else {
+            0.0
+        };
+        constant + self.quadratic_nm_s2_per_rad2 * speed_rad_s * speed_rad_s.abs()
+    }
+}
+
+/// Where the lateral motion starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InitialOrbit {
+    /// At rest (the paper's start-up).
+    #[default]
+    Rest,
+    /// On the linear steady unbalance orbit at the initial speed (for a run-down, so that it
+    /// does not begin with a start-up transient).
+    Steady,
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! Eq (10)-(21): mass matrix, speed-dependent torsional stiffness, nonlinear inertial vector,
 //! generalised forces, and their solution for the accelerations.
 
-use super::drive::{Drive, DrivePhase};
+use super::drive::{Drive, DriveInput, DrivePhase, InitialOrbit, LoadTorque};
 use super::parameters::{ModelKind, RotorParameters};
 use super::rub::{ContactForce, ContactKinematics};
 
@@ -37,6 +37,8 @@ pub struct GeneralizedForces {
     pub accelerations: [f64; 4],
     /// Motor torque (N m): the drive's, or for a prescribed rotation the torque it takes.
     pub motor_torque_nm: f64,
+    /// Load torque (N m), opposing positive rotation; 0 without a load.
+    pub load_torque_nm: f64,
     /// Rub contact forces (zero when the contact is open).
     pub contact: ContactForce,
     /// Cross-coupled stiffness k_XY = -k_YX (N/m) at this speed.
@@ -50,6 +52,10 @@ pub struct EquationsOfMotion {
     pub params: RotorParameters,
     /// The drive.
     pub drive: Drive,
+    /// A load torque on the rotor (on the theta row, like the motor's), if any.
+    pub load: Option<LoadTorque>,
+    /// Where the lateral motion starts.
+    pub initial_orbit: InitialOrbit,
 }
 
 impl EquationsOfMotion {
@@ -239,9 +245,23 @@ impl EquationsOfMotion {
             }
             _ => ContactForce::default(),
         };
-        let motor = self.drive.motor_torque_nm(t, phase);
+        let input = DriveInput {
+            t_s: t,
+            angle_rad: q[0],
+            speed_rad_s: qd[0],
+        };
+        let motor = self.drive.motor_torque_nm(input, phase);
+        let load_torque_nm = self.load.map_or(0.0, |l| l.torque_nm(qd[0]));
         let sc = super::trig::sin_cos(self.unbalance_angle(q[0], q[1]));
-        let (b, k_xy) = self.force_vector_with(q, qd, motor.unwrap_or(0.0), &contact, sc);
+        // The load acts on the theta row with the motor; without one the motor torque enters
+        // untouched (not minus 0.0), so the paper's runs keep every bit.
+        let net = match (motor, self.load.is_some()) {
+            (Some(tm), true) => tm - load_torque_nm,
+            (Some(tm), false) => tm,
+            (None, true) => -load_torque_nm,
+            (None, false) => 0.0,
+        };
+        let (b, k_xy) = self.force_vector_with(q, qd, net, &contact, sc);
         let m = self.mass_matrix_with(q[1], sc);
         let [theta_free, psi_free, _, _] = self.active_dofs();
         let mut qdd = [0.0; 4];
@@ -273,7 +293,7 @@ impl EquationsOfMotion {
         let motor_torque_nm = match motor {
             Some(tm) => tm,
             None => {
-                // theta row of eq (10): M_theta . q'' + Q_theta = T_motor + T_F.
+                // theta row of eq (10): M_theta . q'' + Q_theta = T_motor - T_L + T_F.
                 let row: f64 = (0..4).map(|j| m[0][j] * qdd[j]).sum();
                 row - b[0]
             }
@@ -281,6 +301,7 @@ impl EquationsOfMotion {
         GeneralizedForces {
             accelerations: qdd,
             motor_torque_nm,
+            load_torque_nm,
             contact,
             cross_stiffness_n_per_m: k_xy,
         }

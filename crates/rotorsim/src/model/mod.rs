@@ -16,7 +16,10 @@ mod system;
 mod trig;
 
 pub use bearing::CrossCoupling;
-pub use drive::{Drive, DrivePhase, SpeedProfile};
+pub use drive::{
+    kloss_torque_nm, Drive, DriveInput, DrivePhase, DriveTable, InitialOrbit, LoadTorque,
+    SpeedProfile, TableKind,
+};
 pub use equations::{Dof, EquationsOfMotion, Formulation, GeneralizedForces};
 pub(crate) use parameters::{lateral_damping, reduced_inertia, torsional_damping};
 pub use parameters::{ModelKind, RotorParameters, Stator};

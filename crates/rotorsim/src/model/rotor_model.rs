@@ -1,7 +1,6 @@
 //! The paper's 4-DOF rotor through the model interface: its state layout, switching
 //! functions, records, energy audit and the warnings about where its equations stop holding.
 
-use super::drive::DrivePhase;
 use super::equations::Formulation;
 use super::rub::FrictionLaw;
 use super::system::{coordinates, state, RotorSystem, SwitchingFunction};
@@ -25,7 +24,11 @@ impl RotorSystem {
 
 impl Model for RotorSystem {
     fn initial_state(&self) -> Vec<f64> {
-        RotorSystem::initial_state(self).to_vec()
+        let mut y = RotorSystem::initial_state(self).to_vec();
+        if self.has_load() {
+            y.push(0.0);
+        }
+        y
     }
 
     fn audit_start(&self) -> usize {
@@ -97,9 +100,9 @@ impl Model for RotorSystem {
         self.eom.drive.breakpoints_s()
     }
 
-    fn enter_phase(&mut self, _t_s: f64) {
-        // The one breakpoint is the end of the speed ramp.
-        self.drive_phase = DrivePhase::Hold;
+    fn enter_phase(&mut self, t_s: f64) {
+        // The end of the speed ramp (Hold), or a table's knot (its next segment).
+        self.drive_phase = self.eom.drive.phase_after(t_s);
     }
 
     fn mechanical_energy_j(&self, y: &[f64]) -> f64 {
@@ -115,8 +118,9 @@ impl Model for RotorSystem {
         let torsional = y[state::TORSIONAL_DISSIPATION];
         let cross = y[state::CROSS_COUPLING_WORK];
         let friction = y[state::FRICTION_WORK];
-        let residual =
-            kinetic + strain - initial_j - (motor - bearing - torsional + cross + friction);
+        let load = self.has_load().then(|| y[state::LOAD_WORK]);
+        let worked = motor - bearing - torsional + cross + friction;
+        let residual = kinetic + strain - initial_j - load.map_or(worked, |l| worked + l);
         let p = &self.eom.params;
         let lateral_kinetic = 0.5
             * p.lateral_mass_kg()
@@ -143,6 +147,7 @@ impl Model for RotorSystem {
             torsional_dissipated_j: torsional,
             cross_coupling_work_j: cross,
             friction_work_j: friction,
+            load_work_j: load,
             residual_j: residual,
             vibration_scale_j: vibration_scale,
         }

@@ -1,7 +1,7 @@
 //! The rotor as a first-order system for the integrators, with the energy audit integrated
 //! alongside the state.
 
-use super::drive::DrivePhase;
+use super::drive::{DrivePhase, InitialOrbit};
 use super::equations::{EquationsOfMotion, GeneralizedForces};
 use super::rub::ContactForce;
 use crate::interface::{ProbeInfo, StatorInfo};
@@ -35,7 +35,10 @@ pub mod state {
     pub const CROSS_COUPLING_WORK: usize = 11;
     /// Work done on the rotor by rub friction (J, <= 0 while the rim slides forward).
     pub const FRICTION_WORK: usize = 12;
-    /// Length of the state vector.
+    /// Work done on the rotor by the load torque (J, <= 0): present only when the case has a
+    /// load, so that a run without one keeps the 13-component layout bit for bit.
+    pub const LOAD_WORK: usize = 13;
+    /// Length of the state vector without a load torque (with one, `LEN + 1`).
     pub const LEN: usize = 13;
 }
 
@@ -162,17 +165,54 @@ impl RotorSystem {
         e
     }
 
-    /// Initial state: at rest laterally and torsionally, spinning at the drive's initial speed.
+    /// Initial state (the first 13 components; a load's work slot starts at 0): spinning at
+    /// the drive's initial speed, at rest torsionally, and laterally at rest or on the steady
+    /// orbit as the case says.
     pub fn initial_state(&self) -> [f64; state::LEN] {
         let mut y = [0.0; state::LEN];
-        y[state::THETA_DOT] = self.eom.drive.initial_speed_rad_s();
+        let w = self.eom.drive.initial_speed_rad_s();
+        y[state::THETA_DOT] = w;
+        if self.eom.initial_orbit == InitialOrbit::Steady {
+            let [x, yy, xd, yd] = self.steady_orbit(w);
+            y[state::X] = x;
+            y[state::Y] = yy;
+            y[state::X_DOT] = xd;
+            y[state::Y_DOT] = yd;
+        }
         y
+    }
+
+    /// Whether the state carries the load's work slot.
+    pub fn has_load(&self) -> bool {
+        self.eom.load.is_some()
+    }
+
+    /// The linear steady unbalance orbit at constant speed `w` and theta = 0, as
+    /// [X, Y, X', Y']: with z = X + iY = A e^{i w t}, eq (10)'s lateral rows at psi = 0 give
+    /// (k - m_l w^2 + i c w + c_xy w - i k_xy) A = m_u w^2 (e_x + i e_y).
+    pub fn steady_orbit(&self, w: f64) -> [f64; 4] {
+        let p = &self.eom.params;
+        let (k_xy, c_xy) = match &p.cross_coupling {
+            Some(cc) => (
+                cc.stiffness_n_per_m(p.lateral_damping_n_s_per_m, w),
+                cc.damping_n_s_per_m(w),
+            ),
+            None => (0.0, 0.0),
+        };
+        let re = p.lateral_stiffness_n_per_m - p.lateral_mass_kg() * w * w + c_xy * w;
+        let im = p.lateral_damping_n_s_per_m * w - k_xy;
+        let f = p.unbalance_mass_kg * w * w;
+        let [ex, ey] = p.eccentricity_m;
+        // A = f (ex + i ey) / (re + i im)
+        let d = re * re + im * im;
+        let (ar, ai) = (f * (ex * re + ey * im) / d, f * (ey * re - ex * im) / d);
+        [ar, ai, -w * ai, w * ar]
     }
 }
 
 impl OdeSystem for RotorSystem {
     fn dimension(&self) -> usize {
-        state::LEN
+        state::LEN + usize::from(self.has_load())
     }
 
     #[inline]
@@ -185,6 +225,9 @@ impl OdeSystem for RotorSystem {
         let [w, psid, xd, yd] = qd;
         let [_, _, x, yy] = q;
         d[state::MOTOR_WORK] = f.motor_torque_nm * w;
+        if self.has_load() {
+            d[state::LOAD_WORK] = -f.load_torque_nm * w;
+        }
         d[state::BEARING_DISSIPATION] = p.lateral_damping_n_s_per_m * (xd * xd + yd * yd);
         d[state::TORSIONAL_DISSIPATION] = p.torsional_damping_nm_s_per_rad * psid * psid;
         d[state::CROSS_COUPLING_WORK] = f.cross_stiffness_n_per_m * (x * yd - yy * xd);
