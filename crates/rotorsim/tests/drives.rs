@@ -352,3 +352,116 @@ fn run_down_peak_lags_below_the_critical_speed_as_the_constant_deceleration_solu
     let load = s.energy.load_work_j.expect("audited");
     assert!(s.energy.residual_j.abs() < 1e-7 * load.abs(), "{:?}", s.energy);
 }
+
+fn table_case(csv: &str, end_s: f64) -> (CaseFile, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("rotorsim-drive-table-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let name = format!("t{}.csv", csv.len());
+    std::fs::write(dir.join(&name), csv).expect("write");
+    let mut f = rotor(1e-4, end_s);
+    f.drive.profile = DriveProfile::Table;
+    f.drive.table_file = Some(name);
+    (f, dir.join("case.toml"))
+}
+
+#[test]
+fn torque_table_gives_the_speed_of_its_integral() {
+    // T = 2 t N m for 1 s, then 2 N m: J w(2) = 1 + 2 = 3 N m s on the rigid rotor.
+    let (f, source) = table_case("t_s,torque_nm\n0,0\n1,2\n3,2\n", 2.0);
+    let case = Case::from_file(&f, &source.to_string_lossy()).expect("valid");
+    let mut sink = MemorySink::default();
+    let res = simulate::run(&case, &mut sink, RunControl::default()).expect("run");
+    let j = case.eom.params.rigid_inertia_kg_m2();
+    let w = rpm_to_rad_s(res.summary.final_speed_rpm);
+    assert!((w * j - 3.0).abs() < 1e-4, "J w = {}", w * j);
+    assert!(res.summary.solver.restarts >= 1, "restarts at the knot");
+}
+
+#[test]
+fn bad_drive_fields_are_refused_naming_field_value_and_allowed() {
+    let src = std::env::temp_dir().join("case.toml");
+    let src = src.to_string_lossy();
+    let err = |f: &CaseFile, s: &str| Case::from_file(f, s).expect_err("refused").to_string();
+    let mut f = rotor(1e-4, 1.0);
+    f.drive.profile = DriveProfile::LinearTorqueSpeed;
+    f.drive.stall_torque_nm = Some(1.0);
+    assert!(err(&f, "t").contains("`drive.no_load_speed_rpm` = none: must be given"));
+    f.drive.no_load_speed_rpm = Some(-5.0);
+    assert!(err(&f, "t").contains("`drive.no_load_speed_rpm` = -5: must be a finite number > 0"));
+    let mut f = rotor(1e-4, 1.0);
+    f.drive.profile = DriveProfile::InductionMotor;
+    f.drive.synchronous_speed_rpm = Some(3000.0);
+    f.drive.breakdown_torque_nm = Some(10.0);
+    f.drive.breakdown_slip = Some(1.5);
+    assert!(err(&f, "t").contains("`drive.breakdown_slip` = 1.5: must lie in (0, 1]"));
+    let mut f = rotor(1e-4, 1.0);
+    f.drive.profile = DriveProfile::PiSpeedControl;
+    f.drive.proportional_gain_nm_s_per_rad = Some(1.0);
+    f.drive.integral_gain_nm_per_rad = Some(1.0);
+    assert!(err(&f, "t").contains("`drive.torque_limit_nm` = none"));
+    let mut f = rotor(1e-4, 1.0);
+    f.drive.load = Some(LoadSection {
+        constant_torque_nm: -1.0,
+        ..LoadSection::default()
+    });
+    assert!(err(&f, "t").contains("`drive.load.constant_torque_nm` = -1"));
+    for (csv, why) in [
+        ("t_s,torque_nm\n0,1\n0.5,1\n0.4,1\n2,1\n", "strictly ascending"),
+        ("t_s\n0\n2\n", "needs the header"),
+        ("t_s,torque_nm\n0,1\n0.5\n", "needs two finite numbers"),
+        ("t_s,torque_nm\n0,1\n0.5,1\n", "before solver.end_time_s"),
+        ("t_s,speed_rpm\n0.1,1\n2,1\n", "the first time must be 0"),
+    ] {
+        let (f, source) = table_case(csv, 1.0);
+        let msg = err(&f, &source.to_string_lossy());
+        assert!(msg.contains("`drive.table_file`") && msg.contains(why), "{msg}");
+    }
+    let _ = src;
+}
+
+#[test]
+fn pi_control_with_rub_keeps_the_speed_error_within_the_friction_band() {
+    // The paper's fig9 rotor and stator, PI-controlled along a ramp 0 -> 3000 rpm in 10 s, so
+    // it rubs near the critical speed. The rigid loop's speed error is e = g * (J a - d): the
+    // reference acceleration a and the friction torque d act as torque inputs on the impulse
+    // response from torque to speed g(t) = e^{-s t} (cos w_d t - s/w_d sin w_d t) / J. So
+    // |e| <= ||g||_1 (J a + D), D the largest friction torque mu F_N R_D of the run.
+    let mut f = paper_case("fig9-torsion-stiff-rub").expect("case");
+    f.solver.end_time_s = 12.0;
+    let j = Case::from_file(&f, "t").expect("valid").eom.params.rigid_inertia_kg_m2();
+    let (w_n, zeta): (f64, f64) = (10.0, 0.7);
+    let ramp = 10.0;
+    f.drive.profile = DriveProfile::PiSpeedControl;
+    f.drive.target_speed_rpm = 3000.0;
+    f.drive.ramp_time_s = ramp;
+    f.drive.proportional_gain_nm_s_per_rad = Some(2.0 * zeta * w_n * j);
+    f.drive.integral_gain_nm_per_rad = Some(w_n * w_n * j);
+    f.drive.torque_limit_nm = Some(1e3);
+    let (rows, s, case) = run(&f);
+    let p = &case.eom.params;
+    let friction =
+        p.stator.expect("stator").friction_coefficient * s.max_normal_force_n * p.disk_radius_m;
+    let (sg, w_d) = (zeta * w_n, w_n * (1.0 - zeta * zeta).sqrt());
+    let h = 1e-4;
+    let l1: f64 = (0..200_000)
+        .map(|i| {
+            let t = i as f64 * h;
+            ((-sg * t).exp() * ((w_d * t).cos() - sg / w_d * (w_d * t).sin())).abs() * h / j
+        })
+        .sum();
+    let a = rpm_to_rad_s(3000.0) / ramp;
+    let band = l1 * (j * a + friction);
+    let ramp_only = l1 * j * a;
+    let reference = |t: f64| rpm_to_rad_s(3000.0) * (t / ramp).min(1.0);
+    let worst = rows
+        .iter()
+        .map(|r| (r.1 - reference(r.0)).abs())
+        .fold(0.0, f64::max);
+    println!(
+        "PI with rub: {} contacts, friction torque up to {friction:.3} N m; speed error at most \
+         {worst:.4} rad/s, band {band:.4} rad/s (of which the ramp alone {ramp_only:.4})",
+        s.contact_count
+    );
+    assert!(s.contact_count > 0, "the run must rub");
+    assert!(worst <= band, "{worst} > {band}");
+}
