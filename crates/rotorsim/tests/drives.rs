@@ -28,8 +28,8 @@ fn run(f: &CaseFile) -> (Vec<(f64, f64, f64)>, Summary, Case) {
     let mut sink = MemorySink::default();
     let res = simulate::run(&case, &mut sink, RunControl::default()).expect("run");
     let p = &case.eom.params;
-    let disk_share =
-        (p.disk_inertia_kg_m2 + p.unbalance_mass_kg * p.eccentricity_sq()) / p.rigid_inertia_kg_m2();
+    let disk_share = (p.disk_inertia_kg_m2 + p.unbalance_mass_kg * p.eccentricity_sq())
+        / p.rigid_inertia_kg_m2();
     let rows = sink
         .samples()
         .iter()
@@ -114,9 +114,15 @@ fn weak_linear_motor_is_captured_where_its_torque_equals_the_whirl_drag() {
          rel {rel:.2e}, critical {w_n:.3} rad/s"
     );
     assert!(captured < w_n, "the capture lies below the critical speed");
-    assert!(rel < 1e-3, "captured at {simulated} rad/s, closed form {captured}");
+    assert!(
+        rel < 1e-3,
+        "captured at {simulated} rad/s, closed form {captured}"
+    );
     let drift = rows.last().expect("rows").1 - rows[rows.len() - 2001].1;
-    assert!(drift.abs() < 0.05, "settled: {drift} rad/s over the last 2 s");
+    assert!(
+        drift.abs() < 0.05,
+        "settled: {drift} rad/s over the last 2 s"
+    );
     assert!(s.energy.residual_j.abs() < 1e-6 * s.energy.motor_work_j.abs());
 }
 
@@ -155,9 +161,15 @@ fn stronger_linear_motor_passes_through_and_jumps_in_speed() {
         strong - weak,
         (simulated - predicted).abs() / predicted
     );
-    assert!(at(t1) > 1.2 * w_n, "through the critical speed by t = {t1} s");
+    assert!(
+        at(t1) > 1.2 * w_n,
+        "through the critical speed by t = {t1} s"
+    );
     assert!(strong > 1.5 * w_n);
-    assert!((simulated - predicted).abs() / predicted < 2e-5, "{simulated} vs {predicted}");
+    assert!(
+        (simulated - predicted).abs() / predicted < 2e-5,
+        "{simulated} vs {predicted}"
+    );
 }
 
 #[test]
@@ -242,7 +254,8 @@ fn pi_speed_step_follows_the_second_order_closed_form() {
     let worst = rows
         .iter()
         .map(|&(t, w, _)| {
-            let e = (w1 - w0) * (-sigma * t).exp() * ((w_d * t).cos() - sigma / w_d * (w_d * t).sin());
+            let e =
+                (w1 - w0) * (-sigma * t).exp() * ((w_d * t).cos() - sigma / w_d * (w_d * t).sin());
             ((w1 - e) - w).abs() / (w1 - w0)
         })
         .fold(0.0, f64::max);
@@ -297,8 +310,14 @@ fn run_down_closed_form(
     let mut t = 0.0;
     while t < end {
         let (fa, fm, fb) = (force(t), force(t + 0.5 * dt), force(t + dt));
-        let g1 = scale(add(add(mul(e1, fa), scale(mul(e1h, fm), 4.0)), fb), dt / 6.0);
-        let g2 = scale(add(add(mul(e2, fa), scale(mul(e2h, fm), 4.0)), fb), dt / 6.0);
+        let g1 = scale(
+            add(add(mul(e1, fa), scale(mul(e1h, fm), 4.0)), fb),
+            dt / 6.0,
+        );
+        let g2 = scale(
+            add(add(mul(e2, fa), scale(mul(e2h, fm), 4.0)), fb),
+            dt / 6.0,
+        );
         q1 = add(mul(e1, q1), div(g1, dl));
         q2 = sub(mul(e2, q2), div(g2, dl));
         t += dt;
@@ -348,9 +367,17 @@ fn run_down_peak_lags_below_the_critical_speed_as_the_constant_deceleration_solu
     );
     assert!(w_pk < w_n, "the peak lags below the critical speed");
     assert!((w_sim - w_pk).abs() / w_pk < 1e-3, "{w_sim} vs {w_pk}");
-    assert!((s.r_max_m - r_pk).abs() / r_pk < 2e-3, "{} vs {r_pk}", s.r_max_m);
+    assert!(
+        (s.r_max_m - r_pk).abs() / r_pk < 2e-3,
+        "{} vs {r_pk}",
+        s.r_max_m
+    );
     let load = s.energy.load_work_j.expect("audited");
-    assert!(s.energy.residual_j.abs() < 1e-7 * load.abs(), "{:?}", s.energy);
+    assert!(
+        s.energy.residual_j.abs() < 1e-7 * load.abs(),
+        "{:?}",
+        s.energy
+    );
 }
 
 fn table_case(csv: &str, end_s: f64) -> (CaseFile, std::path::PathBuf) {
@@ -406,7 +433,10 @@ fn bad_drive_fields_are_refused_naming_field_value_and_allowed() {
     });
     assert!(err(&f, "t").contains("`drive.load.constant_torque_nm` = -1"));
     for (csv, why) in [
-        ("t_s,torque_nm\n0,1\n0.5,1\n0.4,1\n2,1\n", "strictly ascending"),
+        (
+            "t_s,torque_nm\n0,1\n0.5,1\n0.4,1\n2,1\n",
+            "strictly ascending",
+        ),
         ("t_s\n0\n2\n", "needs the header"),
         ("t_s,torque_nm\n0,1\n0.5\n", "needs two finite numbers"),
         ("t_s,torque_nm\n0,1\n0.5,1\n", "before solver.end_time_s"),
@@ -414,7 +444,10 @@ fn bad_drive_fields_are_refused_naming_field_value_and_allowed() {
     ] {
         let (f, source) = table_case(csv, 1.0);
         let msg = err(&f, &source.to_string_lossy());
-        assert!(msg.contains("`drive.table_file`") && msg.contains(why), "{msg}");
+        assert!(
+            msg.contains("`drive.table_file`") && msg.contains(why),
+            "{msg}"
+        );
     }
     let _ = src;
 }
@@ -428,7 +461,11 @@ fn pi_control_with_rub_keeps_the_speed_error_within_the_friction_band() {
     // |e| <= ||g||_1 (J a + D), D the largest friction torque mu F_N R_D of the run.
     let mut f = paper_case("fig9-torsion-stiff-rub").expect("case");
     f.solver.end_time_s = 12.0;
-    let j = Case::from_file(&f, "t").expect("valid").eom.params.rigid_inertia_kg_m2();
+    let j = Case::from_file(&f, "t")
+        .expect("valid")
+        .eom
+        .params
+        .rigid_inertia_kg_m2();
     let (w_n, zeta): (f64, f64) = (10.0, 0.7);
     let ramp = 10.0;
     f.drive.profile = DriveProfile::PiSpeedControl;

@@ -122,7 +122,7 @@ fn eq10_residual(sys: &RotorSystem, t: f64, y: &[f64], qdd: &[f64]) -> [f64; 4] 
     let t_m = sys
         .eom
         .drive
-        .motor_torque_nm(t, sys.drive_phase)
+        .motor_torque_nm(drive_input(t, y), sys.drive_phase)
         .expect("torque drive");
     let k = p.lateral_stiffness_n_per_m;
     [
@@ -165,7 +165,7 @@ fn state_derivative_satisfies_eq10_term_by_term() {
         let scale = [
             sys.eom
                 .drive
-                .motor_torque_nm(t, sys.drive_phase)
+                .motor_torque_nm(drive_input(t, &y), sys.drive_phase)
                 .unwrap_or(1.0)
                 .abs()
                 + f.contact.friction_torque_nm.abs()
@@ -186,5 +186,14 @@ fn state_derivative_satisfies_eq10_term_by_term() {
             (d[state::THETA] - y[state::THETA_DOT]).abs() <= 0.0,
             "theta' is the speed"
         );
+    }
+}
+
+/// What the drive sees at (t, y): the rotor angle and speed.
+fn drive_input(t: f64, y: &[f64]) -> rotorsim::model::DriveInput {
+    rotorsim::model::DriveInput {
+        t_s: t,
+        angle_rad: y[state::THETA],
+        speed_rad_s: y[state::THETA_DOT],
     }
 }

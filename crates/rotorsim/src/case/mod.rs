@@ -12,10 +12,10 @@ pub use error::CaseError;
 pub use load::{apply_overrides, load_case_file, parse_case_text};
 pub use paper_cases::{paper_case, PAPER_CASES};
 pub use schema::{
-    InitialOrbitName, LoadSection, ReferenceProfile,
     BearingSection, CaseFile, CrossCouplingSetting, CrossCouplingTable, DriveProfile, DriveSection,
-    FormulationName, FrictionLawName, MethodName, ModelName, RotorSection, SolverSection,
-    StatorSection, StopSection, TorsionalStiffness, TunedToLateral,
+    FormulationName, FrictionLawName, InitialOrbitName, LoadSection, MethodName, ModelName,
+    ReferenceProfile, RotorSection, SolverSection, StatorSection, StopSection, TorsionalStiffness,
+    TunedToLateral,
 };
 pub use template::default_case_template;
 pub use validate::{Case, SolverSettings, StopRules};

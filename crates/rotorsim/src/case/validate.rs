@@ -136,7 +136,13 @@ impl Check<'_> {
             .map_or_else(|| name.into(), |dir| dir.join(name));
         let text = match std::fs::read_to_string(&path) {
             Ok(t) => t,
-            Err(e) => return self.fail(field, &shown, &format!("cannot be read ({}): {e}", path.display())),
+            Err(e) => {
+                return self.fail(
+                    field,
+                    &shown,
+                    &format!("cannot be read ({}): {e}", path.display()),
+                )
+            }
         };
         let mut lines = text
             .lines()
@@ -176,14 +182,23 @@ impl Check<'_> {
                 return self.fail(
                     field,
                     &shown,
-                    &format!("line {}: times must be strictly ascending, found {} after {}", i + 1, parsed[0], times.last().copied().unwrap_or_default()),
+                    &format!(
+                        "line {}: times must be strictly ascending, found {} after {}",
+                        i + 1,
+                        parsed[0],
+                        times.last().copied().unwrap_or_default()
+                    ),
                 );
             }
             if times.is_empty() && parsed[0] != 0.0 {
                 return self.fail(
                     field,
                     &shown,
-                    &format!("line {}: the first time must be 0, found {}", i + 1, parsed[0]),
+                    &format!(
+                        "line {}: the first time must be 0, found {}",
+                        i + 1,
+                        parsed[0]
+                    ),
                 );
             }
             times.push(parsed[0]);
@@ -529,7 +544,11 @@ impl Case {
             DriveProfile::LinearTorqueSpeed => Drive::LinearTorqueSpeed {
                 stall_torque_nm: c.positive(
                     "drive.stall_torque_nm",
-                    c.given("drive.stall_torque_nm", d.stall_torque_nm, "linear-torque-speed")?,
+                    c.given(
+                        "drive.stall_torque_nm",
+                        d.stall_torque_nm,
+                        "linear-torque-speed",
+                    )?,
                     "N m",
                 )?,
                 no_load_speed_rad_s: rpm_to_rad_s(c.positive(

@@ -239,13 +239,13 @@ pub enum Drive {
         /// Speed at t = 0 (rad/s).
         initial_rad_s: f64,
     },
-    /// PI control of theta' tracking `profile`, T = clamp(K_p (Omega_ref - theta')
-    /// + K_i (theta_ref - theta), -T_max, T_max), where theta_ref(t) is the integral of
-    /// Omega_ref from 0, so K_i (theta_ref - theta) is K_i times the integral of the speed
-    /// error (theta(0) = 0). No anti-windup: saturation winds the integral up, as a plain PI
-    /// does. On the rigid rotor J the loop is J e'' + K_p e' + K_i e = 0 for the error
-    /// e = Omega_ref - theta' after a speed step: omega_n = sqrt(K_i / J),
-    /// zeta = K_p / (2 sqrt(K_i J)).
+    /// PI control of theta' tracking `profile`: the torque is
+    /// clamp(K_p (Omega_ref - theta') plus K_i (theta_ref - theta), -T_max, T_max), where
+    /// theta_ref(t) is the integral of Omega_ref from 0, so K_i (theta_ref - theta) is K_i
+    /// times the integral of the speed error (theta(0) = 0). No anti-windup: saturation winds
+    /// the integral up, as a plain PI does. On the rigid rotor J the loop is
+    /// J e'' + K_p e' + K_i e = 0 for the error e = Omega_ref - theta' after a speed step:
+    /// omega_n = sqrt(K_i / J), zeta = K_p / (2 sqrt(K_i J)).
     PiSpeedControl {
         /// The reference speed profile (a step when its ramp time is 0).
         profile: SpeedProfile,
