@@ -17,7 +17,7 @@ pub const FINITE_ELEMENT_MODEL: &str = "finite-element";
 #[derive(Debug, Clone, PartialEq)]
 pub enum AnyCaseFile {
     /// The paper's 4-DOF rotor (`model` = `lateral-torsional` or `lateral`, or absent).
-    FourDof(CaseFile),
+    FourDof(Box<CaseFile>),
     /// A finite-element rotor (`model = "finite-element"`).
     FiniteElement(FeCaseFile),
 }
@@ -46,7 +46,7 @@ pub fn load_any_case_file(path: &std::path::Path) -> Result<AnyCaseFile, CaseErr
     if is_finite_element_text(&text) {
         parse_fe_case_text(&text, &file).map(AnyCaseFile::FiniteElement)
     } else {
-        parse_case_text(&text, &file).map(AnyCaseFile::FourDof)
+        parse_case_text(&text, &file).map(|c| AnyCaseFile::FourDof(Box::new(c)))
     }
 }
 
