@@ -1,8 +1,10 @@
 //! Dormand-Prince 8(5,3) with 7th-order dense output.
 
-use super::dop853_tableau::{A, B, C, D, E3, E5};
-use super::explicit_rk::{RkState, Tableau};
-use super::{all_finite, combine, Controller, StepMethod};
+use super::dop853_tableau::{
+    A1, A10, A11, A13, A14, A15, A2, A3, A4, A5, A6, A7, A8, A9, B, C, D, E3, E5,
+};
+use super::explicit_rk::RkState;
+use super::{all_finite, Controller, StepMethod};
 use crate::{OdeError, OdeSystem, Options, Stats};
 
 const STAGES: usize = 12;
@@ -12,27 +14,110 @@ const STAGES_DENSE: usize = 16;
 /// 13-15 the extra dense-output stages) and the dense-output coefficients.
 pub(crate) struct Dop853 {
     rk: RkState,
-    /// Dense-output coefficients F0..F6, 7 blocks of `n`.
+    /// Dense-output coefficients F0..F6 as they are formed, 7 blocks of `n`.
     dense: Vec<f64>,
+    /// The interpolant by component: y0 and F0..F6 of component i in `packed[i]`, one cache
+    /// line, so that interpolating a few components reads only their own lines.
+    packed: Vec<[f64; 8]>,
     err5: Vec<f64>,
     err3: Vec<f64>,
 }
-
-const TABLEAU: Tableau<'static> = Tableau {
-    c: &C,
-    a: &A,
-    b: &B,
-};
 
 impl Dop853 {
     pub(crate) fn new(n: usize) -> Self {
         Self {
             rk: RkState::new(n, STAGES_DENSE, STAGES, 8),
             dense: vec![0.0; 7 * n],
+            packed: vec![[0.0; 8]; n],
             err5: vec![0.0; n],
             err3: vec![0.0; n],
         }
     }
+}
+
+/// `acc = start + h * sum_j row[j] * k_j` for a tableau row `row` (a constant) and the stage
+/// indices `j` written out, so that every zero coefficient drops out at compile time and each
+/// term is one multiply-add on a block of four components held in registers (a runtime loop
+/// over the row kept its branches and reloaded the accumulator). `from y` starts from the
+/// state `y`, `from zero` from 0. Each component is summed in stage order: the same result,
+/// to the bit, as a stage-by-stage loop.
+macro_rules! row_sum {
+    ($acc:expr, from zero, $h:expr, $row:expr, $k:expr, $stride:expr; $($j:literal)*) => {
+        row_sum!(@sum $acc, |_i: usize| 0.0, $h, $row, $k, $stride; $($j)*)
+    };
+    ($acc:expr, from $a:expr, $h:expr, $row:expr, $k:expr, $stride:expr; $($j:literal)*) => {{
+        let a: &[f64] = $a;
+        row_sum!(@sum $acc, |i: usize| a[i], $h, $row, $k, $stride; $($j)*)
+    }};
+    (@sum $acc:expr, $start:expr, $h:expr, $row:expr, $k:expr, $stride:expr; $($j:literal)*) => {{
+        let acc: &mut [f64] = $acc;
+        let (k, stride, h): (&[f64], usize, f64) = ($k, $stride, $h);
+        let row = &$row;
+        let start = $start;
+        let m = acc.len();
+        let hc = [$(h * row[$j]),*];
+        let mut i = 0;
+        while i + 4 <= m {
+            let mut x = [start(i), start(i + 1), start(i + 2), start(i + 3)];
+            $(
+                if row[$j] != 0.0 {
+                    let kv = &k[$j * stride + i..$j * stride + i + 4];
+                    for l in 0..4 {
+                        x[l] += hc[$j] * kv[l];
+                    }
+                }
+            )*
+            acc[i..i + 4].copy_from_slice(&x);
+            i += 4;
+        }
+        while i < m {
+            let mut x = start(i);
+            $(
+                if row[$j] != 0.0 {
+                    x += hc[$j] * k[$j * stride + i];
+                }
+            )*
+            acc[i] = x;
+            i += 1;
+        }
+    }};
+}
+
+/// One explicit stage: `ytmp = y0 + h sum_j a_sj k_j` over the coupled components, then
+/// `k_s = f(t0 + c_s h, ytmp)`. A macro so that each row is a compile-time constant.
+macro_rules! stage {
+    ($rk:ident, $sys:ident, $h:ident, $coupled:ident, $s:literal, $row:expr; $($j:literal)*) => {{
+        let n = $rk.n;
+        row_sum!(&mut $rk.ytmp[..$coupled], from &$rk.y0, $h, $row, &$rk.k, n; $($j)*);
+        $sys.rhs(
+            $rk.t0 + C[$s] * $h,
+            &$rk.ytmp,
+            &mut $rk.k[$s * n..($s + 1) * n],
+        );
+    }};
+}
+
+/// The stages 1..11 of a trial step of size `h` from (t0, y0), the new state y1, and
+/// f(t0 + h, y1) into the FSAL block 12 (the same arithmetic as the shared
+/// `RkState::stages`, with the rows unrolled). Returns whether y1 and f(y1) are finite.
+fn stages<S: OdeSystem + ?Sized>(rk: &mut RkState, sys: &S, h: f64, stats: &mut Stats) -> bool {
+    let n = rk.n;
+    let coupled = sys.coupled_dimension().min(n);
+    stage!(rk, sys, h, coupled, 1, A1; 0);
+    stage!(rk, sys, h, coupled, 2, A2; 0 1);
+    stage!(rk, sys, h, coupled, 3, A3; 0 1 2);
+    stage!(rk, sys, h, coupled, 4, A4; 0 1 2 3);
+    stage!(rk, sys, h, coupled, 5, A5; 0 1 2 3 4);
+    stage!(rk, sys, h, coupled, 6, A6; 0 1 2 3 4 5);
+    stage!(rk, sys, h, coupled, 7, A7; 0 1 2 3 4 5 6);
+    stage!(rk, sys, h, coupled, 8, A8; 0 1 2 3 4 5 6 7);
+    stage!(rk, sys, h, coupled, 9, A9; 0 1 2 3 4 5 6 7 8);
+    stage!(rk, sys, h, coupled, 10, A10; 0 1 2 3 4 5 6 7 8 9);
+    stage!(rk, sys, h, coupled, 11, A11; 0 1 2 3 4 5 6 7 8 9 10);
+    row_sum!(&mut rk.y1, from &rk.y0, h, B, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11);
+    sys.rhs(rk.t0 + h, &rk.y1, &mut rk.k[STAGES * n..(STAGES + 1) * n]);
+    stats.rhs_calls += STAGES as u64;
+    all_finite(&rk.y1) && all_finite(rk.f_end())
 }
 
 /// A trial step of size `h`; returns Hairer's combined 5th/3rd-order error norm (NaN if
@@ -46,23 +131,12 @@ fn trial<S: OdeSystem + ?Sized>(
     opts: &Options,
     stats: &mut Stats,
 ) -> f64 {
-    if !rk.stages(sys, h, &TABLEAU, stats) {
+    if !stages(rk, sys, h, stats) {
         return f64::NAN;
     }
     let n = rk.n;
-    // The stage sums run along the state (contiguous), one stage at a time.
-    e5.fill(0.0);
-    e3.fill(0.0);
-    for j in 0..=STAGES {
-        let kj = &rk.k[j * n..(j + 1) * n];
-        let (c5, c3) = (E5[j], E3[j]);
-        if c5 != 0.0 || c3 != 0.0 {
-            for ((a5, a3), &kv) in e5.iter_mut().zip(e3.iter_mut()).zip(kj) {
-                *a5 += c5 * kv;
-                *a3 += c3 * kv;
-            }
-        }
-    }
+    row_sum!(e5, from zero, 1.0, E5, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12);
+    row_sum!(e3, from zero, 1.0, E3, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12);
     let (mut err5, mut err3) = (0.0, 0.0);
     for i in 0..n {
         let sc = opts.atol.get(i) + opts.rtol * rk.y0[i].abs().max(rk.y1[i].abs());
@@ -79,17 +153,16 @@ fn trial<S: OdeSystem + ?Sized>(
 fn build_dense<S: OdeSystem + ?Sized>(
     rk: &mut RkState,
     d: &mut [f64],
+    packed: &mut [[f64; 8]],
     sys: &S,
     h: f64,
     stats: &mut Stats,
 ) {
     let n = rk.n;
     let coupled = sys.coupled_dimension().min(n);
-    for s in (STAGES + 1)..STAGES_DENSE {
-        combine(&mut rk.ytmp[..coupled], &rk.y0, h, A[s], &rk.k, n);
-        let (_, rest) = rk.k.split_at_mut(s * n);
-        sys.rhs(rk.t0 + C[s] * h, &rk.ytmp, &mut rest[..n]);
-    }
+    stage!(rk, sys, h, coupled, 13, A13; 0 1 2 3 4 5 6 7 8 9 10 11 12);
+    stage!(rk, sys, h, coupled, 14, A14; 0 1 2 3 4 5 6 7 8 9 10 11 12 13);
+    stage!(rk, sys, h, coupled, 15, A15; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14);
     stats.rhs_calls += (STAGES_DENSE - STAGES - 1) as u64;
     let k = &rk.k;
     for i in 0..n {
@@ -99,17 +172,22 @@ fn build_dense<S: OdeSystem + ?Sized>(
         d[n + i] = bspl;
         d[2 * n + i] = dy - h * k[STAGES * n + i] - bspl;
     }
-    for (r, d_row) in D.iter().enumerate() {
-        let out = &mut d[(3 + r) * n..(4 + r) * n];
-        out.fill(0.0);
-        for (j, &c) in d_row.iter().enumerate() {
-            if c != 0.0 {
-                let hc = h * c;
-                for (o, &kv) in out.iter_mut().zip(&k[j * n..(j + 1) * n]) {
-                    *o += hc * kv;
-                }
-            }
-        }
+    // One call per row, each row a constant (a loop over D would not fold its zeros).
+    row_sum!(&mut d[3 * n..4 * n], from zero, h, D[0], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    row_sum!(&mut d[4 * n..5 * n], from zero, h, D[1], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    row_sum!(&mut d[5 * n..6 * n], from zero, h, D[2], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    row_sum!(&mut d[6 * n..7 * n], from zero, h, D[3], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    for (i, p) in packed.iter_mut().enumerate() {
+        *p = [
+            rk.y0[i],
+            d[i],
+            d[n + i],
+            d[2 * n + i],
+            d[3 * n + i],
+            d[4 * n + i],
+            d[5 * n + i],
+            d[6 * n + i],
+        ];
     }
 }
 
@@ -124,6 +202,9 @@ impl StepMethod for Dop853 {
     ) {
         self.rk.reset(sys, t, y, opts, stats);
         self.dense.fill(0.0);
+        for (p, &yi) in self.packed.iter_mut().zip(y) {
+            *p = [yi, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        }
     }
 
     fn advance<S: OdeSystem + ?Sized>(
@@ -144,8 +225,15 @@ impl StepMethod for Dop853 {
             .advance(t_limit, opts, stats, &control, |rk, h, stats| {
                 trial(rk, e5, e3, sys, h, opts, stats)
             })?;
-        build_dense(&mut self.rk, &mut self.dense, sys, used, stats);
-        if !all_finite(&self.dense) {
+        build_dense(
+            &mut self.rk,
+            &mut self.dense,
+            &mut self.packed,
+            sys,
+            used,
+            stats,
+        );
+        if !self.packed.iter().flatten().all(|x| x.is_finite()) {
             // The accepted end state is finite but the interpolant is not (an extra stage
             // overflowed): give up at the step's start rather than hand out non-finite values.
             let state = self.rk.y0.clone();
@@ -179,7 +267,6 @@ impl Dop853 {
     #[inline]
     fn dense_at(&self, t: f64, which: impl Iterator<Item = usize>, out: &mut [f64]) {
         let rk = &self.rk;
-        let n = rk.n;
         let h = rk.t1 - rk.t0;
         if h == 0.0 {
             for i in which {
@@ -189,15 +276,15 @@ impl Dop853 {
         }
         let s = (t - rk.t0) / h;
         let s1 = 1.0 - s;
-        let d = &self.dense;
         for i in which {
-            let inner = d[5 * n + i] + s * d[6 * n + i];
-            let inner = d[4 * n + i] + s1 * inner;
-            let inner = d[3 * n + i] + s * inner;
-            let inner = d[2 * n + i] + s1 * inner;
-            let inner = d[n + i] + s * inner;
-            let inner = d[i] + s1 * inner;
-            out[i] = rk.y0[i] + s * inner;
+            let [y0, d0, d1, d2, d3, d4, d5, d6] = self.packed[i];
+            let inner = d5 + s * d6;
+            let inner = d4 + s1 * inner;
+            let inner = d3 + s * inner;
+            let inner = d2 + s1 * inner;
+            let inner = d1 + s * inner;
+            let inner = d0 + s1 * inner;
+            out[i] = y0 + s * inner;
         }
     }
 }

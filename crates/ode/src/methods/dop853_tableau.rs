@@ -22,28 +22,31 @@ pub(crate) const C: [f64; 16] = [
     0.7777777777777778,
 ];
 
-/// Stage coupling coefficients a_ij, row i has i entries.
+/// Stage coupling coefficients a_ij, row i has i entries. The stepping code uses the rows
+/// A1..A15 by name (compile-time constants); the table serves the consistency test.
+#[cfg_attr(not(test), allow(dead_code))]
 pub(crate) const A: [&[f64]; 16] = [
     &A0, &A1, &A2, &A3, &A4, &A5, &A6, &A7, &A8, &A9, &A10, &A11, &A12, &A13, &A14, &A15,
 ];
-const A0: [f64; 0] = [];
-const A1: [f64; 1] = [0.05260015195876773];
-const A2: [f64; 2] = [0.0197250569845379, 0.0591751709536137];
-const A3: [f64; 3] = [0.02958758547680685, 0.0, 0.08876275643042054];
-const A4: [f64; 4] = [
+#[cfg_attr(not(test), allow(dead_code))]
+pub(crate) const A0: [f64; 0] = [];
+pub(crate) const A1: [f64; 1] = [0.05260015195876773];
+pub(crate) const A2: [f64; 2] = [0.0197250569845379, 0.0591751709536137];
+pub(crate) const A3: [f64; 3] = [0.02958758547680685, 0.0, 0.08876275643042054];
+pub(crate) const A4: [f64; 4] = [
     0.2413651341592667,
     0.0,
     -0.8845494793282861,
     0.924834003261792,
 ];
-const A5: [f64; 5] = [
+pub(crate) const A5: [f64; 5] = [
     0.037037037037037035,
     0.0,
     0.0,
     0.17082860872947386,
     0.12546768756682242,
 ];
-const A6: [f64; 6] = [
+pub(crate) const A6: [f64; 6] = [
     0.037109375,
     0.0,
     0.0,
@@ -51,7 +54,7 @@ const A6: [f64; 6] = [
     0.06021653898045596,
     -0.017578125,
 ];
-const A7: [f64; 7] = [
+pub(crate) const A7: [f64; 7] = [
     0.03709200011850479,
     0.0,
     0.0,
@@ -60,7 +63,7 @@ const A7: [f64; 7] = [
     -0.015319437748624402,
     0.008273789163814023,
 ];
-const A8: [f64; 8] = [
+pub(crate) const A8: [f64; 8] = [
     0.6241109587160757,
     0.0,
     0.0,
@@ -70,7 +73,7 @@ const A8: [f64; 8] = [
     20.154067550477894,
     -43.48988418106996,
 ];
-const A9: [f64; 9] = [
+pub(crate) const A9: [f64; 9] = [
     0.47766253643826434,
     0.0,
     0.0,
@@ -81,7 +84,7 @@ const A9: [f64; 9] = [
     -33.28821096898486,
     -0.020331201708508627,
 ];
-const A10: [f64; 10] = [
+pub(crate) const A10: [f64; 10] = [
     -0.9371424300859873,
     0.0,
     0.0,
@@ -93,7 +96,7 @@ const A10: [f64; 10] = [
     2.4936055526796523,
     -3.0467644718982196,
 ];
-const A11: [f64; 11] = [
+pub(crate) const A11: [f64; 11] = [
     2.273310147516538,
     0.0,
     0.0,
@@ -106,7 +109,9 @@ const A11: [f64; 11] = [
     12.360567175794303,
     0.6433927460157636,
 ];
-const A12: [f64; 12] = [
+/// The FSAL row: the weights B.
+#[cfg_attr(not(test), allow(dead_code))]
+pub(crate) const A12: [f64; 12] = [
     0.054293734116568765,
     0.0,
     0.0,
@@ -120,7 +125,7 @@ const A12: [f64; 12] = [
     0.20136540080403034,
     0.04471061572777259,
 ];
-const A13: [f64; 13] = [
+pub(crate) const A13: [f64; 13] = [
     0.056167502283047954,
     0.0,
     0.0,
@@ -135,7 +140,7 @@ const A13: [f64; 13] = [
     0.007567897660545699,
     -0.008298,
 ];
-const A14: [f64; 14] = [
+pub(crate) const A14: [f64; 14] = [
     0.03183464816350214,
     0.0,
     0.0,
@@ -151,7 +156,7 @@ const A14: [f64; 14] = [
     -0.00034046500868740456,
     0.1413124436746325,
 ];
-const A15: [f64; 15] = [
+pub(crate) const A15: [f64; 15] = [
     -0.42889630158379194,
     0.0,
     0.0,
@@ -291,3 +296,22 @@ pub(crate) const D: [[f64; 16]; 4] = [
         -149.72683625798564,
     ],
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each node is the sum of its row (to round-off), and the FSAL row is the weights.
+    #[test]
+    fn rows_sum_to_nodes_and_fsal_row_is_the_weights() {
+        for (s, row) in A.iter().enumerate() {
+            let sum: f64 = row.iter().sum();
+            assert!(
+                (sum - C[s]).abs() < 1e-13,
+                "row {s}: {sum} against {}",
+                C[s]
+            );
+        }
+        assert_eq!(A12.map(f64::to_bits), B.map(f64::to_bits));
+    }
+}

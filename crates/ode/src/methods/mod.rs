@@ -226,21 +226,68 @@ impl Controller {
     }
 }
 
+/// Largest number of stages a coefficient row of [`combine`] may have.
+const MAX_TERMS: usize = 16;
+
 /// `acc = a + h * sum_j coef[j] * k[j]` over the stages in the flat array `k` (blocks of
-/// `stride` components), for the first `acc.len()` components.
+/// `stride` components), for the first `acc.len()` components; with `a = None` the sum starts
+/// from zero.
+///
+/// Zero coefficients are skipped, and every component is summed in stage order, so the result
+/// is the same to the bit as a stage-by-stage loop. The sums run component-wise in blocks of
+/// four held in registers (a stage-by-stage loop loads and stores the accumulator once per
+/// stage); the blocks vectorise.
 #[inline]
-pub(crate) fn combine(acc: &mut [f64], a: &[f64], h: f64, coef: &[f64], k: &[f64], stride: usize) {
+pub(crate) fn combine_into(
+    acc: &mut [f64],
+    a: Option<&[f64]>,
+    h: f64,
+    coef: &[f64],
+    k: &[f64],
+    stride: usize,
+) {
+    assert!(
+        coef.len() <= MAX_TERMS,
+        "coefficient row longer than {MAX_TERMS}"
+    );
     let m = acc.len();
-    acc.copy_from_slice(&a[..m]);
+    let mut hc = [0.0; MAX_TERMS];
+    let mut off = [0usize; MAX_TERMS];
+    let mut len = 0;
     for (j, &c) in coef.iter().enumerate() {
         if c != 0.0 {
-            let hc = h * c;
-            let kj = &k[j * stride..j * stride + m];
-            for (x, &kv) in acc.iter_mut().zip(kj) {
-                *x += hc * kv;
-            }
+            hc[len] = h * c;
+            off[len] = j * stride;
+            len += 1;
         }
     }
+    let (hc, off) = (&hc[..len], &off[..len]);
+    let start = |i: usize| a.map_or(0.0, |a| a[i]);
+    let mut i = 0;
+    while i + 4 <= m {
+        let mut x = [start(i), start(i + 1), start(i + 2), start(i + 3)];
+        for (&c, &o) in hc.iter().zip(off) {
+            let kv = &k[o + i..o + i + 4];
+            for l in 0..4 {
+                x[l] += c * kv[l];
+            }
+        }
+        acc[i..i + 4].copy_from_slice(&x);
+        i += 4;
+    }
+    for i in i..m {
+        let mut x = start(i);
+        for (&c, &o) in hc.iter().zip(off) {
+            x += c * k[o + i];
+        }
+        acc[i] = x;
+    }
+}
+
+/// `acc = a + h * sum_j coef[j] * k[j]`: [`combine_into`] from the state `a`.
+#[inline]
+pub(crate) fn combine(acc: &mut [f64], a: &[f64], h: f64, coef: &[f64], k: &[f64], stride: usize) {
+    combine_into(acc, Some(a), h, coef, k, stride);
 }
 
 /// True if every component is finite.
