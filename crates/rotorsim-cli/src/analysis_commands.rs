@@ -84,10 +84,10 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
         r.speed_rpm, r.rotation_hz, a.revs, a.discard_revs
     );
     println!(
-        "response  {}, whirl {:?}, contacts {:?} ({} in the record)",
+        "response  {}, whirl {}, contacts {} ({} in the record)",
         r.response.label(),
-        r.whirl,
-        r.contact_pattern,
+        kebab(&r.whirl),
+        kebab(&r.contact_pattern),
         r.record_contacts
     );
     println!("outcome   {}", r.summary.outcome_description);
@@ -281,4 +281,13 @@ pub(crate) fn waterfall(a: CaseArgs) -> anyhow::Result<ExitCode> {
         );
     }
     Ok(exit_status(&s.outcome_detail))
+}
+
+/// A value's name as the JSON outputs spell it (kebab-case: "partial-rub", "forward").
+fn kebab<T: serde::Serialize>(value: &T) -> String {
+    match serde_json::to_value(value) {
+        Ok(serde_json::Value::String(s)) => s,
+        Ok(other) => other.to_string(),
+        Err(_) => String::from("?"),
+    }
 }
