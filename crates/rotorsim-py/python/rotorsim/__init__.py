@@ -1,0 +1,256 @@
+"""rotorsim from Python: start-up transients of an unbalanced rotor with rotor-to-stator rub.
+
+The simulator is rotorsim's Rust library (the same code as the ``rotorsim`` command); this
+package hands its results over as numpy float64 arrays and plain dicts.
+
+>>> import rotorsim
+>>> case = rotorsim.Case.paper("fig9-torsion-stiff-rub")
+>>> result = rotorsim.run(case)
+>>> result.summary["r_max_m"]          # the keys and values of summary.json
+>>> result.x, result.y                 # numpy float64 arrays on the 1 ms output grid
+>>> rotorsim.sweep(case, {"stator.clearance_m": [1.5e-5, 1.7e-5, 1.9e-5]})
+
+Errors: a bad case raises :class:`CaseError` with the CLI's message; a run that ends as a
+fault (solver failure, wall-clock limit) raises :class:`SolverError`, whose ``result`` holds
+what was computed. Ctrl-C interrupts a long call with ``KeyboardInterrupt``. Long calls
+release the GIL.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _native
+from ._native import Case, CaseError, SolverError
+from ._results import BifurcationResult, Result, SteadyResult
+
+__version__: str = _native.VERSION
+
+__all__ = [
+    "Case",
+    "CaseError",
+    "SolverError",
+    "Result",
+    "SteadyResult",
+    "BifurcationResult",
+    "paper_cases",
+    "run",
+    "run_many",
+    "sweep",
+    "steady",
+    "bifurcation",
+]
+
+#: Outcomes that are faults (the CLI's exit status 1): :func:`run` raises SolverError for them.
+FAILURE_OUTCOMES = ("solver-failure", "wall-clock-limit")
+
+
+def paper_cases() -> Dict[str, str]:
+    """The paper's built-in cases: name -> one-line description (for :meth:`Case.paper`)."""
+    return dict(_native.paper_case_names())
+
+
+def _as_case(case: Optional[Case]) -> Case:
+    if case is None:
+        return Case.default()
+    if not isinstance(case, Case):
+        raise TypeError(f"expected a rotorsim.Case, got {type(case).__name__}")
+    return case
+
+
+def _result(case: Case, raw: Any) -> Result:
+    names, arrays, summary_json, contacts = raw
+    return Result(case, dict(zip(names, arrays)), json.loads(summary_json), contacts)
+
+
+def _check(result: Result) -> Result:
+    if result.summary["outcome"] in FAILURE_OUTCOMES:
+        err = SolverError(result.summary["outcome_description"])
+        err.result = result  # type: ignore[attr-defined]
+        raise err
+    return result
+
+
+def run(case: Optional[Case] = None, *, max_wall_s: Optional[float] = None, check: bool = True) -> Result:
+    """Runs ``case`` (the default case, the paper's Fig. 9, when None) and returns its Result.
+
+    ``max_wall_s`` stops the run (outcome ``wall-clock-limit``) after that much wall time.
+    With ``check`` (the default) an outcome that is a fault raises :class:`SolverError`
+    carrying the outcome description and, as ``err.result``, the partial result; the stop
+    rules (runaway, dry whip) are outcomes, not errors. Ctrl-C raises KeyboardInterrupt.
+    """
+    case = _as_case(case)
+    result = _result(case, _native.run(case, max_wall_s=max_wall_s))
+    return _check(result) if check else result
+
+
+def run_many(
+    cases: Sequence[Case],
+    *,
+    workers: Optional[int] = None,
+    max_wall_s: Optional[float] = None,
+    check: bool = False,
+) -> List[Result]:
+    """Runs ``cases`` in parallel on ``workers`` threads (all cores when None).
+
+    The results come back in the order of ``cases``, each identical to a single :func:`run`.
+    With ``check`` the first result whose outcome is a fault raises :class:`SolverError`.
+    """
+    cases = [_as_case(c) for c in cases]
+    raws = _native.run_many(cases, keep_series=True, workers=workers, max_wall_s=max_wall_s)
+    results = [_result(c, r) for c, r in zip(cases, raws)]
+    if check:
+        for r in results:
+            _check(r)
+    return results
+
+
+def _values(v: Any) -> List[Any]:
+    """A list of plain Python values (numpy arrays and scalars converted)."""
+    if hasattr(v, "tolist"):
+        v = v.tolist()
+    return [x.item() if hasattr(x, "item") else x for x in v]
+
+
+def _variations(variations: Union[Mapping[str, Sequence[Any]], Sequence[Mapping[str, Any]]]) -> List[Dict[str, Any]]:
+    if isinstance(variations, Mapping):
+        keys = list(variations)
+        columns = [_values(variations[k]) for k in keys]
+        lengths = {len(c) for c in columns}
+        if len(lengths) > 1:
+            sizes = ", ".join(f"{k}: {len(c)}" for k, c in zip(keys, columns))
+            raise ValueError(f"sweep: every key needs as many values ({sizes})")
+        n = lengths.pop() if lengths else 0
+        return [{k: c[i] for k, c in zip(keys, columns)} for i in range(n)]
+    return [dict(v) for v in variations]
+
+
+def _flatten(d: Mapping[str, Any], prefix: str = "") -> Dict[str, Any]:
+    out: Dict[str, Any] = {}
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, Mapping):
+            out.update(_flatten(v, key + "."))
+        elif not isinstance(v, list):
+            out[key] = v
+    return out
+
+
+def sweep(
+    base: Case,
+    variations: Union[Mapping[str, Sequence[Any]], Sequence[Mapping[str, Any]]],
+    *,
+    workers: Optional[int] = None,
+    max_wall_s: Optional[float] = None,
+    as_pandas: Optional[bool] = None,
+) -> Any:
+    """Runs variations of ``base`` on all cores and returns one row per run, in order.
+
+    ``variations`` maps dotted case keys to equally long lists of values, taken together
+    (``{"stator.clearance_m": [1.5e-5, 1.7e-5], "stator.friction_coefficient": [0.1, 0.2]}``
+    is two runs), or is a list of dicts of changes, one per run. Each variation is validated
+    first (a bad key raises :class:`CaseError` before anything runs).
+
+    The rows hold the variation's values, then every scalar of the run's summary (nested ones
+    as ``energy.motor_work_j``, ``solver.steps``, ...; a missing value as NaN). Runs that end
+    as a fault are rows like any other (see the ``outcome`` column). Returns a pandas
+    DataFrame when pandas is installed (``as_pandas=None``) or asked for, else a dict of
+    arrays (numbers as numpy arrays, text as lists).
+    """
+    base = _as_case(base)
+    changes = _variations(variations)
+    cases = [base.with_(**c) for c in changes]
+    raws = _native.run_many(cases, keep_series=False, workers=workers, max_wall_s=max_wall_s)
+    rows = []
+    for c, raw in zip(changes, raws):
+        row = dict(c)
+        row.update(_flatten(json.loads(raw[2])))
+        rows.append(row)
+    keys: List[str] = []
+    for r in rows:
+        keys.extend(k for k in r if k not in keys)
+    table: Dict[str, Any] = {}
+    for k in keys:
+        values = [r.get(k) for r in rows]
+        if all(isinstance(v, str) for v in values):
+            table[k] = values
+        elif all(isinstance(v, bool) for v in values):
+            table[k] = np.asarray(values, dtype=bool)
+        elif all(isinstance(v, int) and not isinstance(v, bool) for v in values):
+            table[k] = np.asarray(values, dtype=np.int64)
+        elif all(v is None or isinstance(v, (int, float)) for v in values):
+            table[k] = np.asarray([np.nan if v is None else v for v in values], dtype=np.float64)
+        else:
+            table[k] = values
+    if as_pandas is False:
+        return table
+    try:
+        import pandas as pd
+    except ImportError:
+        if as_pandas:
+            raise
+        return table
+    return pd.DataFrame(table)
+
+
+def steady(
+    case: Case,
+    speed_rpm: float,
+    *,
+    discard_revs: float = 200.0,
+    revs: float = 200.0,
+    section_rad: float = 0.0,
+    lyapunov: bool = False,
+) -> SteadyResult:
+    """A constant-speed run of ``case`` at ``speed_rpm``, as ``rotorsim steady``.
+
+    ``discard_revs`` revolutions are discarded as transient and ``revs`` recorded, with a
+    Poincare section where the rotor angle passes ``section_rad``; ``lyapunov`` adds the
+    largest Lyapunov exponent (Benettin's method). Returns a :class:`SteadyResult`.
+    """
+    text, arrays = _native.steady(
+        _as_case(case),
+        float(speed_rpm),
+        discard_revs=float(discard_revs),
+        revs=float(revs),
+        section_rad=float(section_rad),
+        lyapunov=lyapunov,
+    )
+    return SteadyResult(json.loads(text), arrays)
+
+
+def bifurcation(
+    case: Case,
+    param: str,
+    values: Sequence[float],
+    *,
+    speed_rpm: float = 3000.0,
+    discard_revs: float = 200.0,
+    revs: float = 200.0,
+    section_rad: float = 0.0,
+    lyapunov: bool = False,
+    continuation: bool = False,
+) -> BifurcationResult:
+    """A bifurcation sweep, as ``rotorsim bifurcation``: one steady run per value of ``param``.
+
+    ``param`` is ``"speed"`` (rpm; ``speed_rpm`` is then unused), ``"clearance"`` (m) or
+    ``"friction"`` (coefficient) at ``speed_rpm``. The points run in parallel, or with
+    ``continuation`` one after another, each from the previous point's final state (run it
+    up and down to see hysteresis). Returns a :class:`BifurcationResult`.
+    """
+    values = [float(v) for v in values]
+    text = _native.bifurcation(
+        _as_case(case),
+        param,
+        values,
+        speed_rpm=float(speed_rpm),
+        discard_revs=float(discard_revs),
+        revs=float(revs),
+        section_rad=float(section_rad),
+        lyapunov=lyapunov,
+        continuation=continuation,
+    )
+    return BifurcationResult(param, json.loads(text))

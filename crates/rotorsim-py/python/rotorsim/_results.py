@@ -1,0 +1,235 @@
+"""The result types of rotorsim's runs and analyses: numpy arrays and plain dicts."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Union
+
+import numpy as np
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas
+
+    from ._native import Case
+
+Array = np.ndarray
+
+
+class Result:
+    """A transient run: the recorded time series, the contacts and the summary.
+
+    Attributes:
+        case: the case that was run.
+        columns: every recorded column by name, on the output grid (``t_s``, ``theta_rad``,
+            ``speed_rpm``, ``psi_rad``, ``psi_dot_rad_s``, ``x_m``, ``y_m``, ``x_dot_m_s``,
+            ``y_dot_m_s``, ``r_m``, ``in_contact`` (bool), ``normal_force_n``,
+            ``motor_torque_nm``, ``friction_torque_nm``), each a 1-D numpy array of one length;
+            everything but the flag is float64, in the SI units the names say.
+        summary: summary.json as a dict: the same keys and values.
+        contacts: one entry per contact (onset to release), as columns: ``start_s``,
+            ``end_s``, ``speed_rpm``, ``max_penetration_m``, ``max_normal_force_n`` (float64
+            arrays), ``whirl`` (list of "forward"/"backward"), ``stator`` (int64 array).
+    """
+
+    def __init__(self, case: "Case", columns: Dict[str, Array], summary: Dict[str, Any], contacts: Dict[str, Any]):
+        self.case = case
+        self.columns = columns
+        self.summary = summary
+        self.contacts = contacts
+
+    def __getitem__(self, name: str) -> Array:
+        """The recorded column ``name`` (see :attr:`columns`)."""
+        return self.columns[name]
+
+    def __len__(self) -> int:
+        return len(self.columns.get("t_s", ()))
+
+    def __repr__(self) -> str:
+        s = self.summary
+        return f"<rotorsim.Result {s['case']!r}: {s['outcome']} at t = {s['stop_time_s']:.4f} s, {len(self)} samples, {s['contact_count']} contacts>"
+
+    @property
+    def outcome(self) -> str:
+        """How the run ended: completed, runaway, dry-whip, solver-failure, wall-clock-limit, interrupted."""
+        return str(self.summary["outcome"])
+
+    @property
+    def t(self) -> Array:
+        """Time (s)."""
+        return self.columns["t_s"]
+
+    @property
+    def x(self) -> Array:
+        """Lateral deflection X (m)."""
+        return self.columns["x_m"]
+
+    @property
+    def y(self) -> Array:
+        """Lateral deflection Y (m)."""
+        return self.columns["y_m"]
+
+    @property
+    def r(self) -> Array:
+        """Radial deflection R = sqrt(X^2 + Y^2) (m)."""
+        return self.columns["r_m"]
+
+    @property
+    def speed_rpm(self) -> Array:
+        """Rotor speed (rpm)."""
+        return self.columns["speed_rpm"]
+
+    @property
+    def psi(self) -> Array:
+        """Torsional deflection psi (rad); zero throughout for the lateral model."""
+        return self.columns["psi_rad"]
+
+    @property
+    def in_contact(self) -> Array:
+        """Whether the rub contact is closed (bool)."""
+        return self.columns["in_contact"]
+
+    def to_pandas(self, what: str = "timeseries") -> "pandas.DataFrame":
+        """The time series (``what="timeseries"``, one column per recorded column, as
+        timeseries.csv) or the contacts (``what="contacts"``, as contacts.csv) as a DataFrame.
+        Needs pandas."""
+        import pandas as pd
+
+        if what == "timeseries":
+            return pd.DataFrame(self.columns)
+        if what == "contacts":
+            return pd.DataFrame(self.contacts)
+        raise ValueError(f"what = {what!r}: must be 'timeseries' or 'contacts'")
+
+
+class SteadyResult:
+    """A constant-speed run (``rotorsim steady``): the record, its Poincare section, full
+    spectrum, order amplitudes, classification and optionally the largest Lyapunov exponent.
+
+    Attributes:
+        data: the analysis as a dict (steady.json's keys: ``speed_rpm``, ``rotation_hz``,
+            ``record_start_s``, ``poincare``, ``orders``, ``response``, ``whirl``,
+            ``contact_pattern``, ``record_contacts``, ``lyapunov``, ``summary``).
+        arrays: the recorded part: ``t_s``, ``x_m``, ``y_m``, ``psi_rad``, ``speed_rpm``, and
+            the full spectrum of X + iY: ``spectrum_frequency_hz`` (negative: backward
+            whirl), ``spectrum_amplitude_m``; float64 arrays.
+    """
+
+    def __init__(self, data: Dict[str, Any], arrays: Dict[str, Array]):
+        self.data = data
+        self.arrays = arrays
+        points: List[Dict[str, Any]] = data["poincare"]
+        keys = ("t_s", "x_m", "y_m", "x_dot_m_s", "y_dot_m_s", "psi_rad")
+        self.poincare: Dict[str, Array] = {k: np.asarray([p[k] for p in points], dtype=np.float64) for k in keys}
+        self.poincare["in_contact"] = np.asarray([p["in_contact"] for p in points], dtype=bool)
+
+    def __repr__(self) -> str:
+        return f"<rotorsim.SteadyResult {self.summary['case']!r} at {self.speed_rpm} rpm: {self.response_label}>"
+
+    @property
+    def summary(self) -> Dict[str, Any]:
+        """The run's summary (summary.json's keys)."""
+        return self.data["summary"]
+
+    @property
+    def speed_rpm(self) -> float:
+        """Rotor speed (rpm)."""
+        return float(self.data["speed_rpm"])
+
+    @property
+    def t(self) -> Array:
+        """Time of the recorded part (s)."""
+        return self.arrays["t_s"]
+
+    @property
+    def x(self) -> Array:
+        """X over the recorded part (m)."""
+        return self.arrays["x_m"]
+
+    @property
+    def y(self) -> Array:
+        """Y over the recorded part (m)."""
+        return self.arrays["y_m"]
+
+    @property
+    def spectrum(self) -> "tuple[Array, Array]":
+        """The full spectrum of X + iY: (frequency in Hz, amplitude in m)."""
+        return self.arrays["spectrum_frequency_hz"], self.arrays["spectrum_amplitude_m"]
+
+    @property
+    def orders(self) -> Array:
+        """Forward-whirl amplitudes of the orders 1X, 2X, 3X, 1/2X, 1/3X: rows (order, m)."""
+        return np.asarray(self.data["orders"], dtype=np.float64).reshape(-1, 2)
+
+    @property
+    def response(self) -> Dict[str, Any]:
+        """The classification from the Poincare set (``{"kind": "periodic", "period": 1}``, ...)."""
+        return self.data["response"]
+
+    @property
+    def response_label(self) -> str:
+        """The classification in words, e.g. ``period-1``."""
+        r = self.data["response"]
+        return f"period-{r['period']}" if "period" in r else str(r.get("kind"))
+
+    @property
+    def lyapunov(self) -> Optional[Dict[str, Any]]:
+        """``{"exponent": 1/s, "verdict": ..., "history": [[t, estimate], ...]}`` or None."""
+        return self.data.get("lyapunov")
+
+
+class BifurcationResult:
+    """A bifurcation sweep (``rotorsim bifurcation``): one steady run per parameter value.
+
+    Attributes:
+        parameter: ``speed`` (rpm), ``clearance`` (m) or ``friction``.
+        points: one dict per value (bifurcation.json's points): ``value``, ``response``,
+            ``outcome``, ``section`` ([[X, Y], ...] at the Poincare section, m),
+            ``contacts``, ``lyapunov_1_s``.
+    """
+
+    def __init__(self, parameter: str, points: List[Dict[str, Any]]):
+        self.parameter = parameter
+        self.points = points
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+    def __repr__(self) -> str:
+        return f"<rotorsim.BifurcationResult over {self.parameter}: {len(self)} points>"
+
+    @property
+    def values(self) -> Array:
+        """The parameter values, in order (float64)."""
+        return np.asarray([p["value"] for p in self.points], dtype=np.float64)
+
+    @property
+    def responses(self) -> List[str]:
+        """The classification of each point (``period-1``, ``aperiodic``, ...)."""
+        return [p["response"] for p in self.points]
+
+    @property
+    def sections(self) -> List[Array]:
+        """Each point's Poincare samples as an (n, 2) float64 array of (X, Y) in m."""
+        return [np.asarray(p["section"], dtype=np.float64).reshape(-1, 2) for p in self.points]
+
+    @property
+    def lyapunov(self) -> Array:
+        """Each point's largest Lyapunov exponent (1/s), NaN where not computed."""
+        return np.asarray([np.nan if p["lyapunov_1_s"] is None else p["lyapunov_1_s"] for p in self.points], dtype=np.float64)
+
+    def diagram(self) -> Dict[str, Union[Array, List[str]]]:
+        """The diagram's points (as bifurcation.csv): ``parameter``, ``x_m``, ``y_m`` arrays
+        with one entry per Poincare sample, and ``response``, ``outcome`` lists."""
+        rows = [(p["value"], x, y, p["response"], p["outcome"]) for p in self.points for x, y in p["section"]]
+        return {
+            "parameter": np.asarray([r[0] for r in rows], dtype=np.float64),
+            "x_m": np.asarray([r[1] for r in rows], dtype=np.float64),
+            "y_m": np.asarray([r[2] for r in rows], dtype=np.float64),
+            "response": [r[3] for r in rows],
+            "outcome": [r[4] for r in rows],
+        }
+
+    def to_pandas(self) -> "pandas.DataFrame":
+        """:meth:`diagram` as a DataFrame. Needs pandas."""
+        import pandas as pd
+
+        return pd.DataFrame(self.diagram())

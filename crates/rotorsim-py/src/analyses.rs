@@ -1,0 +1,146 @@
+//! `steady` and `bifurcation`: the constant-speed analyses of `rotorsim steady` and
+//! `rotorsim bifurcation`, their results as JSON text (parsed on the Python side) and arrays.
+
+use crate::case::{case_error, Case};
+use crate::interrupt::interruptible;
+use numpy::IntoPyArray;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rotorsim::analysis::steady::{run_steady, SteadyOptions};
+use rotorsim_report::analyses::{sweep, SweepParameter};
+use std::sync::atomic::AtomicBool;
+
+/// A flag for `SteadyOptions::interrupt`, which takes one that lives for the whole program:
+/// one byte per call is leaked.
+fn static_flag() -> &'static AtomicBool {
+    Box::leak(Box::new(AtomicBool::new(false)))
+}
+
+fn json<T: serde::Serialize>(v: &T) -> PyResult<String> {
+    serde_json::to_string(v).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
+}
+
+/// What `steady` and `bifurcation` take besides the case.
+fn options(
+    speed_rpm: f64,
+    discard_revs: f64,
+    revs: f64,
+    section_rad: f64,
+    lyapunov: bool,
+    flag: &'static AtomicBool,
+) -> PyResult<SteadyOptions> {
+    for (name, v, strict) in [
+        ("speed_rpm", speed_rpm, true),
+        ("revs", revs, true),
+        ("discard_revs", discard_revs, false),
+    ] {
+        let ok = v.is_finite() && if strict { v > 0.0 } else { v >= 0.0 };
+        if !ok {
+            let bound = if strict { "> 0" } else { ">= 0" };
+            return Err(PyValueError::new_err(format!(
+                "{name} = {v}: must be a finite number {bound}"
+            )));
+        }
+    }
+    if !section_rad.is_finite() {
+        return Err(PyValueError::new_err(format!(
+            "section_rad = {section_rad}: must be a finite number"
+        )));
+    }
+    Ok(SteadyOptions {
+        speed_rpm,
+        discard_revs,
+        record_revs: revs,
+        section_rad,
+        lyapunov,
+        interrupt: Some(flag),
+        ..SteadyOptions::default()
+    })
+}
+
+/// A constant-speed run of `case` (as `rotorsim steady`): returns the result as JSON text
+/// (summary, Poincare points, orders, classification, Lyapunov exponent) and a dict of arrays
+/// (the recorded samples t_s, x_m, y_m, psi_rad, and the full spectrum).
+#[pyfunction]
+#[pyo3(signature = (case, speed_rpm, *, discard_revs = 200.0, revs = 200.0, section_rad = 0.0, lyapunov = false))]
+pub fn steady(
+    py: Python<'_>,
+    case: &Case,
+    speed_rpm: f64,
+    discard_revs: f64,
+    revs: f64,
+    section_rad: f64,
+    lyapunov: bool,
+) -> PyResult<(String, PyObject)> {
+    let flag = static_flag();
+    let opts = options(speed_rpm, discard_revs, revs, section_rad, lyapunov, flag)?;
+    let file = &case.inner.file;
+    let r =
+        interruptible(py, flag, |_| run_steady(file, &opts, None))?.map_err(|e| case_error(&e))?;
+    let arrays = PyDict::new(py);
+    let s = &r.samples;
+    let col = |f: fn(&rotorsim::simulate::Sample) -> f64| s.iter().map(f).collect::<Vec<f64>>();
+    arrays.set_item("t_s", col(|s| s.t_s).into_pyarray(py))?;
+    arrays.set_item("x_m", col(|s| s.x_m).into_pyarray(py))?;
+    arrays.set_item("y_m", col(|s| s.y_m).into_pyarray(py))?;
+    arrays.set_item("psi_rad", col(|s| s.psi_rad).into_pyarray(py))?;
+    arrays.set_item("speed_rpm", col(|s| s.speed_rpm).into_pyarray(py))?;
+    arrays.set_item(
+        "spectrum_frequency_hz",
+        r.spectrum.frequency_hz.clone().into_pyarray(py),
+    )?;
+    arrays.set_item(
+        "spectrum_amplitude_m",
+        r.spectrum.amplitude.clone().into_pyarray(py),
+    )?;
+    Ok((json(&r)?, arrays.into_any().unbind()))
+}
+
+/// A bifurcation sweep of `case` over `param` (speed, clearance or friction), one steady run
+/// per value, in parallel (or, with `continuation`, in order from the previous final state).
+/// Returns the points as JSON text.
+#[pyfunction]
+#[pyo3(signature = (case, param, values, *, speed_rpm = 3000.0, discard_revs = 200.0, revs = 200.0, section_rad = 0.0, lyapunov = false, continuation = false))]
+#[allow(clippy::too_many_arguments)] // a Python signature with keyword defaults
+pub fn bifurcation(
+    py: Python<'_>,
+    case: &Case,
+    param: &str,
+    values: Vec<f64>,
+    speed_rpm: f64,
+    discard_revs: f64,
+    revs: f64,
+    section_rad: f64,
+    lyapunov: bool,
+    continuation: bool,
+) -> PyResult<String> {
+    let param = match param {
+        "speed" => SweepParameter::Speed,
+        "clearance" => SweepParameter::Clearance,
+        "friction" => SweepParameter::Friction,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "param = {other:?}: must be one of \"speed\", \"clearance\", \"friction\""
+            )))
+        }
+    };
+    if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "values: {v} is not a finite number"
+        )));
+    }
+    let flag = static_flag();
+    let first = if param == SweepParameter::Speed {
+        values.first().copied().unwrap_or(speed_rpm)
+    } else {
+        speed_rpm
+    };
+    let opts = options(first, discard_revs, revs, section_rad, lyapunov, flag)?;
+    let file = &case.inner.file;
+    let points = interruptible(py, flag, |_| {
+        sweep(file, param, &values, &opts, continuation, &|| {})
+    })?
+    .map_err(|e| case_error(&e))?;
+    json(&points)
+}

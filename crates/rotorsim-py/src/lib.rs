@@ -1,0 +1,47 @@
+//! Python bindings of rotorsim: the native module `rotorsim._native`, wrapped by the Python
+//! package `rotorsim` (python/rotorsim), which adds the result types, `to_pandas` and `sweep`.
+//!
+//! The native side does everything that takes time, with the GIL released: case parsing and
+//! validation (errors raised as `rotorsim.CaseError` with the CLI's message), runs (one, or
+//! many on all cores in order), steady runs and bifurcation sweeps. Long calls run on a worker
+//! thread while the calling thread polls Python's signal handlers, so Ctrl-C raises
+//! `KeyboardInterrupt` (the module installs no handler of its own).
+
+mod analyses;
+mod case;
+mod interrupt;
+mod run;
+
+use pyo3::prelude::*;
+
+pyo3::create_exception!(
+    rotorsim,
+    CaseError,
+    pyo3::exceptions::PyValueError,
+    "A case that cannot be run: unknown or misspelt field, wrong type, value out of range. \
+     The message is the CLI's: the file, the field, the value and what is allowed."
+);
+pyo3::create_exception!(
+    rotorsim,
+    SolverError,
+    pyo3::exceptions::PyRuntimeError,
+    "A run that ended as a fault (solver failure or wall-clock limit). The message is the \
+     outcome description of summary.json; `err.result` holds everything computed up to the \
+     last good state."
+);
+
+/// The native part of the `rotorsim` package. Use `import rotorsim`, not this module.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("CaseError", py.get_type::<CaseError>())?;
+    m.add("SolverError", py.get_type::<SolverError>())?;
+    m.add("VERSION", rotorsim::VERSION)?;
+    m.add_class::<case::Case>()?;
+    m.add_function(wrap_pyfunction!(case::paper_case_names, m)?)?;
+    m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(run::run_many, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::steady, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::bifurcation, m)?)?;
+    Ok(())
+}
