@@ -161,14 +161,14 @@ class SteadyResult:
 
     @property
     def response(self) -> Dict[str, Any]:
-        """The classification from the Poincare set (``{"kind": "periodic", "period": 1}``, ...)."""
+        """The classification from the Poincare set (``{"kind": "periodic", "n": 1}`` or ``{"kind": "aperiodic"}``)."""
         return self.data["response"]
 
     @property
     def response_label(self) -> str:
         """The classification in words, e.g. ``period-1``."""
         r = self.data["response"]
-        return f"period-{r['period']}" if "period" in r else str(r.get("kind"))
+        return f"period-{r['n']}" if r.get("kind") == "periodic" else str(r.get("kind"))
 
     @property
     def lyapunov(self) -> Optional[Dict[str, Any]]:
