@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Builds the `rotorsim` wheel with maturin in a fresh venv, installs it and runs the pytest
+# suite (which compares against the release CLI). Needs python3 (3.9+) with venv and pip, a
+# Rust toolchain, and PyPI for maturin, numpy, pandas and pytest. Run from anywhere.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+venv="$here/.venv-ci"
+started=$(date +%s)
+python3 -m venv --clear "$venv"
+# shellcheck disable=SC1091
+. "$venv/bin/activate"
+python -m pip install -q --upgrade pip
+python -m pip install -q "maturin>=1.7,<2" numpy pandas pytest
+# The CLI the tests compare against (already built by .ci/run: then a no-op).
+(cd "$root" && cargo build --release -q -p rotorsim-cli)
+rm -rf "$here/dist"
+(cd "$here" && maturin build --release --quiet --out dist)
+python -m pip install -q --force-reinstall --no-deps "$here"/dist/rotorsim-*.whl
+# Run from the tests folder, so `import rotorsim` is the installed wheel, not the source tree.
+cd "$here/tests"
+ROTORSIM_CLI="$root/target/release/rotorsim" python -m pytest -q -p no:cacheprovider .
+echo "rotorsim-py: wheel built, installed and tested in $(( $(date +%s) - started )) s"
