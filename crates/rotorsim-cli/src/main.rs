@@ -2,10 +2,11 @@
 
 mod analysis_commands;
 mod args;
+mod fe_commands;
 mod progress;
 mod run_commands;
 
-use args::{BifurcationArgs, CaseArgs, RunArgs, SteadyArgs};
+use args::{BifurcationArgs, CaseArgs, PlotArgs, RunArgs, SteadyArgs};
 
 use clap::{Parser, Subcommand};
 use rotorsim::case::{self, Case, CaseError, CaseFile};
@@ -51,6 +52,13 @@ enum Command {
     Bifurcation(BifurcationArgs),
     /// Waterfall of a start-up: spectra of X + iY against speed.
     Waterfall(CaseArgs),
+    /// Plot run folders: deflections, radius with the clearance, orbit, psi, speed, torques
+    /// and the speed deficit, read from the files by column name; several folders overlay.
+    Plot(PlotArgs),
+    /// Damped modes of a finite-element rotor at a speed: modes.json, modes.csv, plots.
+    Modes(fe_commands::ModesArgs),
+    /// Static deflection of a finite-element rotor under gravity, with bearing reactions.
+    Static(fe_commands::FeCaseArgs),
     /// List the built-in cases.
     Cases,
     /// Case-file helpers.
@@ -78,6 +86,9 @@ fn main() -> ExitCode {
         Command::Steady(a) => analysis_commands::steady(a),
         Command::Bifurcation(a) => analysis_commands::bifurcation(a),
         Command::Waterfall(a) => analysis_commands::waterfall(a),
+        Command::Plot(a) => run_commands::plot(a),
+        Command::Modes(a) => fe_commands::modes(a),
+        Command::Static(a) => fe_commands::static_deflection(a),
         Command::Cases => {
             for (name, what) in case::PAPER_CASES {
                 println!("{name:26} {what}");
