@@ -245,6 +245,12 @@ fn printed_default_case_parses_to_the_schema_default_under_its_own_name() {
         parsed.name
     );
     parsed.name = CaseFile::default().name;
+    // The template writes every field; the schema default was written by no one.
+    assert!(parsed.written.contains("drive.ramp_time_s"));
+    let parsed = CaseFile {
+        written: Default::default(),
+        ..parsed
+    };
     assert_eq!(parsed, CaseFile::default());
 }
 

@@ -3,6 +3,7 @@
 use super::error::CaseError;
 use super::schema::CaseFile;
 use serde::Deserialize;
+use std::collections::BTreeSet;
 
 /// Parses case-file text; `file` names it in messages.
 pub fn parse_case_text(text: &str, file: &str) -> Result<CaseFile, CaseError> {
@@ -12,10 +13,26 @@ pub fn parse_case_text(text: &str, file: &str) -> Result<CaseFile, CaseError> {
             message: "the file is empty; a case needs at least `name = \"...\"`".into(),
         });
     }
-    toml::from_str(text).map_err(|e| CaseError::Parse {
+    let mut case: CaseFile = toml::from_str(text).map_err(|e| CaseError::Parse {
         file: file.into(),
         message: one_line(&e.to_string()),
-    })
+    })?;
+    if let Ok(table) = text.parse::<toml::Table>() {
+        for (key, value) in &table {
+            note_written(&mut case.written, key, value);
+        }
+    }
+    Ok(case)
+}
+
+/// Adds `key` and, when `value` is a table, every dotted key inside it to `written`.
+fn note_written(written: &mut BTreeSet<String>, key: &str, value: &toml::Value) {
+    if let toml::Value::Table(table) = value {
+        for (k, v) in table {
+            note_written(written, &format!("{key}.{k}"), v);
+        }
+    }
+    written.insert(key.to_string());
 }
 
 /// Reads and parses a case file.
@@ -55,10 +72,23 @@ pub fn apply_overrides(
         message: e.to_string(),
     })?;
     set_all(&mut root, sets)?;
-    CaseFile::deserialize(root).map_err(|e| CaseError::Parse {
+    let mut written = case.written.clone();
+    for assignment in sets {
+        if let Some((key, raw)) = assignment.split_once('=') {
+            let key = key.trim();
+            let parts: Vec<&str> = key.split('.').collect();
+            for n in 1..parts.len() {
+                written.insert(parts[..n].join("."));
+            }
+            note_written(&mut written, key, &parse_value(raw.trim()));
+        }
+    }
+    let mut overridden = CaseFile::deserialize(root).map_err(|e| CaseError::Parse {
         file: format!("{file} (with --set)"),
         message: one_line(&e.to_string()),
-    })
+    })?;
+    overridden.written = written;
+    Ok(overridden)
 }
 
 /// Applies every `key=value` of `sets` to the TOML tree `root`. A key is dotted (`solver.rtol`);
