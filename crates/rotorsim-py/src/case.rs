@@ -32,7 +32,7 @@ impl Case {
 }
 
 /// A Python value as TOML: bool, int, float, str, and lists or dicts of them.
-fn toml_value(v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
+pub(crate) fn toml_value(v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     if v.is_instance_of::<PyBool>() {
         return Ok(toml::Value::Boolean(v.extract()?));
     }
@@ -151,8 +151,13 @@ impl Case {
         format!("Case({:?})", self.inner.name)
     }
 
+    /// Two cases are equal when they describe the same run: the same TOML (which fields
+    /// were written by hand, kept for warnings, does not count).
     fn __eq__(&self, other: &Self) -> bool {
-        self.inner.file == other.inner.file
+        matches!(
+            (toml::to_string(&self.inner.file), toml::to_string(&other.inner.file)),
+            (Ok(a), Ok(b)) if a == b
+        )
     }
 }
 

@@ -3,12 +3,13 @@
 //!
 //! The native side does everything that takes time, with the GIL released: case parsing and
 //! validation (errors raised as `rotorsim.CaseError` with the CLI's message), runs (one, or
-//! many on all cores in order), steady runs and bifurcation sweeps. Long calls run on a worker
+//! many on all cores in order), steady runs, bifurcation sweeps and the modes of finite-element rotors. Long calls run on a worker
 //! thread while the calling thread polls Python's signal handlers, so Ctrl-C raises
 //! `KeyboardInterrupt` (the module installs no handler of its own).
 
 mod analyses;
 mod case;
+mod fe;
 mod interrupt;
 mod run;
 
@@ -38,10 +39,12 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("SolverError", py.get_type::<SolverError>())?;
     m.add("VERSION", rotorsim::VERSION)?;
     m.add_class::<case::Case>()?;
+    m.add_class::<fe::FeCase>()?;
     m.add_function(wrap_pyfunction!(case::paper_case_names, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_many, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::steady, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::bifurcation, m)?)?;
+    m.add_function(wrap_pyfunction!(fe::modes, m)?)?;
     Ok(())
 }

@@ -10,6 +10,9 @@ package hands its results over as numpy float64 arrays and plain dicts.
 >>> result.x, result.y                 # numpy float64 arrays on the 1 ms output grid
 >>> rotorsim.sweep(case, {"stator.clearance_m": [1.5e-5, 1.7e-5, 1.9e-5]})
 
+Finite-element rotors (``model = "finite-element"``, see examples/rotors/) load as
+:class:`FeCase`; :func:`modes` gives their damped modes at a speed.
+
 Errors: a bad case raises :class:`CaseError` with the CLI's message; a run that ends as a
 fault (solver failure, wall-clock limit) raises :class:`SolverError`, whose ``result`` holds
 what was computed. Ctrl-C interrupts a long call with ``KeyboardInterrupt``. Long calls
@@ -24,24 +27,27 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _native
-from ._native import Case, CaseError, SolverError
-from ._results import BifurcationResult, Result, SteadyResult
+from ._native import Case, CaseError, FeCase, SolverError
+from ._results import BifurcationResult, ModesResult, Result, SteadyResult
 
 __version__: str = _native.VERSION
 
 __all__ = [
     "Case",
+    "FeCase",
     "CaseError",
     "SolverError",
     "Result",
     "SteadyResult",
     "BifurcationResult",
+    "ModesResult",
     "paper_cases",
     "run",
     "run_many",
     "sweep",
     "steady",
     "bifurcation",
+    "modes",
 ]
 
 #: Outcomes that are faults (the CLI's exit status 1): :func:`run` raises SolverError for them.
@@ -254,3 +260,12 @@ def bifurcation(
         continuation=continuation,
     )
     return BifurcationResult(param, json.loads(text))
+
+
+def modes(case: FeCase, speed_rpm: float = 0.0) -> ModesResult:
+    """The damped modes of the finite-element rotor ``case`` at ``speed_rpm``, as
+    ``rotorsim modes``: a :class:`ModesResult` whose ``data`` is modes.json's content."""
+    if not isinstance(case, FeCase):
+        raise TypeError(f"expected a rotorsim.FeCase, got {type(case).__name__}")
+    text, arrays = _native.modes(case, float(speed_rpm))
+    return ModesResult(json.loads(text), arrays)

@@ -46,6 +46,26 @@ class Case:
         """Legal but suspicious choices in the case, in words."""
     def __eq__(self, other: object) -> bool: ...
 
+class FeCase:
+    """A validated finite-element rotor case (``model = "finite-element"``); immutable."""
+
+    @staticmethod
+    def from_toml(path: Union[str, "PathLike[str]"]) -> "FeCase":
+        """Reads and validates the finite-element case file at ``path`` (TOML)."""
+    @staticmethod
+    def from_toml_text(text: str, source: str = "case text") -> "FeCase":
+        """Parses and validates finite-element case text."""
+    def with_(self, **changes: Any) -> "FeCase":
+        """A validated copy with dotted keys set, as ``--set`` (``disk[1].mass_kg``)."""
+    def to_toml(self) -> str:
+        """The case as TOML."""
+    @property
+    def name(self) -> str:
+        """The case name."""
+    @property
+    def source(self) -> str:
+        """Where the case came from."""
+
 RawRun = Tuple[List[str], List[np.ndarray], str, Dict[str, Any]]
 
 def paper_case_names() -> List[Tuple[str, str]]:
@@ -87,3 +107,6 @@ def bifurcation(
     continuation: bool = False,
 ) -> str:
     """A bifurcation sweep over ``param``: bifurcation.json's points as JSON text."""
+
+def modes(case: FeCase, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray]]:
+    """Damped modes at ``speed_rpm``: (modes.json text, per-mode arrays)."""

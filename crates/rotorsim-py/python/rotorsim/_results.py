@@ -233,3 +233,66 @@ class BifurcationResult:
         import pandas as pd
 
         return pd.DataFrame(self.diagram())
+
+
+class ModesResult:
+    """The damped modes of a finite-element rotor at one speed (``rotorsim modes``).
+
+    Attributes:
+        data: modes.json's content: ``case``, ``speed_rpm``, ``speed_rad_s``, ``dofs``,
+            ``nodes``, ``modes`` (one dict per mode, sorted by natural frequency: eigenvalue,
+            frequencies, damping ratio, log decrement, whirl, kind, shape per node),
+            ``rigid_body_modes``, ``version``.
+        arrays: per mode, float64: ``natural_frequency_rad_s``, ``damped_frequency_rad_s``,
+            ``damping_ratio``, ``log_decrement`` (NaN for an overdamped mode).
+    """
+
+    def __init__(self, data: Dict[str, Any], arrays: Dict[str, Array]):
+        self.data = data
+        self.arrays = arrays
+
+    def __len__(self) -> int:
+        return len(self.data["modes"])
+
+    def __repr__(self) -> str:
+        return f"<rotorsim.ModesResult {self.data['case']!r} at {self.data['speed_rpm']} rpm: {len(self)} modes>"
+
+    @property
+    def natural_frequency_rad_s(self) -> Array:
+        """|lambda| of each mode (rad/s), ascending."""
+        return self.arrays["natural_frequency_rad_s"]
+
+    @property
+    def damped_frequency_rad_s(self) -> Array:
+        """Im lambda of each mode (rad/s)."""
+        return self.arrays["damped_frequency_rad_s"]
+
+    @property
+    def damping_ratio(self) -> Array:
+        """-Re lambda / |lambda| of each mode."""
+        return self.arrays["damping_ratio"]
+
+    @property
+    def whirl(self) -> List[str]:
+        """Each mode's precession: forward, backward, mixed or none."""
+        return [m["whirl"] for m in self.data["modes"]]
+
+    @property
+    def kind(self) -> List[str]:
+        """Each mode's kind: lateral or torsional."""
+        return [m["kind"] for m in self.data["modes"]]
+
+    def shape(self, k: int) -> Dict[str, Array]:
+        """Mode ``k``'s shape along the shaft: ``position_m`` and complex amplitudes ``x``,
+        ``y``, ``alpha``, ``beta``, ``torsion`` (complex128), one entry per node."""
+        nodes = self.data["modes"][k]["shape"]
+        out: Dict[str, Array] = {"position_m": np.asarray([n["position_m"] for n in nodes], dtype=np.float64)}
+        for c in ("x", "y", "alpha", "beta", "torsion"):
+            out[c] = np.asarray([complex(*n[c]) for n in nodes], dtype=np.complex128)
+        return out
+
+    def to_pandas(self) -> "pandas.DataFrame":
+        """One row per mode (as modes.csv). Needs pandas."""
+        import pandas as pd
+
+        return pd.DataFrame({**self.arrays, "whirl": self.whirl, "kind": self.kind})

@@ -1,0 +1,145 @@
+//! `rotorsim.FeCase` and `modes`: finite-element rotors (`model = "finite-element"`) and
+//! their damped modes at a speed, as `rotorsim modes`.
+
+use crate::case::{case_error, toml_value};
+use crate::interrupt::interruptible;
+use numpy::IntoPyArray;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rotorsim::case::{self as rcase, FeCaseFile};
+use rotorsim::fe::{self, FeRotor};
+use rotorsim::units::rpm_to_rad_s;
+use std::sync::atomic::AtomicBool;
+
+/// A validated finite-element rotor case (`model = "finite-element"`; see examples/rotors/).
+///
+/// Build one with `FeCase.from_toml(path)` or `FeCase.from_toml_text(text)`; change it with
+/// `case.with_(**{"disk[1].mass_kg": 20.0})` (array entries by index, as `--set`), which
+/// returns a validated copy. Invalid input raises `rotorsim.CaseError` with the CLI's message.
+#[pyclass(module = "rotorsim", frozen)]
+#[derive(Clone)]
+pub struct FeCase {
+    inner: rcase::FeCase,
+}
+
+fn validated(file: &FeCaseFile, source: &str) -> PyResult<FeCase> {
+    rcase::FeCase::from_file(file, source)
+        .map(|inner| FeCase { inner })
+        .map_err(|e| case_error(&e))
+}
+
+fn from_text(text: &str, source: &str) -> PyResult<FeCase> {
+    if !rcase::is_finite_element_text(text) {
+        return Err(case_error(&rcase::CaseError::Invalid {
+            file: source.into(),
+            field: "model".into(),
+            value: "not \"finite-element\"".into(),
+            allowed: "this analysis needs a finite-element rotor (model = \"finite-element\"); see examples/rotors/".into(),
+        }));
+    }
+    let file = rcase::parse_fe_case_text(text, source).map_err(|e| case_error(&e))?;
+    validated(&file, source)
+}
+
+#[pymethods]
+impl FeCase {
+    /// Reads and validates the finite-element case file at `path` (TOML).
+    #[staticmethod]
+    fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
+        let text = rcase::read_case_text(&path).map_err(|e| case_error(&e))?;
+        from_text(&text, &path.display().to_string())
+    }
+
+    /// Parses and validates finite-element case text; `source` names it in messages.
+    #[staticmethod]
+    #[pyo3(signature = (text, source = "case text"))]
+    fn from_toml_text(text: &str, source: &str) -> PyResult<Self> {
+        from_text(text, source)
+    }
+
+    /// A validated copy with dotted keys set, as `--set key=value` (`disk[1].mass_kg`).
+    #[pyo3(signature = (**changes))]
+    fn with_(&self, changes: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let mut sets = Vec::new();
+        if let Some(d) = changes {
+            for (k, v) in d.iter() {
+                let key: String = k.extract()?;
+                sets.push(format!("{key}={}", toml_value(&v)?));
+            }
+        }
+        let source = self.inner.source.as_str();
+        let file = rcase::apply_fe_overrides(&self.inner.file, &sets, source)
+            .map_err(|e| case_error(&e))?;
+        validated(&file, source)
+    }
+
+    /// The case as TOML.
+    fn to_toml(&self) -> PyResult<String> {
+        toml::to_string(&self.inner.file).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    /// The case name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.inner.name
+    }
+
+    /// Where the case came from, as messages name it.
+    #[getter]
+    fn source(&self) -> &str {
+        &self.inner.source
+    }
+
+    fn __repr__(&self) -> String {
+        format!("FeCase({:?})", self.inner.name)
+    }
+}
+
+/// The damped modes of `case` at `speed_rpm`: modes.json's content as JSON text (the same keys
+/// as `rotorsim modes` writes) and a dict of per-mode arrays.
+#[pyfunction]
+#[pyo3(signature = (case, speed_rpm = 0.0))]
+pub fn modes(py: Python<'_>, case: &FeCase, speed_rpm: f64) -> PyResult<(String, PyObject)> {
+    if !(speed_rpm.is_finite() && speed_rpm >= 0.0) {
+        return Err(PyValueError::new_err(format!(
+            "speed_rpm = {speed_rpm}: must be a finite speed >= 0 (rpm)"
+        )));
+    }
+    let description = case.inner.rotor.clone();
+    let flag = AtomicBool::new(false);
+    let (rotor, res) = interruptible(py, &flag, |_| {
+        let rotor = FeRotor::new(description);
+        let res = fe::modes(&rotor, rpm_to_rad_s(speed_rpm));
+        (rotor, res)
+    })?;
+    let res = res.map_err(|e| crate::SolverError::new_err(e.to_string()))?;
+    let json = serde_json::json!({
+        "case": case.inner.name,
+        "speed_rpm": speed_rpm,
+        "speed_rad_s": res.speed_rad_s,
+        "dofs": rotor.dofs(),
+        "nodes": rotor.nodes(),
+        "modes": res.modes,
+        "rigid_body_modes": res.rigid_body_modes,
+        "version": rotorsim::VERSION,
+    });
+    let text = serde_json::to_string(&json).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    let arrays = PyDict::new(py);
+    let m = &res.modes;
+    let col = |f: fn(&fe::Mode) -> f64| m.iter().map(f).collect::<Vec<f64>>();
+    arrays.set_item(
+        "natural_frequency_rad_s",
+        col(|m| m.natural_frequency_rad_s).into_pyarray(py),
+    )?;
+    arrays.set_item(
+        "damped_frequency_rad_s",
+        col(|m| m.damped_frequency_rad_s).into_pyarray(py),
+    )?;
+    arrays.set_item("damping_ratio", col(|m| m.damping_ratio).into_pyarray(py))?;
+    arrays.set_item(
+        "log_decrement",
+        col(|m| m.log_decrement.unwrap_or(f64::NAN)).into_pyarray(py),
+    )?;
+    Ok((text, arrays.into_any().unbind()))
+}

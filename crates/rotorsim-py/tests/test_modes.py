@@ -1,0 +1,35 @@
+"""Finite-element rotors: FeCase and modes equal `rotorsim modes`."""
+
+import json
+
+import numpy as np
+import pytest
+
+import rotorsim
+from conftest import ROOT, run_cli
+
+TWO_DISK = ROOT / "examples" / "rotors" / "two-disk.toml"
+
+
+def test_modes_equal_the_cli_modes_json(cli, tmp_path):
+    run_cli(cli, "modes", str(TWO_DISK), "--speed-rpm", "3000", "-o", str(tmp_path))
+    expected = json.loads((tmp_path / "modes.json").read_text())
+    got = rotorsim.modes(rotorsim.FeCase.from_toml(TWO_DISK), 3000)
+    assert got.data == expected
+    f = got.natural_frequency_rad_s
+    assert f.dtype == np.float64 and f.shape == (len(expected["modes"]),)
+    assert np.all(np.diff(f) >= 0), "sorted by natural frequency"
+    assert f[0] == expected["modes"][0]["natural_frequency_rad_s"]
+    shape = got.shape(0)
+    assert shape["x"].dtype == np.complex128 and len(shape["position_m"]) == expected["nodes"]
+
+
+def test_fe_case_errors_carry_the_cli_message(cli):
+    p = run_cli(cli, "modes", str(TWO_DISK), "--set", "disk[0].mas_kg=3.0", check=False)
+    assert p.returncode == 2
+    expected = p.stderr.strip().splitlines()[-1][len("error: "):]
+    with pytest.raises(rotorsim.CaseError) as err:
+        rotorsim.FeCase.from_toml(TWO_DISK).with_(**{"disk[0].mas_kg": 3.0})
+    assert str(err.value) == expected
+    with pytest.raises(rotorsim.CaseError, match="finite-element"):
+        rotorsim.FeCase.from_toml_text(rotorsim.Case.default().to_toml())
