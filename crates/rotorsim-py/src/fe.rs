@@ -15,7 +15,7 @@ use std::sync::atomic::AtomicBool;
 /// A validated finite-element rotor case (`model = "finite-element"`; see examples/rotors/).
 ///
 /// Build one with `FeCase.from_toml(path)` or `FeCase.from_toml_text(text)`; change it with
-/// `case.with_(**{"disk[1].mass_kg": 20.0})` (array entries by index, as `--set`), which
+/// `case.with_(**{"disk[1].width_m": 0.1})` (array entries by index, as `--set`), which
 /// returns a validated copy. Invalid input raises `rotorsim.CaseError` with the CLI's message.
 #[pyclass(module = "rotorsim", frozen)]
 #[derive(Clone)]
@@ -58,7 +58,7 @@ impl FeCase {
         from_text(text, source)
     }
 
-    /// A validated copy with dotted keys set, as `--set key=value` (`disk[1].mass_kg`).
+    /// A validated copy with dotted keys set, as `--set key=value` (`disk[1].width_m`).
     #[pyo3(signature = (**changes))]
     fn with_(&self, changes: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let mut sets = Vec::new();

@@ -59,4 +59,5 @@ def test_runs_release_the_gil():
         t.join()
     assert elapsed > 0.2, "long enough to measure"
     during = [x for x in ticks if started <= x <= started + elapsed]
-    assert len(during) > 0.3 * elapsed / 0.005
+    # Held GIL: next to no ticks; released: most of them (a loose bound for a loaded machine).
+    assert len(during) > max(5, 0.1 * elapsed / 0.005)

@@ -56,7 +56,7 @@ class FeCase:
     def from_toml_text(text: str, source: str = "case text") -> "FeCase":
         """Parses and validates finite-element case text."""
     def with_(self, **changes: Any) -> "FeCase":
-        """A validated copy with dotted keys set, as ``--set`` (``disk[1].mass_kg``)."""
+        """A validated copy with dotted keys set, as ``--set`` (``disk[1].width_m``)."""
     def to_toml(self) -> str:
         """The case as TOML."""
     @property
