@@ -96,7 +96,7 @@ pub struct EnergyAudit {
     pub kinetic_j: f64,
     /// Shaft strain energy, eq (9), plus contact spring energy if the contact is closed.
     pub strain_j: f64,
-    /// Energy dissipated by bearing and torsional damping.
+    /// Energy dissipated by bearing, torsional and contact damping.
     pub dissipated_j: f64,
     /// Of which by the direct bearing damping.
     pub bearing_dissipated_j: f64,
@@ -110,6 +110,16 @@ pub struct EnergyAudit {
     /// the balance with the motor work.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub load_work_j: Option<f64>,
+    /// Of `dissipated_j`, the energy dissipated by the contact damping, if the model has any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_dissipated_j: Option<f64>,
+    /// Work done on the rotor by a fluid film's direct (softening) stiffness, if modelled.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fluid_stiffness_work_j: Option<f64>,
+    /// Potential energy of gravity and constant loads, if any (J); it enters the balance
+    /// with the kinetic and strain energy.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub external_potential_j: Option<f64>,
     /// What the balance leaves over: a measure of integration error.
     pub residual_j: f64,
     /// The vibration energy scale the residual is to be judged against (J): the largest of
@@ -128,6 +138,8 @@ impl EnergyAudit {
             self.torsional_dissipated_j,
             self.cross_coupling_work_j,
             self.friction_work_j,
+            self.contact_dissipated_j.unwrap_or(0.0),
+            self.fluid_stiffness_work_j.unwrap_or(0.0),
         ]
         .into_iter()
         .map(f64::abs)
@@ -228,6 +240,12 @@ pub trait Model: OdeSystem {
     fn columns(&self) -> Vec<Column>;
     /// The recorded row at (t, y), one value per column.
     fn record(&self, t: f64, y: &[f64], row: &mut [f64]);
+    /// The penetration R - Delta at stator `stator` (m), negative while clear: the probe's
+    /// radius minus the clearance unless the model's stator is off-centre or moving.
+    fn penetration_m(&self, y: &[f64], stator: usize) -> f64 {
+        let st = &self.stators()[stator];
+        self.probe(y, st.probe).radius_m() - st.clearance_m
+    }
     /// The normal force at stator `stator` if its contact is closed (N).
     fn normal_force_n(&self, y: &[f64], stator: usize) -> f64 {
         let st = &self.stators()[stator];

@@ -134,6 +134,9 @@ impl Model for Oscillator {
             cross_coupling_work_j: 0.0,
             friction_work_j: 0.0,
             load_work_j: None,
+            contact_dissipated_j: None,
+            fluid_stiffness_work_j: None,
+            external_potential_j: None,
             residual_j: kinetic + strain - initial_j,
             vibration_scale_j: initial_j,
         }

@@ -265,21 +265,23 @@ struct RotorTwin {
 
 impl OdeSystem for RotorTwin {
     fn dimension(&self) -> usize {
-        2 * state::LEN
+        2 * self.a.dimension()
     }
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
-        let (da, db) = d.split_at_mut(state::LEN);
-        self.a.rhs(t, &y[..state::LEN], da);
-        self.b.rhs(t, &y[state::LEN..], db);
+        let n = self.a.dimension();
+        let (da, db) = d.split_at_mut(n);
+        self.a.rhs(t, &y[..n], da);
+        self.b.rhs(t, &y[n..], db);
     }
     fn event_count(&self) -> usize {
         2
     }
     fn switching(&self, t: f64, y: &[f64], g: &mut [f64]) {
+        let n = self.a.dimension();
         let mut ga = [0.0; 5];
         let mut gb = [0.0; 5];
-        self.a.switching(t, &y[..state::LEN], &mut ga);
-        self.b.switching(t, &y[state::LEN..], &mut gb);
+        self.a.switching(t, &y[..n], &mut ga);
+        self.b.switching(t, &y[n..], &mut gb);
         g[0] = ga[SwitchingFunction::Contact as usize];
         g[1] = gb[SwitchingFunction::Contact as usize];
     }
@@ -287,7 +289,7 @@ impl OdeSystem for RotorTwin {
 
 impl Twin for RotorTwin {
     fn copy_len(&self) -> usize {
-        state::LEN
+        self.a.dimension()
     }
     fn separation_weights(&self) -> Vec<f64> {
         self.weights.clone()
@@ -324,7 +326,7 @@ fn rotor_lyapunov(
         p.lateral_natural_frequency_rad_s(),
         p.torsional_natural_frequency_rad_s(),
     );
-    let mut weights = vec![0.0; state::LEN];
+    let mut weights = vec![0.0; ode::OdeSystem::dimension(&a)];
     weights[state::X] = 1.0 / len;
     weights[state::Y] = 1.0 / len;
     weights[state::X_DOT] = 1.0 / (len * w_l);

@@ -10,6 +10,7 @@ mod paper_cases;
 mod schema;
 mod template;
 mod validate;
+mod validate_options;
 
 pub use error::CaseError;
 pub use fe_load::{
@@ -24,7 +25,7 @@ pub use fe_validate::FeCase;
 pub use load::{apply_overrides, load_case_file, parse_case_text, read_case_text};
 pub use paper_cases::{paper_case, PAPER_CASES};
 pub use schema::{
-    BearingSection, CaseFile, CrossCouplingSetting, CrossCouplingTable, DriveProfile, DriveSection,
+    BearingSection, CaseFile, ContactDampingModel, ContactDampingTable, CrossCouplingSetting, CrossCouplingTable, DriveProfile, DriveSection,
     FormulationName, FrictionLawName, InitialOrbitName, LoadSection, MethodName, ModelName,
     ReferenceProfile, RotorSection, SolverSection, StatorSection, StopSection, TorsionalStiffness,
     TunedToLateral,

@@ -87,6 +87,25 @@ pub struct RotorSection {
     pub torsional_stiffness_nm_per_rad: TorsionalStiffness,
     /// Torsional modal damping ratio zeta_T (-).
     pub torsional_damping_ratio: f64,
+    /// Gravity g along -Y (m/s^2), on the disk and the unbalance (its m_u g e torque on the
+    /// rotation too); 0: none, as in the paper. A horizontal rotor has 9.81.
+    #[serde(skip_serializing_if = "is_default")]
+    pub gravity_m_s2: f64,
+    /// A constant force (F_x, F_y) on the disk centre (N); default none.
+    #[serde(skip_serializing_if = "is_default")]
+    pub side_load_n: [f64; 2],
+    /// Anisotropic support stiffness k_XX (N/m); default `lateral_stiffness_n_per_m`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stiffness_xx_n_per_m: Option<f64>,
+    /// Anisotropic support stiffness k_YY (N/m); default `lateral_stiffness_n_per_m`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stiffness_yy_n_per_m: Option<f64>,
+    /// Support damping C_XX (N s/m); default 2 zeta_l sqrt(k_XX (M + m_u)).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping_xx_n_s_per_m: Option<f64>,
+    /// Support damping C_YY (N s/m); default 2 zeta_l sqrt(k_YY (M + m_u)).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping_yy_n_s_per_m: Option<f64>,
 }
 
 impl Default for RotorSection {
@@ -102,6 +121,12 @@ impl Default for RotorSection {
             lateral_damping_ratio: 0.0175,
             torsional_stiffness_nm_per_rad: TorsionalStiffness::Value(25e3),
             torsional_damping_ratio: 1.23e-3,
+            gravity_m_s2: 0.0,
+            side_load_n: [0.0, 0.0],
+            stiffness_xx_n_per_m: None,
+            stiffness_yy_n_per_m: None,
+            damping_xx_n_s_per_m: None,
+            damping_yy_n_s_per_m: None,
         }
     }
 }
@@ -139,6 +164,41 @@ pub struct StatorSection {
     pub friction_law: FrictionLawName,
     /// Regularisation width v_eps of the sliding law (m/s): F_t = mu F_N tanh(v_rel / v_eps).
     pub sliding_velocity_scale_m_s: f64,
+    /// Dissipation in the normal force: `{ model = "none" }` (the paper's elastic contact),
+    /// `{ model = "kelvin-voigt", damping_n_s_per_m = c }` or
+    /// `{ model = "hunt-crossley", damping_s_per_m = chi }` (docs/contacts.md).
+    #[serde(skip_serializing_if = "is_default")]
+    pub contact_damping: ContactDampingTable,
+    /// Centre of the stator ring relative to the bearing axis (x, y) (m); default centred.
+    #[serde(skip_serializing_if = "is_default")]
+    pub centre_offset_m: [f64; 2],
+}
+
+/// The contact damping model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ContactDampingModel {
+    /// Elastic: F_N = k_s delta (the paper).
+    #[default]
+    None,
+    /// F_N = max(0, k_s delta + c delta').
+    KelvinVoigt,
+    /// F_N = max(0, k_s delta (1 + chi delta')).
+    HuntCrossley,
+}
+
+/// `stator.contact_damping`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ContactDampingTable {
+    /// `none`, `kelvin-voigt` or `hunt-crossley`.
+    pub model: ContactDampingModel,
+    /// Kelvin-Voigt damping c (N s/m), > 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping_n_s_per_m: Option<f64>,
+    /// Hunt-Crossley chi (s/m), > 0: F_N = k_s delta (1 + chi delta').
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping_s_per_m: Option<f64>,
 }
 
 impl Default for StatorSection {
@@ -151,6 +211,8 @@ impl Default for StatorSection {
             friction_coefficient: 0.2,
             friction_law: FrictionLawName::Sliding,
             sliding_velocity_scale_m_s: 1e-3,
+            contact_damping: ContactDampingTable::default(),
+            centre_offset_m: [0.0, 0.0],
         }
     }
 }
@@ -183,6 +245,10 @@ pub enum FrictionLawName {
 pub struct BearingSection {
     /// `false`, `true` (Tam et al.: lambda 0.125, m_f 4.6 kg) or `{ lambda, fluid_mass_kg }`.
     pub cross_coupling: CrossCouplingSetting,
+    /// With cross-coupling: `false` (eq 25 as the paper, no fluid inertia) or `true`, the
+    /// full Tam/Muszynska film adding m_f Z'' and the stiffness -m_f lambda^2 Omega^2.
+    #[serde(skip_serializing_if = "is_default")]
+    pub fluid_inertia: bool,
 }
 
 /// Cross-coupling: off, Tam's values, or given values.

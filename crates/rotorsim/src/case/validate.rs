@@ -381,6 +381,12 @@ impl Case {
                     false,
                     false,
                 )?,
+                contact_damping: super::validate_options::contact_damping(&c, &s.contact_damping)?,
+                centre_offset_m: super::validate_options::centre_offset(
+                    &c,
+                    s.centre_offset_m,
+                    s.clearance_m,
+                )?,
                 friction_law: match s.friction_law {
                     FrictionLawName::Paper => FrictionLaw::Paper,
                     FrictionLawName::Sliding => FrictionLaw::Sliding {
@@ -415,6 +421,9 @@ impl Case {
                 )?,
             }),
         };
+        let supports = super::validate_options::supports(&c, cf, k, zeta_l, lateral_mass)?;
+        let (gravity_m_s2, side_load_n) = super::validate_options::external_loads(&c, cf)?;
+        let fluid_inertia = super::validate_options::fluid_inertia(&c, cf)?;
         let params = RotorParameters {
             kind: match cf.model {
                 ModelName::LateralTorsional => ModelKind::LateralTorsional,
@@ -436,6 +445,10 @@ impl Case {
             torsional_damping_nm_s_per_rad: crate::model::torsional_damping(zeta_t, k_t, j_red),
             stator,
             cross_coupling,
+            fluid_inertia,
+            supports,
+            gravity_m_s2,
+            side_load_n,
         };
         let drive = Self::drive(&c, cf, params.rigid_inertia_kg_m2())?;
         let load = Self::load(&c, cf)?;
@@ -775,7 +788,7 @@ impl Case {
         let (length, angle, energy) = (1e-6, 1e-6, 1e-6);
         let w_l = p.lateral_natural_frequency_rad_s();
         let w_t = p.torsional_natural_frequency_rad_s().max(w_l);
-        let mut atol = vec![0.0; state::LEN + usize::from(self.eom.load.is_some())];
+        let mut atol = vec![0.0; crate::model::AuditSlots::of(&self.eom).len];
         atol[state::THETA] = 1.0;
         atol[state::PSI] = angle;
         atol[state::X] = length;

@@ -43,6 +43,9 @@ pub struct GeneralizedForces {
     pub contact: ContactForce,
     /// Cross-coupled stiffness k_XY = -k_YX (N/m) at this speed.
     pub cross_stiffness_n_per_m: f64,
+    /// The full Tam model's fluid stiffness m_f lambda^2 Omega^2 (N/m), which softens both
+    /// lateral rows; 0 otherwise.
+    pub fluid_stiffness_n_per_m: f64,
 }
 
 /// The equations of motion of one rotor with one drive.
@@ -111,7 +114,7 @@ impl EquationsOfMotion {
                 (p.motor_inertia_kg_m2 + j_dp, mx, my, mx, my)
             }
         };
-        let m_l = p.lateral_mass_kg();
+        let m_l = p.lateral_rows_mass_kg();
         [
             [m_tt, j_dp, m_tx, m_ty],
             [j_dp, j_dp, m_px, m_py],
@@ -132,11 +135,37 @@ impl EquationsOfMotion {
         0.5 * t
     }
 
-    /// Shaft strain energy of eq (9) (J).
+    /// Shaft strain energy of eq (9) (J), with anisotropic supports 0.5 (k_XX X^2 + k_YY Y^2)
+    /// for the lateral part.
     pub fn strain_energy_j(&self, q: &[f64; 4]) -> f64 {
         let p = &self.params;
-        0.5 * p.lateral_stiffness_n_per_m * (q[2] * q[2] + q[3] * q[3])
-            + 0.5 * p.torsional_stiffness_nm_per_rad * q[1] * q[1]
+        let lateral = match &p.supports {
+            None => 0.5 * p.lateral_stiffness_n_per_m * (q[2] * q[2] + q[3] * q[3]),
+            Some(s) => 0.5 * (s.kxx_n_per_m * q[2] * q[2] + s.kyy_n_per_m * q[3] * q[3]),
+        };
+        lateral + 0.5 * p.torsional_stiffness_nm_per_rad * q[1] * q[1]
+    }
+
+    /// Potential of the external loads (J): gravity g along -Y on the disk and the
+    /// unbalance, g ((M + m_u) Y + m_u y_e) with y_e the unbalance's Y in the disk frame
+    /// rotated (eq 2 with erratum 1), minus the side load's F . (X, Y). 0 without either.
+    pub fn external_potential_j(&self, q: &[f64; 4]) -> f64 {
+        let p = &self.params;
+        let mut v = 0.0;
+        if let Some(g) = p.gravity_m_s2 {
+            let (s, c) = super::trig::sin_cos(self.unbalance_angle(q[0], q[1]));
+            let [ex, ey] = p.eccentricity_m;
+            let y_e = match p.formulation {
+                // A(theta) A(psi) e with the linearised A(psi): (a, b) = (ex - psi ey, ex psi + ey).
+                Formulation::Paper => (ex - q[1] * ey) * s + (ex * q[1] + ey) * c,
+                Formulation::ExactRotation => ex * s + ey * c,
+            };
+            v += g * (p.lateral_mass_kg() * q[3] + p.unbalance_mass_kg * y_e);
+        }
+        if let Some([fx, fy]) = p.side_load_n {
+            v -= fx * q[2] + fy * q[3];
+        }
+        v
     }
 
     /// Right-hand side of eq (10) without the inertia term: F - C q' - K q - Q, for the
@@ -149,7 +178,8 @@ impl EquationsOfMotion {
         contact: &ContactForce,
     ) -> ([f64; 4], f64) {
         let sc = super::trig::sin_cos(self.unbalance_angle(q[0], q[1]));
-        self.force_vector_with(q, qd, motor_torque_nm, contact, sc)
+        let (b, k_xy, _) = self.force_vector_with(q, qd, motor_torque_nm, contact, sc);
+        (b, k_xy)
     }
 
     #[inline]
@@ -160,7 +190,7 @@ impl EquationsOfMotion {
         motor_torque_nm: f64,
         contact: &ContactForce,
         (s, c): (f64, f64),
-    ) -> ([f64; 4], f64) {
+    ) -> ([f64; 4], f64, f64) {
         let p = &self.params;
         let [_, psi, x, y] = *q;
         let [w, psid, xd, yd] = *qd;
@@ -195,27 +225,40 @@ impl EquationsOfMotion {
             ),
             None => (0.0, 0.0),
         };
-        let k = p.lateral_stiffness_n_per_m;
-        let c = p.lateral_damping_n_s_per_m;
+        let (kx, ky, cx, cy) = p.support_coefficients();
+        // The full Tam/Muszynska film softens both rows by m_f lambda^2 Omega^2.
+        let (kx, ky, k_f) = match (&p.cross_coupling, p.fluid_inertia) {
+            (Some(cc), true) => {
+                let k_f = cc.fluid_mass_kg * (cc.lambda * w) * (cc.lambda * w);
+                (kx - k_f, ky - k_f, k_f)
+            }
+            _ => (kx, ky, 0.0),
+        };
         let t_f = contact.friction_torque_nm;
         (
             [
                 motor_torque_nm + t_f - q_theta,
                 t_f - p.torsional_damping_nm_s_per_rad * psid - k_psipsi * psi,
-                contact.fx_n - c * xd - c_xy * yd - k * x - k_xy * y - q_x,
-                contact.fy_n + c_xy * xd - c * yd + k_xy * x - k * y - q_y,
+                contact.fx_n - cx * xd - c_xy * yd - kx * x - k_xy * y - q_x,
+                contact.fy_n + c_xy * xd - cy * yd + k_xy * x - ky * y - q_y,
             ],
             k_xy,
+            k_f,
         )
     }
 
-    /// The rim's kinematics at the contact point for state (q, q').
+    /// The rim's kinematics at the contact point for state (q, q'), relative to the stator's
+    /// centre.
     #[inline]
     pub fn contact_kinematics(&self, q: &[f64; 4], qd: &[f64; 4]) -> ContactKinematics {
+        let (x, y) = match self.params.stator.and_then(|s| s.centre_offset_m) {
+            Some([x0, y0]) => (q[2] - x0, q[3] - y0),
+            None => (q[2], q[3]),
+        };
         ContactKinematics {
-            x: q[2],
-            y: q[3],
-            r: (q[2] * q[2] + q[3] * q[3]).sqrt(),
+            x,
+            y,
+            r: (x * x + y * y).sqrt(),
             x_dot: qd[2],
             y_dot: qd[3],
             spin_rad_s: qd[0] + qd[1],
@@ -261,8 +304,20 @@ impl EquationsOfMotion {
             (None, true) => -load_torque_nm,
             (None, false) => 0.0,
         };
-        let (b, k_xy) = self.force_vector_with(q, qd, net, &contact, sc);
+        let (mut b, k_xy, k_f) = self.force_vector_with(q, qd, net, &contact, sc);
         let m = self.mass_matrix_with(q[1], sc);
+        // Gravity along -Y: -g dV/dq = -g sum m_k dy_k/dq_i, which is -g times the Y column of
+        // the mass matrix for the rotations (the unbalance's m_u g e torque) and -(M + m_u) g
+        // on Y (the fluid's m_f, if any, in m[3][3], has no weight).
+        if let Some(g) = p.gravity_m_s2 {
+            b[0] -= g * m[0][3];
+            b[1] -= g * m[1][3];
+            b[3] -= g * p.lateral_mass_kg();
+        }
+        if let Some([fx, fy]) = p.side_load_n {
+            b[2] += fx;
+            b[3] += fy;
+        }
         let [theta_free, psi_free, _, _] = self.active_dofs();
         let mut qdd = [0.0; 4];
         if let Drive::PrescribedSpeed { profile } = &self.drive {
@@ -304,6 +359,7 @@ impl EquationsOfMotion {
             load_torque_nm,
             contact,
             cross_stiffness_n_per_m: k_xy,
+            fluid_stiffness_n_per_m: k_f,
         }
     }
 }

@@ -22,7 +22,7 @@ pub use drive::{
 };
 pub use equations::{Dof, EquationsOfMotion, Formulation, GeneralizedForces};
 pub(crate) use parameters::{lateral_damping, reduced_inertia, torsional_damping};
-pub use parameters::{ModelKind, RotorParameters, Stator};
+pub use parameters::{ContactDamping, ModelKind, RotorParameters, Stator, Supports};
 pub use rotor_model::PAPER_PSI_LIMIT_RAD;
 pub use rub::{ContactForce, ContactKinematics, FrictionLaw};
-pub use system::{state, RotorSystem, SwitchingFunction};
+pub use system::{state, AuditSlots, RotorSystem, SwitchingFunction};

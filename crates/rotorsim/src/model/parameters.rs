@@ -25,6 +25,45 @@ pub struct Stator {
     pub friction_coefficient: f64,
     /// Which way the friction acts.
     pub friction_law: FrictionLaw,
+    /// Dissipation in the normal contact force (none in the paper).
+    pub contact_damping: ContactDamping,
+    /// Centre of the stator ring (x, y) relative to the bearing axis (m); `None` for a
+    /// centred stator (the paper's), whose arithmetic is then untouched.
+    pub centre_offset_m: Option<[f64; 2]>,
+}
+
+/// Dissipation in the normal contact force, with penetration delta = R_rel - Delta and its
+/// rate delta' (docs/contacts.md).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum ContactDamping {
+    /// The paper's purely elastic contact F_N = k_s delta.
+    #[default]
+    None,
+    /// Kelvin-Voigt: F_N = max(0, k_s delta + c delta'). The contact releases where the force
+    /// falls to zero (before delta = 0), located as an event.
+    KelvinVoigt {
+        /// Contact damping c (N s/m), > 0.
+        damping_n_s_per_m: f64,
+    },
+    /// Hunt-Crossley (1975): F_N = max(0, k_s delta (1 + chi delta')), chi = 3 alpha / 2; the
+    /// force vanishes with delta, so the contact releases at delta = 0.
+    HuntCrossley {
+        /// chi (s/m), > 0.
+        damping_s_per_m: f64,
+    },
+}
+
+/// Anisotropic lateral supports: k_XX != k_YY, C_XX != C_YY (no cross terms).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Supports {
+    /// k_XX (N/m).
+    pub kxx_n_per_m: f64,
+    /// k_YY (N/m).
+    pub kyy_n_per_m: f64,
+    /// C_XX (N s/m).
+    pub cxx_n_s_per_m: f64,
+    /// C_YY (N s/m).
+    pub cyy_n_s_per_m: f64,
 }
 
 /// Everything the equations of motion need, in SI units.
@@ -58,6 +97,15 @@ pub struct RotorParameters {
     pub stator: Option<Stator>,
     /// Tam et al. bearing cross-coupling (eq 25), if any.
     pub cross_coupling: Option<CrossCoupling>,
+    /// With cross-coupling: the full Tam/Muszynska fluid film, which adds the fluid inertia
+    /// m_f Z'' and the stiffness -m_f lambda^2 Omega^2 to eq (25) (off in the paper).
+    pub fluid_inertia: bool,
+    /// Anisotropic supports replacing k and C in the X and Y rows; `None`: isotropic.
+    pub supports: Option<Supports>,
+    /// Gravity g (m/s^2) along -Y, on the disk and the unbalance; `None`: none (the paper).
+    pub gravity_m_s2: Option<f64>,
+    /// A constant force (F_x, F_y) on the disk centre (N); `None`: none.
+    pub side_load_n: Option<[f64; 2]>,
 }
 
 impl RotorParameters {
@@ -77,6 +125,31 @@ impl RotorParameters {
         self.motor_inertia_kg_m2
             + self.disk_inertia_kg_m2
             + self.unbalance_mass_kg * self.eccentricity_sq()
+    }
+
+    /// Mass in the lateral rows: M + m_u, plus the fluid's m_f in the full Tam model (kg).
+    pub fn lateral_rows_mass_kg(&self) -> f64 {
+        match (&self.cross_coupling, self.fluid_inertia) {
+            (Some(cc), true) => self.lateral_mass_kg() + cc.fluid_mass_kg,
+            _ => self.lateral_mass_kg(),
+        }
+    }
+
+    /// Direct support stiffness and damping (k_XX, k_YY, C_XX, C_YY).
+    #[inline]
+    pub fn support_coefficients(&self) -> (f64, f64, f64, f64) {
+        match &self.supports {
+            Some(s) => (
+                s.kxx_n_per_m,
+                s.kyy_n_per_m,
+                s.cxx_n_s_per_m,
+                s.cyy_n_s_per_m,
+            ),
+            None => {
+                let (k, c) = (self.lateral_stiffness_n_per_m, self.lateral_damping_n_s_per_m);
+                (k, k, c, c)
+            }
+        }
     }
 
     /// Lateral natural frequency omega_L = sqrt(k / (M + m_u)) (rad/s).

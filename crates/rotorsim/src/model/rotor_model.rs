@@ -25,9 +25,7 @@ impl RotorSystem {
 impl Model for RotorSystem {
     fn initial_state(&self) -> Vec<f64> {
         let mut y = RotorSystem::initial_state(self).to_vec();
-        if self.has_load() {
-            y.push(0.0);
-        }
+        y.resize(self.slots.len, 0.0);
         y
     }
 
@@ -75,6 +73,19 @@ impl Model for RotorSystem {
         self.set_contact_from_state(y);
     }
 
+    fn penetration_m(&self, y: &[f64], _stator: usize) -> f64 {
+        let clearance = self.eom.params.stator.map_or(0.0, |s| s.clearance_m);
+        self.stator_radius_m(y) - clearance
+    }
+
+    fn normal_force_n(&self, y: &[f64], _stator: usize) -> f64 {
+        if self.contact_closed {
+            self.forces(0.0, y).contact.normal_n
+        } else {
+            0.0
+        }
+    }
+
     fn event_role(&self, index: usize) -> EventRole {
         match SwitchingFunction::from_index(index) {
             Some(SwitchingFunction::Contact) if !self.stators.is_empty() => {
@@ -112,15 +123,30 @@ impl Model for RotorSystem {
     fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit {
         let (q, qd) = coordinates(y);
         let kinetic = self.eom.kinetic_energy_j(&q, &qd);
-        let strain = RotorSystem::mechanical_energy_j(self, y) - kinetic;
+        let potential = self
+            .has_external_loads()
+            .then(|| self.eom.external_potential_j(&q));
+        let strain = RotorSystem::mechanical_energy_j(self, y) - kinetic - potential.unwrap_or(0.0);
         let motor = y[state::MOTOR_WORK];
         let bearing = y[state::BEARING_DISSIPATION];
         let torsional = y[state::TORSIONAL_DISSIPATION];
         let cross = y[state::CROSS_COUPLING_WORK];
         let friction = y[state::FRICTION_WORK];
         let load = self.has_load().then(|| y[state::LOAD_WORK]);
-        let worked = motor - bearing - torsional + cross + friction;
-        let residual = kinetic + strain - initial_j - load.map_or(worked, |l| worked + l);
+        let contact = self.slots.contact_dissipation.map(|i| y[i]);
+        let fluid = self.slots.fluid_stiffness_work.map(|i| y[i]);
+        let mut worked = motor - bearing - torsional + cross + friction;
+        if let Some(c) = contact {
+            worked -= c;
+        }
+        if let Some(f) = fluid {
+            worked += f;
+        }
+        let held = match potential {
+            Some(v) => kinetic + strain + v,
+            None => kinetic + strain,
+        };
+        let residual = held - initial_j - load.map_or(worked, |l| worked + l);
         let p = &self.eom.params;
         let lateral_kinetic = 0.5
             * p.lateral_mass_kg()
@@ -135,6 +161,9 @@ impl Model for RotorSystem {
             torsional,
             cross.abs(),
             friction.abs(),
+            contact.unwrap_or(0.0),
+            fluid.unwrap_or(0.0).abs(),
+            potential.map_or(0.0, |v| (v - self.eom.external_potential_j(&[0.0; 4])).abs()),
         ]
         .into_iter()
         .fold(0.0, f64::max);
@@ -143,12 +172,15 @@ impl Model for RotorSystem {
             motor_work_j: motor,
             kinetic_j: kinetic,
             strain_j: strain,
-            dissipated_j: bearing + torsional,
+            dissipated_j: contact.map_or(bearing + torsional, |c| bearing + torsional + c),
             bearing_dissipated_j: bearing,
             torsional_dissipated_j: torsional,
             cross_coupling_work_j: cross,
             friction_work_j: friction,
             load_work_j: load,
+            contact_dissipated_j: contact,
+            fluid_stiffness_work_j: fluid,
+            external_potential_j: potential,
             residual_j: residual,
             vibration_scale_j: vibration_scale,
         }

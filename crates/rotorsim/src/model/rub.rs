@@ -1,7 +1,7 @@
 //! Elastic impact-contact rub forces (eq 22-24, erratum 2 of CONVENTIONS.md), with the
 //! direction of the friction set by the friction law.
 
-use super::parameters::Stator;
+use super::parameters::{ContactDamping, Stator};
 
 /// Which way the Coulomb friction at the contact point acts.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -18,18 +18,19 @@ pub enum FrictionLaw {
     },
 }
 
-/// Relative kinematics of the disk rim at the contact point.
+/// Relative kinematics of the disk rim at the contact point: the disk centre relative to
+/// the stator's centre (the bearing axis for a centred stator).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactKinematics {
-    /// Disk centre X (m).
+    /// Disk centre X relative to the stator centre (m).
     pub x: f64,
-    /// Disk centre Y (m).
+    /// Disk centre Y relative to the stator centre (m).
     pub y: f64,
     /// Radius R = |(X, Y)| (m), > 0.
     pub r: f64,
-    /// Disk centre velocity X' (m/s).
+    /// Disk centre velocity X' relative to the stator (m/s).
     pub x_dot: f64,
-    /// Disk centre velocity Y' (m/s).
+    /// Disk centre velocity Y' relative to the stator (m/s).
     pub y_dot: f64,
     /// Disk spin theta' + psi' (rad/s).
     pub spin_rad_s: f64,
@@ -40,6 +41,12 @@ impl ContactKinematics {
     #[inline]
     pub fn whirl_speed_m_s(&self) -> f64 {
         (self.x * self.y_dot - self.y * self.x_dot) / self.r
+    }
+
+    /// Penetration rate R' = (X X' + Y Y') / R (m/s).
+    #[inline]
+    pub fn radius_rate_m_s(&self) -> f64 {
+        (self.x * self.x_dot + self.y * self.y_dot) / self.r
     }
 
     /// Sliding velocity of the rim over the stator along the forward tangent,
@@ -66,6 +73,11 @@ pub struct ContactForce {
     pub friction_torque_nm: f64,
     /// Sliding velocity v_rel at the contact point (m/s); 0 when the contact is open.
     pub sliding_velocity_m_s: f64,
+    /// The dissipative part of the normal force, F_N - k_s delta (N); 0 for an elastic
+    /// contact. Its power on the rotor is -(F_N - k_s delta) delta'.
+    pub damping_n: f64,
+    /// Penetration rate delta' = R' (m/s); 0 when the contact is open.
+    pub penetration_rate_m_s: f64,
 }
 
 impl ContactForce {
@@ -73,6 +85,19 @@ impl ContactForce {
     #[inline]
     pub fn closed(stator: &Stator, disk_radius_m: f64, k: &ContactKinematics) -> Self {
         let normal = stator.stiffness_n_per_m * (k.r - stator.clearance_m);
+        let (normal, damping_n, penetration_rate_m_s) = match stator.contact_damping {
+            ContactDamping::None => (normal, 0.0, 0.0),
+            ContactDamping::KelvinVoigt { damping_n_s_per_m } => {
+                let rate = k.radius_rate_m_s();
+                let f = (normal + damping_n_s_per_m * rate).max(0.0);
+                (f, f - normal, rate)
+            }
+            ContactDamping::HuntCrossley { damping_s_per_m } => {
+                let rate = k.radius_rate_m_s();
+                let f = (normal * (1.0 + damping_s_per_m * rate)).max(0.0);
+                (f, f - normal, rate)
+            }
+        };
         let v_rel = k.sliding_velocity_m_s(disk_radius_m);
         let direction = match stator.friction_law {
             FrictionLaw::Paper => 1.0,
@@ -87,7 +112,16 @@ impl ContactForce {
             fy_n: -normal * sin_phi - friction * cos_phi,
             friction_torque_nm: -disk_radius_m * friction,
             sliding_velocity_m_s: v_rel,
+            damping_n,
+            penetration_rate_m_s,
         }
+    }
+
+    /// Power dissipated by the contact damping, (F_N - k_s delta) delta' (W): >= 0 while
+    /// the force is not clamped (docs/contacts.md).
+    #[inline]
+    pub fn damping_dissipation_w(&self) -> f64 {
+        self.damping_n * self.penetration_rate_m_s
     }
 
     /// Power of the friction on the rotor, -F_t v_rel (W): the friction force against the
@@ -114,6 +148,8 @@ mod tests {
             stiffness_n_per_m: 5e8,
             friction_coefficient: 0.2,
             friction_law: law,
+            contact_damping: ContactDamping::None,
+            centre_offset_m: None,
         }
     }
 

@@ -3,6 +3,7 @@
 
 use super::drive::{DrivePhase, InitialOrbit};
 use super::equations::{EquationsOfMotion, GeneralizedForces};
+use super::parameters::ContactDamping;
 use super::rub::ContactForce;
 use crate::interface::{ProbeInfo, StatorInfo};
 use ode::OdeSystem;
@@ -40,6 +41,44 @@ pub mod state {
     pub const LOAD_WORK: usize = 13;
     /// Length of the state vector without a load torque (with one, `LEN + 1`).
     pub const LEN: usize = 13;
+}
+
+/// Where the optional energy-audit integrals sit: after the 13 slots (and the load's work)
+/// in this order, each present only when the case has the option, so that a run without
+/// them keeps the 13-component layout bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct AuditSlots {
+    /// Energy dissipated by the contact damping (J, >= 0), with a damped contact.
+    pub contact_dissipation: Option<usize>,
+    /// Work done on the rotor by the full Tam model's fluid stiffness m_f lambda^2 Omega^2 (J).
+    pub fluid_stiffness_work: Option<usize>,
+    /// Length of the state vector.
+    pub len: usize,
+}
+
+impl AuditSlots {
+    /// The slots the equations `eom` need.
+    pub fn of(eom: &EquationsOfMotion) -> Self {
+        let mut len = state::LEN + usize::from(eom.load.is_some());
+        let mut next = |on: bool| {
+            on.then(|| {
+                len += 1;
+                len - 1
+            })
+        };
+        let damped = eom
+            .params
+            .stator
+            .is_some_and(|s| s.contact_damping != ContactDamping::None);
+        let contact_dissipation = next(damped);
+        let fluid = eom.params.cross_coupling.is_some() && eom.params.fluid_inertia;
+        let fluid_stiffness_work = next(fluid);
+        Self {
+            contact_dissipation,
+            fluid_stiffness_work,
+            len,
+        }
+    }
 }
 
 /// The switching functions whose sign changes the driver watches.
@@ -94,6 +133,8 @@ pub struct RotorSystem {
     pub(crate) stators: Vec<StatorInfo>,
     /// What the model watches while running (see [`crate::interface::Model::observe`]).
     pub(crate) watch: Watch,
+    /// Where the optional audit integrals sit.
+    pub slots: AuditSlots,
 }
 
 /// The 4-DOF model's own watch over a run: where its equations stop holding.
@@ -114,6 +155,7 @@ pub(crate) fn coordinates(y: &[f64]) -> ([f64; 4], [f64; 4]) {
 impl RotorSystem {
     /// The system at t = 0: contact open, drive in its initial phase.
     pub fn new(eom: EquationsOfMotion, runaway_clearance_multiple: f64) -> Self {
+        let slots = AuditSlots::of(&eom);
         let drive_phase = eom.drive.phase_at(0.0);
         let stators = eom
             .params
@@ -137,6 +179,7 @@ impl RotorSystem {
             }],
             stators,
             watch: Watch::default(),
+            slots,
         }
     }
 
@@ -151,18 +194,70 @@ impl RotorSystem {
     /// Sets the contact mode from the state: closed when the deflection reaches the clearance
     /// (for a run that starts from a state other than rest).
     pub fn set_contact_from_state(&mut self, y: &[f64]) {
-        let r = y[state::X].hypot(y[state::Y]);
-        self.contact_closed = self.eom.params.stator.is_some_and(|s| r >= s.clearance_m);
+        let plain = self
+            .eom
+            .params
+            .stator
+            .is_some_and(|s| s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None);
+        if plain || self.eom.params.stator.is_none() {
+            let r = y[state::X].hypot(y[state::Y]);
+            self.contact_closed = self.eom.params.stator.is_some_and(|s| r >= s.clearance_m);
+        } else {
+            self.contact_closed = self.contact_switching(y) >= 0.0;
+        }
     }
 
-    /// Mechanical energy T + V (+ contact strain energy when closed) at state `y` (J).
+    /// Distance of the disk centre from the stator's centre (m).
+    #[inline]
+    pub fn stator_radius_m(&self, y: &[f64]) -> f64 {
+        match self.eom.params.stator.and_then(|s| s.centre_offset_m) {
+            Some([x0, y0]) => (y[state::X] - x0).hypot(y[state::Y] - y0),
+            None => y[state::X].hypot(y[state::Y]),
+        }
+    }
+
+    /// The contact's switching function: the penetration delta = R_rel - Delta, or for a
+    /// Kelvin-Voigt contact delta + min(0, (c / k_s) delta'), which is F_N / k_s while
+    /// delta' < 0: positive exactly when delta > 0 and k_s delta + c delta' > 0, so it falls
+    /// through zero where the force does (the release before delta = 0) and rises where the
+    /// penetration does. -1 without a stator.
+    #[inline]
+    pub fn contact_switching(&self, y: &[f64]) -> f64 {
+        let Some(s) = &self.eom.params.stator else {
+            return -1.0;
+        };
+        if s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None {
+            let r = (y[state::X] * y[state::X] + y[state::Y] * y[state::Y]).sqrt();
+            return r - s.clearance_m;
+        }
+        let (q, qd) = coordinates(y);
+        let k = self.eom.contact_kinematics(&q, &qd);
+        let delta = k.r - s.clearance_m;
+        match s.contact_damping {
+            ContactDamping::KelvinVoigt { damping_n_s_per_m } => {
+                delta + (damping_n_s_per_m / s.stiffness_n_per_m * k.radius_rate_m_s()).min(0.0)
+            }
+            _ => delta,
+        }
+    }
+
+    /// Mechanical energy T + V (+ contact strain energy when closed, + the potential of
+    /// gravity and a side load) at state `y` (J).
     pub fn mechanical_energy_j(&self, y: &[f64]) -> f64 {
         let (q, qd) = coordinates(y);
         let mut e = self.eom.kinetic_energy_j(&q, &qd) + self.eom.strain_energy_j(&q);
         if let (Some(stator), true) = (&self.eom.params.stator, self.contact_closed) {
-            e += ContactForce::strain_energy_j(stator, q[2].hypot(q[3]));
+            e += ContactForce::strain_energy_j(stator, self.stator_radius_m(y));
+        }
+        if self.has_external_loads() {
+            e += self.eom.external_potential_j(&q);
         }
         e
+    }
+
+    /// Whether gravity or a side load acts.
+    pub fn has_external_loads(&self) -> bool {
+        self.eom.params.gravity_m_s2.is_some() || self.eom.params.side_load_n.is_some()
     }
 
     /// Initial state (the first 13 components; a load's work slot starts at 0): spinning at
@@ -199,7 +294,11 @@ impl RotorSystem {
             ),
             None => (0.0, 0.0),
         };
-        let re = p.lateral_stiffness_n_per_m - p.lateral_mass_kg() * w * w + c_xy * w;
+        let mut re = p.lateral_stiffness_n_per_m - p.lateral_mass_kg() * w * w + c_xy * w;
+        if let (Some(cc), true) = (&p.cross_coupling, p.fluid_inertia) {
+            // The fluid's inertia m_f and its stiffness -m_f lambda^2 Omega^2.
+            re -= cc.fluid_mass_kg * w * w * (1.0 + cc.lambda * cc.lambda);
+        }
         let im = p.lateral_damping_n_s_per_m * w - k_xy;
         let f = p.unbalance_mass_kg * w * w;
         let [ex, ey] = p.eccentricity_m;
@@ -212,7 +311,7 @@ impl RotorSystem {
 
 impl OdeSystem for RotorSystem {
     fn dimension(&self) -> usize {
-        state::LEN + usize::from(self.has_load())
+        self.slots.len
     }
 
     #[inline]
@@ -228,7 +327,10 @@ impl OdeSystem for RotorSystem {
         if self.has_load() {
             d[state::LOAD_WORK] = -f.load_torque_nm * w;
         }
-        d[state::BEARING_DISSIPATION] = p.lateral_damping_n_s_per_m * (xd * xd + yd * yd);
+        d[state::BEARING_DISSIPATION] = match &p.supports {
+            None => p.lateral_damping_n_s_per_m * (xd * xd + yd * yd),
+            Some(s) => s.cxx_n_s_per_m * xd * xd + s.cyy_n_s_per_m * yd * yd,
+        };
         d[state::TORSIONAL_DISSIPATION] = p.torsional_damping_nm_s_per_rad * psid * psid;
         d[state::CROSS_COUPLING_WORK] = f.cross_stiffness_n_per_m * (x * yd - yy * xd);
         // Friction part of the contact force, F_t (Y, -X) / R, and the torque on the disk.
@@ -238,6 +340,16 @@ impl OdeSystem for RotorSystem {
         } else {
             0.0
         };
+        if let Some(i) = self.slots.contact_dissipation {
+            d[i] = if self.contact_closed {
+                f.contact.damping_dissipation_w()
+            } else {
+                0.0
+            };
+        }
+        if let Some(i) = self.slots.fluid_stiffness_work {
+            d[i] = f.fluid_stiffness_n_per_m * (x * xd + yy * yd);
+        }
     }
 
     fn event_count(&self) -> usize {
@@ -277,9 +389,13 @@ impl OdeSystem for RotorSystem {
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
         let r = (y[state::X] * y[state::X] + y[state::Y] * y[state::Y]).sqrt();
         let (contact, runaway) = match &self.eom.params.stator {
-            Some(s) => (
+            Some(s) if s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None => (
                 r - s.clearance_m,
                 r - self.runaway_clearance_multiple * s.clearance_m,
+            ),
+            Some(s) => (
+                self.contact_switching(y),
+                self.stator_radius_m(y) - self.runaway_clearance_multiple * s.clearance_m,
             ),
             None => (-1.0, -1.0),
         };

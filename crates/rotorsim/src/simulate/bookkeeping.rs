@@ -71,9 +71,9 @@ pub(crate) struct Contacts {
 }
 
 impl Contacts {
-    /// Takes the state at probe `p` into account as a candidate deepest penetration.
-    pub(crate) fn deepest(&mut self, p: &ProbeState, clearance: f64, stiffness: f64) {
-        let pen = p.radius_m() - clearance;
+    /// Takes the state at probe `p`, of penetration `pen`, into account as a candidate
+    /// deepest penetration (the elastic force k_s pen is recorded with it).
+    pub(crate) fn deepest(&mut self, p: &ProbeState, pen: f64, stiffness: f64) {
         let normal = stiffness * pen;
         self.max_penetration = self.max_penetration.max(pen);
         self.max_normal = self.max_normal.max(normal);

@@ -270,7 +270,8 @@ pub fn run_model<M: Model>(
                         for (i, st) in stators.iter().enumerate() {
                             if model.contact_closed(i) {
                                 let p = model.probe(&buf, st.probe);
-                                contacts[i].deepest(&p, st.clearance_m, st.stiffness_n_per_m);
+                                let pen = model.penetration_m(&buf, i);
+                                contacts[i].deepest(&p, pen, st.stiffness_n_per_m);
                             }
                         }
                     }
@@ -333,7 +334,7 @@ pub fn run_model<M: Model>(
                             let st = &stators[i];
                             c.deepest(
                                 &model.probe(&buf, st.probe),
-                                st.clearance_m,
+                                model.penetration_m(&buf, i),
                                 st.stiffness_n_per_m,
                             );
                         }
@@ -395,7 +396,8 @@ pub fn run_model<M: Model>(
         // dry whip is pressing into the stator): the stop state counts in the maxima.
         if model.contact_closed(i) {
             let p = model.probe(&buf, st.probe);
-            contacts[i].deepest(&p, st.clearance_m, st.stiffness_n_per_m);
+            let pen = model.penetration_m(&buf, i);
+            contacts[i].deepest(&p, pen, st.stiffness_n_per_m);
         }
         if let Some(mut rec) = contacts[i].open.take() {
             rec.end_s = t_final;

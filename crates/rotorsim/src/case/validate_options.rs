@@ -1,0 +1,178 @@
+//! Validation of the options of issue 19 (real contacts and supports): contact damping, the
+//! stator's offset, anisotropic supports, gravity and a side load, the full Tam model. Each
+//! defaults to the paper's choice, which maps to `None` so that its arithmetic is untouched.
+
+use super::error::CaseError;
+use super::schema::{CaseFile, ContactDampingModel, ContactDampingTable, InitialOrbitName};
+use super::validate::Check;
+use crate::model::{ContactDamping, Supports};
+
+/// `stator.contact_damping`: the model and the one coefficient it reads.
+pub(super) fn contact_damping(
+    c: &Check<'_>,
+    t: &ContactDampingTable,
+) -> Result<ContactDamping, CaseError> {
+    let field = "stator.contact_damping";
+    let needs = |name: &str, v: Option<f64>, unit: &str, model: &str| match v {
+        Some(v) => c.positive(&format!("{field}.{name}"), v, unit),
+        None => c.fail(
+            &format!("{field}.{name}"),
+            "missing",
+            &format!("model = \"{model}\" needs {name} ({unit}, > 0)"),
+        ),
+    };
+    let refuse = |name: &str, v: Option<f64>, model: &str| match v {
+        Some(v) => c.fail(
+            &format!("{field}.{name}"),
+            v,
+            &format!("is not a coefficient of model = \"{model}\""),
+        ),
+        None => Ok(()),
+    };
+    Ok(match t.model {
+        ContactDampingModel::None => {
+            refuse("damping_n_s_per_m", t.damping_n_s_per_m, "none")?;
+            refuse("damping_s_per_m", t.damping_s_per_m, "none")?;
+            ContactDamping::None
+        }
+        ContactDampingModel::KelvinVoigt => {
+            refuse("damping_s_per_m", t.damping_s_per_m, "kelvin-voigt")?;
+            ContactDamping::KelvinVoigt {
+                damping_n_s_per_m: needs(
+                    "damping_n_s_per_m",
+                    t.damping_n_s_per_m,
+                    "N s/m",
+                    "kelvin-voigt",
+                )?,
+            }
+        }
+        ContactDampingModel::HuntCrossley => {
+            refuse("damping_n_s_per_m", t.damping_n_s_per_m, "hunt-crossley")?;
+            ContactDamping::HuntCrossley {
+                damping_s_per_m: needs(
+                    "damping_s_per_m",
+                    t.damping_s_per_m,
+                    "s/m",
+                    "hunt-crossley",
+                )?,
+            }
+        }
+    })
+}
+
+/// `stator.centre_offset_m`: finite, and smaller than the clearance (else the rotor at rest
+/// would already press into the stator). `None` for a centred stator.
+pub(super) fn centre_offset(
+    c: &Check<'_>,
+    offset: [f64; 2],
+    clearance_m: f64,
+) -> Result<Option<[f64; 2]>, CaseError> {
+    let x = c.finite("stator.centre_offset_m[0]", offset[0], "m")?;
+    let y = c.finite("stator.centre_offset_m[1]", offset[1], "m")?;
+    if x == 0.0 && y == 0.0 {
+        return Ok(None);
+    }
+    if x.hypot(y) >= clearance_m {
+        return c.fail(
+            "stator.centre_offset_m",
+            format!("[{x}, {y}]"),
+            &format!(
+                "its length {} m must stay below the clearance {clearance_m} m (the centred rotor would start in contact)",
+                x.hypot(y)
+            ),
+        );
+    }
+    Ok(Some([x, y]))
+}
+
+/// The anisotropic supports, if any of the four fields is written; missing stiffnesses are
+/// `k`, missing dampings 2 zeta_l sqrt(k_ii (M + m_u)).
+pub(super) fn supports(
+    c: &Check<'_>,
+    cf: &CaseFile,
+    k: f64,
+    zeta_l: f64,
+    lateral_mass: f64,
+) -> Result<Option<Supports>, CaseError> {
+    let r = &cf.rotor;
+    if r.stiffness_xx_n_per_m.is_none()
+        && r.stiffness_yy_n_per_m.is_none()
+        && r.damping_xx_n_s_per_m.is_none()
+        && r.damping_yy_n_s_per_m.is_none()
+    {
+        return Ok(None);
+    }
+    let stiffness = |name: &str, v: Option<f64>| match v {
+        Some(v) => c.positive(name, v, "N/m"),
+        None => Ok(k),
+    };
+    let kxx = stiffness("rotor.stiffness_xx_n_per_m", r.stiffness_xx_n_per_m)?;
+    let kyy = stiffness("rotor.stiffness_yy_n_per_m", r.stiffness_yy_n_per_m)?;
+    let damping = |name: &str, v: Option<f64>, kii: f64| match v {
+        Some(v) => c.non_negative(name, v, "N s/m"),
+        None => Ok(crate::model::lateral_damping(zeta_l, kii, lateral_mass)),
+    };
+    let supports = Supports {
+        kxx_n_per_m: kxx,
+        kyy_n_per_m: kyy,
+        cxx_n_s_per_m: damping("rotor.damping_xx_n_s_per_m", r.damping_xx_n_s_per_m, kxx)?,
+        cyy_n_s_per_m: damping("rotor.damping_yy_n_s_per_m", r.damping_yy_n_s_per_m, kyy)?,
+    };
+    if !matches!(
+        cf.bearing.cross_coupling,
+        super::schema::CrossCouplingSetting::Switch(false)
+    ) {
+        return c.fail(
+            "rotor.stiffness_xx_n_per_m",
+            kxx,
+            "anisotropic supports cannot be combined with bearing.cross_coupling: eq (25) takes D = C_XX = C_YY of an isotropic bearing",
+        );
+    }
+    if cf.drive.initial_orbit == InitialOrbitName::Steady {
+        return c.fail(
+            "drive.initial_orbit",
+            "\"steady\"",
+            "the steady unbalance orbit is the isotropic circle: use \"rest\" with anisotropic supports",
+        );
+    }
+    Ok(Some(supports))
+}
+
+/// Gravity and the side load: `None` when zero.
+pub(super) fn external_loads(
+    c: &Check<'_>,
+    cf: &CaseFile,
+) -> Result<(Option<f64>, Option<[f64; 2]>), CaseError> {
+    let r = &cf.rotor;
+    let g = c.within("rotor.gravity_m_s2", r.gravity_m_s2, 0.0, 100.0, false, false)?;
+    let fx = c.finite("rotor.side_load_n[0]", r.side_load_n[0], "N")?;
+    let fy = c.finite("rotor.side_load_n[1]", r.side_load_n[1], "N")?;
+    let gravity = (g > 0.0).then_some(g);
+    let side = (fx != 0.0 || fy != 0.0).then_some([fx, fy]);
+    if (gravity.is_some() || side.is_some()) && cf.drive.initial_orbit == InitialOrbitName::Steady
+    {
+        return c.fail(
+            "drive.initial_orbit",
+            "\"steady\"",
+            "the steady unbalance orbit is about the centre: use \"rest\" with gravity or a side load",
+        );
+    }
+    Ok((gravity, side))
+}
+
+/// `bearing.fluid_inertia`: only with cross-coupling.
+pub(super) fn fluid_inertia(c: &Check<'_>, cf: &CaseFile) -> Result<bool, CaseError> {
+    let on = cf.bearing.fluid_inertia;
+    let coupled = !matches!(
+        cf.bearing.cross_coupling,
+        super::schema::CrossCouplingSetting::Switch(false)
+    );
+    if on && !coupled {
+        return c.fail(
+            "bearing.fluid_inertia",
+            true,
+            "the fluid inertia belongs to the Tam film: set bearing.cross_coupling too",
+        );
+    }
+    Ok(on)
+}
