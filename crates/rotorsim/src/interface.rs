@@ -212,6 +212,11 @@ pub trait Model: OdeSystem {
     fn contact_closed(&self, stator: usize) -> bool;
     /// Opens or closes the contact at stator `stator`.
     fn set_contact(&mut self, stator: usize, closed: bool);
+    /// Called right after the driver switched the contact at stator `stator` at a located
+    /// event, with the state there, before the integration restarts from it: a model whose
+    /// contact holds energy that the switch releases books it here (a Kelvin-Voigt contact
+    /// released at F_N = 0 with penetration left). Nothing by default.
+    fn contact_switched(&mut self, _stator: usize, _y: &mut [f64]) {}
     /// Sets every contact from the state (for a run that starts from a state other than rest).
     fn set_contacts_from_state(&mut self, y: &[f64]) {
         for i in 0..self.stators().len() {

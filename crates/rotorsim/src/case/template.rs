@@ -20,6 +20,13 @@ lateral_stiffness_n_per_m = 5e5      # k = k_XX = k_YY
 lateral_damping_ratio = 0.0175       # zeta_l: C = 2 zeta_l sqrt(k (M + m_u)), in [0, 1)
 torsional_stiffness_nm_per_rad = 25e3    # k_T, or "tuned-to-lateral" for omega_T = omega_L
 torsional_damping_ratio = 1.23e-3    # zeta_T: C_psipsi = 2 zeta_T sqrt(k_T J_red), in [0, 1)
+gravity_m_s2 = 0.0                   # g along -Y on disk and unbalance, in [0, 100]; 9.81 for a
+                                     # horizontal rotor: static sag (M + m_u) g / k (docs/contacts.md)
+side_load_n = [0.0, 0.0]             # constant force (F_x, F_y) on the disk centre
+# stiffness_xx_n_per_m = 5e5         # anisotropic supports (not with cross_coupling): k_XX,
+# stiffness_yy_n_per_m = 4e5         # k_YY (default k), omega_X,Y = sqrt(k_ii / (M + m_u))
+# damping_xx_n_s_per_m = 100.0       # C_XX, C_YY (default 2 zeta_l sqrt(k_ii (M + m_u)))
+# damping_yy_n_s_per_m = 100.0
 
 [stator]                             # omit this table for a run without rub
 clearance_m = 1.7e-5                 # radial clearance Delta, > 0
@@ -30,10 +37,18 @@ friction_law = "paper"               # "paper": eq (24) as printed, friction aga
                                      # "sliding" (the default when omitted): friction against
                                      # the sliding velocity v_rel, mu F_N tanh(v_rel / v_eps)
 # sliding_velocity_scale_m_s = 1e-3  # v_eps of the "sliding" law (m/s), > 0
+contact_damping = { model = "none" } # the paper's elastic F_N = k_s delta, delta = R_rel - Delta;
+                                     # { model = "kelvin-voigt", damping_n_s_per_m = c }:
+                                     # F_N = max(0, k_s delta + c delta'), released where F_N = 0;
+                                     # { model = "hunt-crossley", damping_s_per_m = chi }:
+                                     # F_N = k_s delta (1 + chi delta') (docs/contacts.md)
+centre_offset_m = [0.0, 0.0]         # stator centre (x, y) off the bearing axis, |offset| < Delta
 
 [bearing]
 cross_coupling = false               # false, true (Tam et al.: lambda 0.125, m_f 4.6 kg)
                                      # or { lambda = 0.125, fluid_mass_kg = 4.6 }
+fluid_inertia = false                # true: the full Tam/Muszynska film, adding m_f Z'' and
+                                     # -m_f lambda^2 Omega^2 Z (threshold omega_n / lambda)
 
 [drive]
 profile = "ramp"                     # "ramp" | "cycloid": torque by inverse dynamics of the

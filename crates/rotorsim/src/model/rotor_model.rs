@@ -2,7 +2,7 @@
 //! functions, records, energy audit and the warnings about where its equations stop holding.
 
 use super::equations::Formulation;
-use super::rub::FrictionLaw;
+use super::rub::{ContactForce, FrictionLaw};
 use super::system::{coordinates, state, RotorSystem, SwitchingFunction};
 use crate::interface::{Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeState, StatorInfo};
 use crate::simulate::Sample;
@@ -71,6 +71,22 @@ impl Model for RotorSystem {
 
     fn set_contacts_from_state(&mut self, y: &[f64]) {
         self.set_contact_from_state(y);
+    }
+
+    /// A Kelvin-Voigt contact released at F_N = 0 leaves its spring compressed by delta > 0:
+    /// the 0.5 k_s delta^2 that leaves the mechanical energy there is the massless stator
+    /// surface's relaxation through its dashpot, booked as contact dissipation.
+    fn contact_switched(&mut self, _stator: usize, y: &mut [f64]) {
+        if let (Some(i), Some(s), false) = (
+            self.slots.contact_dissipation,
+            self.eom.params.stator,
+            self.contact_closed,
+        ) {
+            let delta = self.stator_radius_m(y) - s.clearance_m;
+            if delta > 0.0 {
+                y[i] += ContactForce::strain_energy_j(&s, self.stator_radius_m(y));
+            }
+        }
     }
 
     fn penetration_m(&self, y: &[f64], _stator: usize) -> f64 {

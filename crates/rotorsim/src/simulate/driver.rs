@@ -263,6 +263,7 @@ pub fn run_model<M: Model>(
                                 sink.contact(&rec)?;
                             }
                         }
+                        model.contact_switched(stator, &mut buf);
                         integ.restart(&*model, t, &buf);
                     }
                     EventRole::RadiusRate { .. } if ev.direction == Direction::Falling => {
