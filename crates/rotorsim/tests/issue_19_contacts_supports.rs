@@ -87,13 +87,22 @@ fn kelvin_voigt_impact_restitution_matches_schwager_poschel() {
     // Released at F_N = 0 while still inside the clearance circle, after t_s in contact.
     assert_eq!(sink.contacts.len(), 1, "one impact");
     let rec = &sink.contacts[0];
-    assert!(((rec.end_s - rec.start_s) - t_s).abs() < 1e-9 * 1e3, "duration");
+    assert!(
+        ((rec.end_s - rec.start_s) - t_s).abs() < 1e-9 * 1e3,
+        "duration"
+    );
     let classic = (-beta * std::f64::consts::PI / w).exp();
-    assert!((e - classic).abs() > 1e-2, "the release at delta = 0 would give {classic}");
+    assert!(
+        (e - classic).abs() > 1e-2,
+        "the release at delta = 0 would give {classic}"
+    );
     // The audit: the dissipated energy is what the restitution took.
     let lost = 0.5 * m * v0 * v0 * (1.0 - expected * expected);
     let d = res.summary.energy.contact_dissipated_j.expect("audited");
-    assert!((d - lost).abs() < 1e-6 * lost, "dissipated {d} J, lost {lost} J");
+    assert!(
+        (d - lost).abs() < 1e-6 * lost,
+        "dissipated {d} J, lost {lost} J"
+    );
     assert_audit_closes(&res, "kelvin-voigt");
 }
 
@@ -178,7 +187,11 @@ fn gravity_and_side_load_give_the_static_sag() {
         y[state::Y],
         -sag
     );
-    assert!((y[state::X] - 20.0 / k).abs() < 1e-6 * 20.0 / k, "X = {}", y[state::X]);
+    assert!(
+        (y[state::X] - 20.0 / k).abs() < 1e-6 * 20.0 / k,
+        "X = {}",
+        y[state::X]
+    );
     assert!(res.summary.energy.external_potential_j.is_some());
     assert_audit_closes(&res, "gravity");
 }
@@ -230,9 +243,15 @@ fn tam_root(m: f64, c: f64, k: f64, lambda: f64, m_f: f64, w: f64) -> (f64, f64)
     let (br, bi) = (c, -2.0 * m_f * lambda * w);
     let (kr, ki) = (k - m_f * lambda * lambda * w * w, -c * lambda * w);
     // disc = b^2 - 4 a k_c, then its square root.
-    let (dr, di) = (br * br - bi * bi - 4.0 * a * kr, 2.0 * br * bi - 4.0 * a * ki);
+    let (dr, di) = (
+        br * br - bi * bi - 4.0 * a * kr,
+        2.0 * br * bi - 4.0 * a * ki,
+    );
     let r = dr.hypot(di);
-    let (sr, si) = ((0.5 * (r + dr)).sqrt(), (0.5 * (r - dr)).sqrt().copysign(di));
+    let (sr, si) = (
+        (0.5 * (r + dr)).sqrt(),
+        (0.5 * (r - dr)).sqrt().copysign(di),
+    );
     let roots = [
         ((-br + sr) / (2.0 * a), (-bi + si) / (2.0 * a)),
         ((-br - sr) / (2.0 * a), (-bi - si) / (2.0 * a)),
@@ -300,7 +319,10 @@ fn full_tam_film_onset_is_omega_n_over_lambda() {
             "{factor} x omega_n / lambda: measured {measured} 1/s, root {sigma} 1/s"
         );
         if sign == 0.0 {
-            assert!(sigma.abs() < 1e-9 * scale, "at the threshold sigma = {sigma}");
+            assert!(
+                sigma.abs() < 1e-9 * scale,
+                "at the threshold sigma = {sigma}"
+            );
         } else {
             assert!(sigma * sign > 1e-3 * scale, "{factor}: sigma = {sigma}");
         }
@@ -314,8 +336,13 @@ fn full_tam_film_onset_is_omega_n_over_lambda() {
 fn the_new_options_are_refused_with_the_field_named() {
     let mut f = impact_file();
     f.stator.as_mut().expect("stator").contact_damping.model = ContactDampingModel::KelvinVoigt;
-    let err = Case::from_file(&f, "t").expect_err("no coefficient").to_string();
-    assert!(err.contains("stator.contact_damping.damping_n_s_per_m"), "{err}");
+    let err = Case::from_file(&f, "t")
+        .expect_err("no coefficient")
+        .to_string();
+    assert!(
+        err.contains("stator.contact_damping.damping_n_s_per_m"),
+        "{err}"
+    );
     let mut f = impact_file();
     f.stator.as_mut().expect("stator").centre_offset_m = [2e-5, 0.0];
     let err = Case::from_file(&f, "t").expect_err("offset").to_string();

@@ -25,10 +25,10 @@ pub use fe_validate::FeCase;
 pub use load::{apply_overrides, load_case_file, parse_case_text, read_case_text};
 pub use paper_cases::{paper_case, PAPER_CASES};
 pub use schema::{
-    BearingSection, CaseFile, ContactDampingModel, ContactDampingTable, CrossCouplingSetting, CrossCouplingTable, DriveProfile, DriveSection,
-    FormulationName, FrictionLawName, InitialOrbitName, LoadSection, MethodName, ModelName,
-    ReferenceProfile, RotorSection, SolverSection, StatorSection, StopSection, TorsionalStiffness,
-    TunedToLateral,
+    BearingSection, CaseFile, ContactDampingModel, ContactDampingTable, CrossCouplingSetting,
+    CrossCouplingTable, DriveProfile, DriveSection, FormulationName, FrictionLawName,
+    InitialOrbitName, LoadSection, MethodName, ModelName, ReferenceProfile, RotorSection,
+    SolverSection, StatorSection, StopSection, TorsionalStiffness, TunedToLateral,
 };
 pub use template::default_case_template;
 pub use validate::{Case, SolverSettings, StopRules};

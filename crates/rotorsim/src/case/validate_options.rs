@@ -144,13 +144,19 @@ pub(super) fn external_loads(
     cf: &CaseFile,
 ) -> Result<(Option<f64>, Option<[f64; 2]>), CaseError> {
     let r = &cf.rotor;
-    let g = c.within("rotor.gravity_m_s2", r.gravity_m_s2, 0.0, 100.0, false, false)?;
+    let g = c.within(
+        "rotor.gravity_m_s2",
+        r.gravity_m_s2,
+        0.0,
+        100.0,
+        false,
+        false,
+    )?;
     let fx = c.finite("rotor.side_load_n[0]", r.side_load_n[0], "N")?;
     let fy = c.finite("rotor.side_load_n[1]", r.side_load_n[1], "N")?;
     let gravity = (g > 0.0).then_some(g);
     let side = (fx != 0.0 || fy != 0.0).then_some([fx, fy]);
-    if (gravity.is_some() || side.is_some()) && cf.drive.initial_orbit == InitialOrbitName::Steady
-    {
+    if (gravity.is_some() || side.is_some()) && cf.drive.initial_orbit == InitialOrbitName::Steady {
         return c.fail(
             "drive.initial_orbit",
             "\"steady\"",

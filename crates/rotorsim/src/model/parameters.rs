@@ -146,7 +146,10 @@ impl RotorParameters {
                 s.cyy_n_s_per_m,
             ),
             None => {
-                let (k, c) = (self.lateral_stiffness_n_per_m, self.lateral_damping_n_s_per_m);
+                let (k, c) = (
+                    self.lateral_stiffness_n_per_m,
+                    self.lateral_damping_n_s_per_m,
+                );
                 (k, k, c, c)
             }
         }

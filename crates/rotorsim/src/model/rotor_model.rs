@@ -179,7 +179,9 @@ impl Model for RotorSystem {
             friction.abs(),
             contact.unwrap_or(0.0),
             fluid.unwrap_or(0.0).abs(),
-            potential.map_or(0.0, |v| (v - self.eom.external_potential_j(&[0.0; 4])).abs()),
+            potential.map_or(0.0, |v| {
+                (v - self.eom.external_potential_j(&[0.0; 4])).abs()
+            }),
         ]
         .into_iter()
         .fold(0.0, f64::max);

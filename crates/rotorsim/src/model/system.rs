@@ -194,11 +194,9 @@ impl RotorSystem {
     /// Sets the contact mode from the state: closed when the deflection reaches the clearance
     /// (for a run that starts from a state other than rest).
     pub fn set_contact_from_state(&mut self, y: &[f64]) {
-        let plain = self
-            .eom
-            .params
-            .stator
-            .is_some_and(|s| s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None);
+        let plain = self.eom.params.stator.is_some_and(|s| {
+            s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None
+        });
         if plain || self.eom.params.stator.is_none() {
             let r = y[state::X].hypot(y[state::Y]);
             self.contact_closed = self.eom.params.stator.is_some_and(|s| r >= s.clearance_m);
@@ -389,10 +387,12 @@ impl OdeSystem for RotorSystem {
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
         let r = (y[state::X] * y[state::X] + y[state::Y] * y[state::Y]).sqrt();
         let (contact, runaway) = match &self.eom.params.stator {
-            Some(s) if s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None => (
-                r - s.clearance_m,
-                r - self.runaway_clearance_multiple * s.clearance_m,
-            ),
+            Some(s) if s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None => {
+                (
+                    r - s.clearance_m,
+                    r - self.runaway_clearance_multiple * s.clearance_m,
+                )
+            }
             Some(s) => (
                 self.contact_switching(y),
                 self.stator_radius_m(y) - self.runaway_clearance_multiple * s.clearance_m,
