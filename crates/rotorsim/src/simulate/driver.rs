@@ -263,6 +263,7 @@ pub fn run_model<M: Model>(
                                 sink.contact(&rec)?;
                             }
                         }
+                        model.contact_switched(stator, &mut buf);
                         integ.restart(&*model, t, &buf);
                     }
                     EventRole::RadiusRate { .. } if ev.direction == Direction::Falling => {
@@ -270,7 +271,8 @@ pub fn run_model<M: Model>(
                         for (i, st) in stators.iter().enumerate() {
                             if model.contact_closed(i) {
                                 let p = model.probe(&buf, st.probe);
-                                contacts[i].deepest(&p, st.clearance_m, st.stiffness_n_per_m);
+                                let pen = model.penetration_m(&buf, i);
+                                contacts[i].deepest(&p, pen, st.stiffness_n_per_m);
                             }
                         }
                     }
@@ -333,7 +335,7 @@ pub fn run_model<M: Model>(
                             let st = &stators[i];
                             c.deepest(
                                 &model.probe(&buf, st.probe),
-                                st.clearance_m,
+                                model.penetration_m(&buf, i),
                                 st.stiffness_n_per_m,
                             );
                         }
@@ -395,7 +397,8 @@ pub fn run_model<M: Model>(
         // dry whip is pressing into the stator): the stop state counts in the maxima.
         if model.contact_closed(i) {
             let p = model.probe(&buf, st.probe);
-            contacts[i].deepest(&p, st.clearance_m, st.stiffness_n_per_m);
+            let pen = model.penetration_m(&buf, i);
+            contacts[i].deepest(&p, pen, st.stiffness_n_per_m);
         }
         if let Some(mut rec) = contacts[i].open.take() {
             rec.end_s = t_final;
