@@ -16,6 +16,7 @@ pub mod modes;
 pub mod rotor;
 pub mod shaft;
 pub mod static_deflection;
+pub mod transient;
 
 pub use bearing::{Bearing, BearingLaw, Coefficients};
 pub use disk::{Disk, DiskGeometry, Motor, PointMass};

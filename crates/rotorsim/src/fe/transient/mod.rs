@@ -1,0 +1,346 @@
+//! The start-up transient of a finite-element rotor: the rotor angle theta driven by the motor,
+//! the shaft's lateral, tilt and torsional DOFs (modally reduced or in full), the exact
+//! rotation of each disk's unbalance at theta + psi_node, gyroscopic moments at each node's
+//! spin theta' + psi_node', speed-dependent bearings and elastic rub with friction at any
+//! node. The derivation is in docs/fe_transient.md; [`FeTransient`] implements
+//! [`crate::interface::Model`] in `model.rs`, so the generic driver runs it.
+//!
+//! State: [theta, eta (m), theta', eta' (m), motor work, bearing dissipation, torsional
+//! dissipation, bearing (cross-coupling) work, friction work], with q = Phi eta the physical
+//! DOFs (see [`basis`]).
+
+pub mod basis;
+mod equations;
+mod model;
+
+pub use basis::{Basis, BasisError, Reduction};
+pub use equations::Forces;
+
+use super::dof;
+use super::rotor::{FeRotor, RotorDescription};
+use crate::interface::{ProbeInfo, StatorInfo};
+use crate::model::{Drive, DrivePhase, Stator};
+
+/// A stator at a node.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeStator {
+    /// Node it surrounds.
+    pub node: usize,
+    /// Contact radius R_D: the lever arm of the friction (m).
+    pub contact_radius_m: f64,
+    /// Clearance, stiffness, friction coefficient and law.
+    pub stator: Stator,
+}
+
+/// What the transient model is built from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransientSpec {
+    /// The rotor.
+    pub rotor: RotorDescription,
+    /// Stators.
+    pub stators: Vec<FeStator>,
+    /// Nodes whose motion is recorded (empty: every disk and stator node).
+    pub probe_nodes: Vec<usize>,
+    /// The motor's drive (torque on theta). A prescribed rotation is not supported yet.
+    pub drive: Drive,
+    /// The reduction of the shaft's coordinates.
+    pub reduction: Reduction,
+    /// Runaway radius as a multiple of the clearance.
+    pub runaway_clearance_multiple: f64,
+}
+
+/// Why a transient model could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TransientError {
+    /// The basis failed.
+    #[error(transparent)]
+    Basis(#[from] BasisError),
+    /// A drive the finite-element transient does not support.
+    #[error("drive.profile = \"prescribed-speed\" is not supported for finite-element rotors yet: use a torque drive (ramp, cycloid, ...)")]
+    PrescribedSpeed,
+}
+
+/// The physical DOFs (positions in q) of a node's lateral motion and torsion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Site {
+    pub(crate) node: usize,
+    pub(crate) ix: usize,
+    pub(crate) iy: usize,
+    /// None when the node's torsion is the reference (node 0 of a rotor without motor).
+    pub(crate) ipsi: Option<usize>,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct Unbalance {
+    pub(crate) site: Site,
+    pub(crate) u_kg_m: f64,
+    pub(crate) phase_rad: f64,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct SpeedBearing {
+    pub(crate) site: Site,
+    pub(crate) bearing: super::bearing::Bearing,
+}
+
+/// The finite-element start-up model.
+#[derive(Debug, Clone)]
+pub struct FeTransient {
+    pub(crate) basis: Basis,
+    /// Total polar inertia J = s^T M s (rad-rigid rotation of everything) (kg m^2).
+    pub(crate) j_total: f64,
+    /// Phi^T M_q Phi (m x m).
+    pub(crate) mass_r: Vec<f64>,
+    /// Phi^T M_q s: inertial coupling of theta with the torsional DOFs.
+    pub(crate) coupling_r: Vec<f64>,
+    /// Phi^T K_sym Phi of the constant stiffness.
+    pub(crate) stiff_r: Vec<f64>,
+    /// Phi^T K_skew Phi of the constant stiffness (bearing cross-coupling).
+    pub(crate) skew_r: Vec<f64>,
+    /// Phi^T C Phi restricted to lateral (and tilt) DOFs, constant part.
+    pub(crate) damp_lat_r: Vec<f64>,
+    /// Phi^T C Phi restricted to torsional DOFs.
+    pub(crate) damp_tor_r: Vec<f64>,
+    /// Nonzeros of G on q: (i, j, G_ij).
+    pub(crate) gyro: Vec<(usize, usize, f64)>,
+    /// The q positions G touches, and for each the q position of its node's torsion.
+    pub(crate) gyro_dofs: Vec<(usize, Option<usize>)>,
+    pub(crate) unbalances: Vec<Unbalance>,
+    pub(crate) speed_bearings: Vec<SpeedBearing>,
+    pub(crate) stator_sites: Vec<Site>,
+    pub(crate) fe_stators: Vec<FeStator>,
+    pub(crate) probe_sites: Vec<Site>,
+    pub(crate) drive: Drive,
+    pub(crate) drive_phase: DrivePhase,
+    pub(crate) closed: Vec<bool>,
+    pub(crate) runaway_clearance_multiple: f64,
+    pub(crate) probes: Vec<ProbeInfo>,
+    pub(crate) stators: Vec<StatorInfo>,
+    pub(crate) psi_max_rad: f64,
+    pub(crate) poincare_section_rad: Option<f64>,
+}
+
+/// Total polar inertia of a rotor turning rigidly (motor included) (kg m^2): the J_rb of the
+/// inverse-dynamics drive.
+pub fn rigid_inertia_kg_m2(rotor: &FeRotor) -> f64 {
+    let tors: Vec<usize> = (0..rotor.dofs())
+        .filter(|&i| rotor.is_torsional(i))
+        .collect();
+    let m = rotor.mass();
+    tors.iter()
+        .map(|&i| tors.iter().map(|&j| m[(i, j)]).sum::<f64>())
+        .sum()
+}
+
+impl FeTransient {
+    /// Assembles the model.
+    pub fn new(spec: TransientSpec) -> Result<Self, TransientError> {
+        if matches!(spec.drive, Drive::PrescribedSpeed { .. }) {
+            return Err(TransientError::PrescribedSpeed);
+        }
+        let rotor = FeRotor::new(spec.rotor.clone());
+        let n_fe = rotor.dofs();
+        let speed_dep: Vec<&super::bearing::Bearing> = spec
+            .rotor
+            .bearings
+            .iter()
+            .filter(|b| b.depends_on_speed())
+            .collect();
+        let k_rest = rotor.stiffness(0.0);
+        let basis = basis::build(&rotor, &k_rest, spec.reduction)?;
+        // Constant parts: remove the speed-dependent bearings' coefficients at rest.
+        let mut k_const = k_rest;
+        let mut c_const = rotor.damping(0.0);
+        for b in &speed_dep {
+            let c = b.coefficients(0.0);
+            let (ks, cs) = (c.stiffness(), c.damping());
+            let idx = [dof::index(b.node, dof::X), dof::index(b.node, dof::Y)];
+            for i in 0..2 {
+                for j in 0..2 {
+                    k_const[(idx[i], idx[j])] -= ks[i][j];
+                    c_const[(idx[i], idx[j])] -= cs[i][j];
+                }
+            }
+        }
+        let keep = basis.keep.clone();
+        let n = keep.len();
+        let kq = basis::restrict(&k_const, &keep);
+        let (mut ksym, mut kskew) = (vec![0.0; n * n], vec![0.0; n * n]);
+        for i in 0..n {
+            for j in 0..n {
+                ksym[i * n + j] = 0.5 * (kq[i * n + j] + kq[j * n + i]);
+                kskew[i * n + j] = 0.5 * (kq[i * n + j] - kq[j * n + i]);
+            }
+        }
+        let cq = basis::restrict(&c_const, &keep);
+        let nodes = rotor.nodes();
+        let tors_q: Vec<bool> = keep.iter().map(|&k| dof::is_torsional(k, nodes)).collect();
+        let (mut clat, mut ctor) = (vec![0.0; n * n], vec![0.0; n * n]);
+        for i in 0..n {
+            for j in 0..n {
+                match (tors_q[i], tors_q[j]) {
+                    (false, false) => clat[i * n + j] = cq[i * n + j],
+                    (true, true) => ctor[i * n + j] = cq[i * n + j],
+                    // No FE element couples lateral with torsional damping; such a term
+                    // would be counted with the torsional damping.
+                    _ => ctor[i * n + j] = cq[i * n + j],
+                }
+            }
+        }
+        let mq = basis::restrict(rotor.mass(), &keep);
+        // s: 1 on every torsional FE DOF (the reference included); coupling b = P^T M s.
+        let s: Vec<f64> = (0..n_fe)
+            .map(|i| f64::from(u8::from(rotor.is_torsional(i))))
+            .collect();
+        let m = rotor.mass();
+        let b: Vec<f64> = keep
+            .iter()
+            .map(|&k| (0..n_fe).map(|j| m[(k, j)] * s[j]).sum())
+            .collect();
+        let j_total = rigid_inertia_kg_m2(&rotor);
+        let g = rotor.gyroscopic();
+        let mut gyro = Vec::new();
+        let mut touched = Vec::new();
+        for (i, &ki) in keep.iter().enumerate() {
+            for (j, &kj) in keep.iter().enumerate() {
+                let v = g[(ki, kj)];
+                if v != 0.0 {
+                    gyro.push((i, j, v));
+                    touched.push(i);
+                    touched.push(j);
+                }
+            }
+        }
+        touched.sort_unstable();
+        touched.dedup();
+        let site = |node: usize| Site {
+            node,
+            ix: basis.q_index(dof::index(node, dof::X)).unwrap_or(0),
+            iy: basis.q_index(dof::index(node, dof::Y)).unwrap_or(0),
+            ipsi: basis.q_index(dof::index(node, dof::TORSION)),
+        };
+        let gyro_dofs = touched
+            .iter()
+            .map(|&i| (i, site(keep[i] / dof::DOFS_PER_NODE).ipsi))
+            .collect();
+        let unbalances = spec
+            .rotor
+            .disks
+            .iter()
+            .filter(|d| d.unbalance_kg_m != 0.0)
+            .map(|d| Unbalance {
+                site: site(d.node),
+                u_kg_m: d.unbalance_kg_m,
+                phase_rad: d.unbalance_phase_rad,
+            })
+            .collect();
+        let speed_bearings = speed_dep
+            .iter()
+            .map(|b| SpeedBearing {
+                site: site(b.node),
+                bearing: (*b).clone(),
+            })
+            .collect();
+        let stator_sites: Vec<Site> = spec.stators.iter().map(|s| site(s.node)).collect();
+        let mut probe_nodes = spec.probe_nodes.clone();
+        if probe_nodes.is_empty() {
+            probe_nodes.extend(spec.rotor.disks.iter().map(|d| d.node));
+            probe_nodes.extend(spec.stators.iter().map(|s| s.node));
+            if probe_nodes.is_empty() {
+                probe_nodes.push(nodes / 2);
+            }
+        }
+        let mut seen = Vec::new();
+        probe_nodes.retain(|n| {
+            let fresh = !seen.contains(n);
+            seen.push(*n);
+            fresh
+        });
+        let probe_sites: Vec<Site> = probe_nodes.iter().map(|&n| site(n)).collect();
+        let probes = probe_nodes
+            .iter()
+            .map(|n| ProbeInfo {
+                label: format!("node{n}"),
+            })
+            .collect();
+        let stators = spec
+            .stators
+            .iter()
+            .enumerate()
+            .map(|(i, s)| StatorInfo {
+                label: format!("stator{i}_node{}", s.node),
+                probe: probe_nodes.iter().position(|&n| n == s.node).unwrap_or(0),
+                clearance_m: s.stator.clearance_m,
+                stiffness_n_per_m: s.stator.stiffness_n_per_m,
+            })
+            .collect();
+        let drive_phase = spec.drive.phase_at(0.0);
+        Ok(Self {
+            mass_r: basis.project(&mq),
+            coupling_r: basis.project_vector(&b),
+            stiff_r: basis.project(&ksym),
+            skew_r: basis.project(&kskew),
+            damp_lat_r: basis.project(&clat),
+            damp_tor_r: basis.project(&ctor),
+            basis,
+            j_total,
+            gyro,
+            gyro_dofs,
+            unbalances,
+            speed_bearings,
+            stator_sites,
+            closed: vec![false; spec.stators.len()],
+            fe_stators: spec.stators,
+            probe_sites,
+            drive: spec.drive,
+            drive_phase,
+            runaway_clearance_multiple: spec.runaway_clearance_multiple,
+            probes,
+            stators,
+            psi_max_rad: 0.0,
+            poincare_section_rad: None,
+        })
+    }
+
+    /// Number of reduced coordinates m.
+    pub fn coordinates(&self) -> usize {
+        self.basis.m
+    }
+
+    /// The basis (its modes' frequencies, the full model's highest frequency).
+    pub fn basis(&self) -> &Basis {
+        &self.basis
+    }
+
+    /// Total polar inertia (kg m^2).
+    pub fn rigid_inertia_kg_m2(&self) -> f64 {
+        self.j_total
+    }
+
+    /// Integrator options for this state layout: rtol, and absolute tolerances of rtol times
+    /// 1 rad (theta), 1 rad/s (theta'), for each reduced coordinate the value giving 1e-6 m
+    /// or 1e-6 rad at its largest physical component (its rate that times its frequency),
+    /// 1e-6 J for the audit.
+    pub fn ode_options(&self, rtol: f64) -> ode::Options {
+        let m = self.basis.m;
+        let mut atol = vec![1e-6; 2 * (m + 1) + model::AUDIT_LEN];
+        atol[0] = 1.0;
+        atol[m + 1] = 1.0;
+        for j in 0..m {
+            let biggest = (0..self.basis.nq())
+                .map(|i| self.basis.row(i)[j].abs())
+                .fold(0.0, f64::max)
+                .max(1e-300);
+            atol[1 + j] = 1e-6 / biggest;
+            atol[m + 2 + j] = 1e-6 / biggest * self.basis.frequencies_rad_s[j].max(1.0);
+        }
+        for a in &mut atol {
+            *a *= rtol;
+        }
+        ode::Options {
+            rtol,
+            atol: ode::AbsTol::PerComponent(atol),
+            ..ode::Options::default()
+        }
+    }
+}

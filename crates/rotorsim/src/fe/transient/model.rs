@@ -1,0 +1,220 @@
+//! [`FeTransient`] as a [`Model`]: its switching functions, records and energy audit.
+//!
+//! Switching functions, in order: per stator the penetration R - Delta at its node, per
+//! stator the runaway R - (multiple) Delta, per probe R R' (exact maxima), per probe psi'
+//! (torsional extrema), and the Poincare section sin(theta - theta_section).
+
+use super::FeTransient;
+use crate::interface::{Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeState, StatorInfo};
+use crate::units::rad_s_to_rpm;
+use ode::OdeSystem;
+
+/// Audit slots after the coordinates: motor work, bearing dissipation, torsional
+/// dissipation, bearing stiffness (cross-coupling) work, friction work.
+pub(crate) const AUDIT_LEN: usize = 5;
+
+impl FeTransient {
+    fn audit_index(&self) -> usize {
+        2 * self.basis.m + 2
+    }
+}
+
+impl OdeSystem for FeTransient {
+    fn dimension(&self) -> usize {
+        self.audit_index() + AUDIT_LEN
+    }
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        self.evaluate(t, y, Some(d));
+    }
+    fn event_count(&self) -> usize {
+        2 * self.fe_stators.len() + 2 * self.probe_sites.len() + 1
+    }
+    fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
+        let ns = self.fe_stators.len();
+        let np = self.probe_sites.len();
+        for (k, st) in self.fe_stators.iter().enumerate() {
+            let nm = self.node_motion(y, &self.stator_sites[k]);
+            let r = nm.x.hypot(nm.y);
+            g[k] = r - st.stator.clearance_m;
+            g[ns + k] = r - self.runaway_clearance_multiple * st.stator.clearance_m;
+        }
+        for (p, s) in self.probe_sites.iter().enumerate() {
+            let nm = self.node_motion(y, s);
+            g[2 * ns + p] = nm.x * nm.xd + nm.y * nm.yd;
+            g[2 * ns + np + p] = nm.psid;
+        }
+        g[2 * ns + 2 * np] = self.poincare_section_rad.map_or(-1.0, |s| (y[0] - s).sin());
+    }
+    fn coupled_dimension(&self) -> usize {
+        self.audit_index()
+    }
+}
+
+impl Model for FeTransient {
+    fn initial_state(&self) -> Vec<f64> {
+        let mut y = vec![0.0; self.dimension()];
+        y[self.basis.m + 1] = self.drive.initial_speed_rad_s();
+        y
+    }
+    fn audit_start(&self) -> usize {
+        self.audit_index()
+    }
+    fn rotor_angle_rad(&self, y: &[f64]) -> f64 {
+        y[0]
+    }
+    fn speed_rad_s(&self, y: &[f64]) -> f64 {
+        y[self.basis.m + 1]
+    }
+    fn probes(&self) -> &[ProbeInfo] {
+        &self.probes
+    }
+    fn probe(&self, y: &[f64], probe: usize) -> ProbeState {
+        let nm = self.node_motion(y, &self.probe_sites[probe]);
+        ProbeState {
+            x_m: nm.x,
+            y_m: nm.y,
+            x_dot_m_s: nm.xd,
+            y_dot_m_s: nm.yd,
+            spin_rad_s: self.speed_rad_s(y) + nm.psid,
+            psi_rad: nm.psi,
+        }
+    }
+    fn stators(&self) -> &[StatorInfo] {
+        &self.stators
+    }
+    fn contact_closed(&self, stator: usize) -> bool {
+        self.closed[stator]
+    }
+    fn set_contact(&mut self, stator: usize, closed: bool) {
+        self.closed[stator] = closed;
+    }
+    fn set_contacts_from_state(&mut self, y: &[f64]) {
+        for k in 0..self.fe_stators.len() {
+            let nm = self.node_motion(y, &self.stator_sites[k]);
+            self.closed[k] = nm.x.hypot(nm.y) >= self.fe_stators[k].stator.clearance_m;
+        }
+    }
+    fn normal_force_n(&self, y: &[f64], stator: usize) -> f64 {
+        if !self.closed[stator] {
+            return 0.0;
+        }
+        let st = &self.fe_stators[stator].stator;
+        let nm = self.node_motion(y, &self.stator_sites[stator]);
+        st.stiffness_n_per_m * (nm.x.hypot(nm.y) - st.clearance_m)
+    }
+    fn event_role(&self, index: usize) -> EventRole {
+        let ns = self.fe_stators.len();
+        let np = self.probe_sites.len();
+        if index < ns {
+            EventRole::Contact { stator: index }
+        } else if index < 2 * ns {
+            EventRole::Runaway { stator: index - ns }
+        } else if index < 2 * ns + np {
+            EventRole::RadiusRate {
+                probe: index - 2 * ns,
+            }
+        } else if index < 2 * ns + 2 * np {
+            EventRole::TorsionRate
+        } else if self.poincare_section_rad.is_some() {
+            EventRole::Section
+        } else {
+            EventRole::Other
+        }
+    }
+    fn set_section(&mut self, angle_rad: Option<f64>) {
+        self.poincare_section_rad = angle_rad;
+    }
+    fn breakpoints_s(&self) -> Vec<f64> {
+        self.drive.breakpoints_s()
+    }
+    fn enter_phase(&mut self, t_s: f64) {
+        self.drive_phase = self.drive.phase_after(t_s);
+    }
+    fn mechanical_energy_j(&self, y: &[f64]) -> f64 {
+        self.kinetic_energy_j(y).0 + self.strain_energy_j(y)
+    }
+    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit {
+        let (kinetic, deflection_kinetic) = self.kinetic_energy_j(y);
+        let strain = self.strain_energy_j(y);
+        let a = self.audit_index();
+        let (motor, bearing, torsional, cross, friction) =
+            (y[a], y[a + 1], y[a + 2], y[a + 3], y[a + 4]);
+        let residual =
+            kinetic + strain - initial_j - (motor - bearing - torsional + cross + friction);
+        let vibration_scale = [
+            deflection_kinetic,
+            strain,
+            bearing,
+            torsional,
+            cross.abs(),
+            friction.abs(),
+        ]
+        .into_iter()
+        .fold(0.0, f64::max);
+        EnergyAudit {
+            initial_j,
+            motor_work_j: motor,
+            kinetic_j: kinetic,
+            strain_j: strain,
+            dissipated_j: bearing + torsional,
+            bearing_dissipated_j: bearing,
+            torsional_dissipated_j: torsional,
+            cross_coupling_work_j: cross,
+            friction_work_j: friction,
+            load_work_j: None,
+            residual_j: residual,
+            vibration_scale_j: vibration_scale,
+        }
+    }
+    fn columns(&self) -> Vec<Column> {
+        let mut c = vec![
+            Column::real("t_s"),
+            Column::real("theta_rad"),
+            Column::real("speed_rpm"),
+            Column::real("motor_torque_nm"),
+        ];
+        for p in &self.probes {
+            let l = &p.label;
+            c.push(Column::real(format!("x_{l}_m")));
+            c.push(Column::real(format!("y_{l}_m")));
+            c.push(Column::real(format!("r_{l}_m")));
+            c.push(Column::real(format!("psi_{l}_rad")));
+        }
+        for s in &self.stators {
+            let l = &s.label;
+            c.push(Column::flag(format!("in_contact_{l}")));
+            c.push(Column::real(format!("normal_force_{l}_n")));
+            c.push(Column::real(format!("friction_torque_{l}_nm")));
+        }
+        c
+    }
+    fn record(&self, t: f64, y: &[f64], row: &mut [f64]) {
+        let f = self.evaluate(t, y, None);
+        row[0] = t;
+        row[1] = y[0];
+        row[2] = rad_s_to_rpm(self.speed_rad_s(y));
+        row[3] = f.motor_torque_nm;
+        let mut k = 4;
+        for s in &self.probe_sites {
+            let nm = self.node_motion(y, s);
+            row[k..k + 4].copy_from_slice(&[nm.x, nm.y, nm.x.hypot(nm.y), nm.psi]);
+            k += 4;
+        }
+        for (i, c) in f.contacts.iter().enumerate() {
+            row[k] = f64::from(u8::from(self.closed[i]));
+            row[k + 1] = c.normal_n;
+            row[k + 2] = c.friction_torque_nm;
+            k += 3;
+        }
+    }
+    fn observe(&mut self, _t: f64, y: &[f64]) {
+        for i in 0..self.probe_sites.len() {
+            let s = self.probe_sites[i];
+            self.psi_max_rad = self.psi_max_rad.max(self.node_motion(y, &s).psi.abs());
+        }
+    }
+    fn reported_state(&self, y: &[f64]) -> Vec<f64> {
+        let m = self.basis.m;
+        vec![y[0], y[m + 1]]
+    }
+}

@@ -1,0 +1,147 @@
+//! The finite-element start-up transient against independent numbers: the paper's rotor as a
+//! finite-element case (examples/rotors/jeffcott-fe.toml) against the 4-DOF model in its
+//! exact-rotation formulation (fig8 without rub, fig9 with the stator), the energy balance,
+//! and the modal reduction against the full-order model.
+
+use rotorsim::case::{load_any_case_file, paper_case, AnyCaseFile, Case, FeCase, FormulationName};
+use rotorsim::fe::transient::{FeStator, FeTransient, Reduction, TransientSpec};
+use rotorsim::fe::RotorDescription;
+use rotorsim::model::{Drive, FrictionLaw, SpeedProfile, Stator};
+use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult, RunSettings};
+use rotorsim::units::rpm_to_rad_s;
+use std::path::PathBuf;
+
+fn example(name: &str) -> RotorDescription {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/rotors")
+        .join(name);
+    match load_any_case_file(&path).expect("reads") {
+        AnyCaseFile::FiniteElement(f) => FeCase::from_file(&f, name).expect("valid").rotor,
+        AnyCaseFile::FourDof(_) => panic!("not a finite-element case"),
+    }
+}
+
+fn ramp(j: f64) -> Drive {
+    Drive::InverseDynamics {
+        profile: SpeedProfile::Ramp {
+            initial_rad_s: 0.0,
+            target_rad_s: rpm_to_rad_s(10_000.0),
+            ramp_time_s: 20.0,
+        },
+        rigid_inertia_kg_m2: j,
+    }
+}
+
+fn paper_stator(clearance_m: f64) -> FeStator {
+    FeStator {
+        node: 4,
+        contact_radius_m: 0.15,
+        stator: Stator {
+            clearance_m,
+            stiffness_n_per_m: 5e8,
+            friction_coefficient: 0.2,
+            friction_law: FrictionLaw::Paper,
+        },
+    }
+}
+
+fn run_fe(
+    rotor: RotorDescription,
+    stators: Vec<FeStator>,
+    reduction: Reduction,
+    end_time_s: f64,
+    rtol: f64,
+) -> (RunResult, MemorySink, usize) {
+    let probe = FeTransient::new(TransientSpec {
+        rotor: rotor.clone(),
+        stators: Vec::new(),
+        probe_nodes: vec![4],
+        drive: ramp(1.0),
+        reduction,
+        runaway_clearance_multiple: 3.0,
+    })
+    .expect("model");
+    let j = probe.rigid_inertia_kg_m2();
+    let mut model = FeTransient::new(TransientSpec {
+        rotor,
+        stators,
+        probe_nodes: vec![4],
+        drive: ramp(j),
+        reduction,
+        runaway_clearance_multiple: 3.0,
+    })
+    .expect("model");
+    let settings = RunSettings {
+        name: "jeffcott-fe".into(),
+        method: ode::Method::Dop853,
+        options: model.ode_options(rtol),
+        end_time_s,
+        output_step_s: 1e-3,
+        runaway_clearance_multiple: 3.0,
+        dry_whip_contact_s: 0.02,
+        warnings: Vec::new(),
+    };
+    let mut sink = MemorySink::default();
+    let m = model.coordinates();
+    let r = run_model(&mut model, &settings, &mut sink, RunControl::default()).expect("run");
+    (r, sink, m)
+}
+
+fn run_4dof(name: &str) -> RunResult {
+    let mut cf = paper_case(name).expect("paper case");
+    cf.formulation = FormulationName::ExactRotation;
+    let case = Case::from_file(&cf, "built-in").expect("valid");
+    let mut sink = MemorySink::default();
+    rotorsim::simulate::run(&case, &mut sink, RunControl::default()).expect("run")
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn jeffcott_fe_startup_reproduces_the_4dof_fig8_exact_rotation() {
+    let reference = run_4dof("fig8-torsion-stiff").summary;
+    let (r, _, m) = run_fe(
+        example("jeffcott-fe.toml"),
+        Vec::new(),
+        Reduction::Modal {
+            cutoff_rad_s: 10_000.0,
+        },
+        20.0,
+        1e-9,
+    );
+    let s = &r.summary;
+    println!(
+        "FE ({m} coords): R_max {:e} at {} rpm, psi_max {:e}; 4-DOF: {:e} at {} rpm, psi_max {:e}; steps {} wall {} s",
+        s.r_max_m,
+        s.speed_at_r_max_rpm,
+        s.psi_max_abs_rad,
+        reference.r_max_m,
+        reference.speed_at_r_max_rpm,
+        reference.psi_max_abs_rad,
+        s.solver.steps,
+        s.wall_time_s
+    );
+    assert_eq!(s.outcome, "completed", "{}", s.outcome_description);
+    assert!(rel(s.r_max_m, reference.r_max_m) < 5e-3, "R_max");
+    assert!(
+        rel(s.speed_at_r_max_rpm, reference.speed_at_r_max_rpm) < 5e-3,
+        "speed at R_max"
+    );
+    assert!(
+        rel(s.psi_max_abs_rad, reference.psi_max_abs_rad) < 1e-2,
+        "psi_max"
+    );
+    let e = &s.energy;
+    println!(
+        "energy: residual {:e} J, vibration scale {:e} J, bearing {:e}, torsional {:e}",
+        e.residual_j, e.vibration_scale_j, e.bearing_dissipated_j, e.torsional_dissipated_j
+    );
+    assert!(
+        e.residual_j.abs() < 1e-6 * e.vibration_scale_j,
+        "energy residual {:e} of {:e}",
+        e.residual_j,
+        e.vibration_scale_j
+    );
+}
