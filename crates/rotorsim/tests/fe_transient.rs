@@ -145,3 +145,43 @@ fn jeffcott_fe_startup_reproduces_the_4dof_fig8_exact_rotation() {
         e.vibration_scale_j
     );
 }
+
+#[test]
+fn jeffcott_fe_with_the_fig9_stator_first_touches_when_the_4dof_does() {
+    let reference = run_4dof("fig9-torsion-stiff-rub").summary;
+    let (r, sink, _) = run_fe(
+        example("jeffcott-fe.toml"),
+        vec![paper_stator(1.7e-5)],
+        Reduction::Modal {
+            cutoff_rad_s: 10_000.0,
+        },
+        20.0,
+        1e-9,
+    );
+    let s = &r.summary;
+    let (t_fe, t_ref) = (
+        s.first_contact_time_s.expect("FE contact"),
+        reference.first_contact_time_s.expect("4-DOF contact"),
+    );
+    println!(
+        "first contact FE {t_fe} s, 4-DOF {t_ref} s ({:e} rel); contacts {} vs {}; outcome {} vs {}; residual {:e} of {:e}",
+        rel(t_fe, t_ref),
+        s.contact_count,
+        reference.contact_count,
+        s.outcome,
+        reference.outcome,
+        s.energy.residual_j,
+        s.energy.vibration_scale_j
+    );
+    assert!(rel(t_fe, t_ref) < 1e-3, "first contact {t_fe} vs {t_ref}");
+    assert!(s.contact_count > 1);
+    // The friction slows the rotor: its work is negative and enters the balance.
+    assert!(s.energy.friction_work_j < 0.0);
+    assert!(
+        s.energy.residual_j.abs() < 1e-6 * s.energy.vibration_scale_j,
+        "energy residual {:e} of {:e}",
+        s.energy.residual_j,
+        s.energy.vibration_scale_j
+    );
+    assert!(sink.contacts.iter().all(|c| c.stator == 0));
+}

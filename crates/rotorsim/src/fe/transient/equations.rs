@@ -139,19 +139,19 @@ impl FeTransient {
             // Gyroscopic moments at each node's spin, in the skew form
             // f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) v_j, which does no work.
             if !self.gyro.is_empty() {
-                let n = self.basis.nq();
-                let mut v = vec![0.0; n];
-                let mut om = vec![0.0; n];
-                for &(i, ip) in &self.gyro_dofs {
-                    v[i] = dot(self.basis.row(i), etad);
-                    om[i] = w + ip.map_or(0.0, |p| dot(self.basis.row(p), etad));
+                let nt = self.gyro_dofs.len();
+                let mut v = vec![0.0; nt];
+                let mut om = vec![0.0; nt];
+                for (c, &(i, ip)) in self.gyro_dofs.iter().enumerate() {
+                    v[c] = dot(self.basis.row(i), etad);
+                    om[c] = w + ip.map_or(0.0, |p| dot(self.basis.row(p), etad));
                 }
-                let mut f = vec![0.0; n];
-                for &(i, j, g) in &self.gyro {
-                    f[i] -= 0.5 * g * (om[i] + om[j]) * v[j];
+                let mut f = vec![0.0; nt];
+                for &(ci, cj, g) in &self.gyro {
+                    f[ci] -= 0.5 * g * (om[ci] + om[cj]) * v[cj];
                 }
-                for &(i, _) in &self.gyro_dofs {
-                    add(&mut r, i, f[i]);
+                for (c, &(i, _)) in self.gyro_dofs.iter().enumerate() {
+                    add(&mut r, i, f[c]);
                 }
             }
             // Speed-dependent bearings at the current speed: all of their stiffness force is

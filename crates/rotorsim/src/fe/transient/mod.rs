@@ -101,7 +101,7 @@ pub struct FeTransient {
     pub(crate) damp_lat_r: Vec<f64>,
     /// Phi^T C Phi restricted to torsional DOFs.
     pub(crate) damp_tor_r: Vec<f64>,
-    /// Nonzeros of G on q: (i, j, G_ij).
+    /// Nonzeros of G: (i, j, G_ij), i and j indexing `gyro_dofs`.
     pub(crate) gyro: Vec<(usize, usize, f64)>,
     /// The q positions G touches, and for each the q position of its node's torsion.
     pub(crate) gyro_dofs: Vec<(usize, Option<usize>)>,
@@ -222,6 +222,12 @@ impl FeTransient {
         let gyro_dofs = touched
             .iter()
             .map(|&i| (i, site(keep[i] / dof::DOFS_PER_NODE).ipsi))
+            .collect();
+        // Entries of G by their place in `touched`.
+        let compact = |i: usize| touched.binary_search(&i).unwrap_or(0);
+        let gyro = gyro
+            .into_iter()
+            .map(|(i, j, v)| (compact(i), compact(j), v))
             .collect();
         let unbalances = spec
             .rotor
