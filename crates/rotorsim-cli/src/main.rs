@@ -3,6 +3,7 @@
 mod analysis_commands;
 mod args;
 mod fe_commands;
+mod fe_run_command;
 mod progress;
 mod run_commands;
 

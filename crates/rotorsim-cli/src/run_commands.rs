@@ -11,9 +11,9 @@ use std::process::ExitCode;
 pub(crate) fn check(path: &PathBuf, sets: &[String]) -> anyhow::Result<ExitCode> {
     if let Ok(text) = rotorsim::case::read_case_text(path) {
         if rotorsim::case::is_finite_element_text(&text) {
-            return Ok(match crate::fe_commands::load_fe(path, sets) {
+            return Ok(match crate::fe_run_command::load_fe_run(path, sets) {
                 Ok(case) => {
-                    println!("{}: case `{}` is valid", path.display(), case.name);
+                    println!("{}: case `{}` is valid", path.display(), case.case.name);
                     ExitCode::SUCCESS
                 }
                 Err(e) => {
@@ -39,6 +39,13 @@ pub(crate) fn check(path: &PathBuf, sets: &[String]) -> anyhow::Result<ExitCode>
 }
 
 pub(crate) fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
+    if let Some(path) = args.case.clone() {
+        let fe = rotorsim::case::read_case_text(&path)
+            .is_ok_and(|text| rotorsim::case::is_finite_element_text(&text));
+        if fe {
+            return crate::fe_run_command::run_fe(args, path);
+        }
+    }
     let case = match load(args.case.as_ref(), args.paper_case.as_deref(), &args.sets) {
         Ok(c) => c,
         Err(e) => {

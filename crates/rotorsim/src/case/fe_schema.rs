@@ -29,6 +29,120 @@ pub struct FeCaseFile {
     /// The drive motor and its coupling; omit for none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub motor: Option<MotorEntry>,
+    /// Stators the rotor can rub (start-up transient, `rotorsim run`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub stator: Vec<FeStatorEntry>,
+    /// Nodes whose motion is recorded; default every disk and stator node.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub probe: Vec<ProbeEntry>,
+    /// The drive of the start-up (the 4-DOF schema's `[drive]`); default the paper's ramp.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drive: Option<super::schema::DriveSection>,
+    /// Integration and reduction settings of the start-up.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub solver: Option<FeSolverSection>,
+    /// The stop rules (the 4-DOF schema's `[stop]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop: Option<super::schema::StopSection>,
+}
+
+/// A stator around a node: elastic contact with Coulomb friction.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeStatorEntry {
+    /// Node the stator surrounds.
+    pub node: usize,
+    /// Radius of the rotor at the contact: the friction's lever arm (m).
+    pub contact_radius_m: f64,
+    /// Radial clearance (m); default 1.7e-5.
+    #[serde(default = "default_clearance")]
+    pub clearance_m: f64,
+    /// Radial contact stiffness (N/m); default 5e8.
+    #[serde(default = "default_contact_stiffness")]
+    pub stiffness_n_per_m: f64,
+    /// Friction coefficient (-); default 0.2.
+    #[serde(default = "default_friction")]
+    pub friction_coefficient: f64,
+    /// `sliding` (default) or `paper`, as for the 4-DOF `[stator]`.
+    #[serde(default)]
+    pub friction_law: super::schema::FrictionLawName,
+    /// Width v_eps of the sliding law (m/s); default 1e-3.
+    #[serde(default = "default_sliding_scale")]
+    pub sliding_velocity_scale_m_s: f64,
+}
+
+fn default_clearance() -> f64 {
+    1.7e-5
+}
+fn default_contact_stiffness() -> f64 {
+    5e8
+}
+fn default_friction() -> f64 {
+    0.2
+}
+fn default_sliding_scale() -> f64 {
+    1e-3
+}
+
+/// A recorded node.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProbeEntry {
+    /// The node.
+    pub node: usize,
+}
+
+/// How the shaft's coordinates are reduced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ReductionName {
+    /// The modes (rotor angle held) below `modal_cutoff_rad_s`.
+    #[default]
+    Modal,
+    /// Every finite-element DOF (the reference; slow for stiff shafts).
+    None,
+}
+
+/// Integration settings of a finite-element start-up.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FeSolverSection {
+    /// `dop853` (default), `dopri5` or `abm`.
+    pub method: super::schema::MethodName,
+    /// Relative tolerance (-); default 1e-9.
+    pub rtol: f64,
+    /// Recording interval (s); default 1e-3.
+    pub output_step_s: f64,
+    /// Simulated time (s); default 20.
+    pub end_time_s: f64,
+    /// Largest internal step (s); unlimited when absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_step_s: Option<f64>,
+    /// Samples of each switching function inside every step; default 4.
+    pub event_samples: usize,
+    /// Largest number of internal steps; default 1e8.
+    pub max_steps: u64,
+    /// `modal` (default) or `none`.
+    pub reduction: ReductionName,
+    /// Highest natural frequency (rotor angle held) kept by the modal reduction (rad/s);
+    /// default 10 000.
+    pub modal_cutoff_rad_s: f64,
+}
+
+impl Default for FeSolverSection {
+    fn default() -> Self {
+        Self {
+            method: super::schema::MethodName::Dop853,
+            rtol: 1e-9,
+            output_step_s: 1e-3,
+            end_time_s: 20.0,
+            max_step_s: None,
+            event_samples: 4,
+            max_steps: 100_000_000,
+            reduction: ReductionName::Modal,
+            modal_cutoff_rad_s: 10_000.0,
+        }
+    }
 }
 
 /// The keyword `finite-element`.

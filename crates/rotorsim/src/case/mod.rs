@@ -3,6 +3,7 @@
 
 mod error;
 mod fe_load;
+mod fe_run;
 mod fe_schema;
 mod fe_validate;
 mod load;
@@ -16,9 +17,11 @@ pub use fe_load::{
     apply_fe_overrides, is_finite_element_text, load_any_case_file, parse_fe_case_text,
     AnyCaseFile, FINITE_ELEMENT_MODEL,
 };
+pub use fe_run::FeRun;
 pub use fe_schema::{
-    BearingEntry, CoefficientValue, DiskEntry, FeCaseFile, FiniteElementModel, MaterialEntry,
-    MotorEntry, PointMassEntry, ShaftSection, TamEntry,
+    BearingEntry, CoefficientValue, DiskEntry, FeCaseFile, FeSolverSection, FeStatorEntry,
+    FiniteElementModel, MaterialEntry, MotorEntry, PointMassEntry, ProbeEntry, ReductionName,
+    ShaftSection, TamEntry,
 };
 pub use fe_validate::FeCase;
 pub use load::{apply_overrides, load_case_file, parse_case_text, read_case_text};

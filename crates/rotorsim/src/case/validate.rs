@@ -570,7 +570,11 @@ impl Case {
         })
     }
 
-    fn drive(c: &Check<'_>, cf: &CaseFile, rigid_inertia: f64) -> Result<Drive, CaseError> {
+    pub(super) fn drive(
+        c: &Check<'_>,
+        cf: &CaseFile,
+        rigid_inertia: f64,
+    ) -> Result<Drive, CaseError> {
         let d = &cf.drive;
         let target = c.non_negative("drive.target_speed_rpm", d.target_speed_rpm, "rpm")?;
         let initial = c.non_negative("drive.initial_speed_rpm", d.initial_speed_rpm, "rpm")?;

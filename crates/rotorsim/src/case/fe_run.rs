@@ -1,0 +1,181 @@
+//! The start-up transient of a finite-element case: its `[[stator]]`, `[[probe]]`, `[drive]`,
+//! `[solver]` and `[stop]` checked and turned into a [`TransientSpec`] and the driver's
+//! [`RunSettings`].
+
+use super::error::CaseError;
+use super::fe_schema::ReductionName;
+use super::fe_validate::FeCase;
+use super::schema::{CaseFile, FrictionLawName, MethodName, StopSection};
+use super::validate::{Case, Check};
+use crate::fe::transient::{self, FeStator, FeTransient, Reduction, TransientSpec};
+use crate::fe::FeRotor;
+use crate::model::{FrictionLaw, Stator};
+use crate::simulate::RunSettings;
+
+/// A finite-element case ready for `rotorsim run`.
+#[derive(Debug, Clone)]
+pub struct FeRun {
+    /// The case.
+    pub case: FeCase,
+    /// The model's description.
+    pub spec: TransientSpec,
+    /// The driver's settings (tolerances filled in by [`FeRun::model`]).
+    pub settings: RunSettings,
+}
+
+impl FeRun {
+    /// Checks the transient sections of `case`.
+    pub fn from_case(case: &FeCase) -> Result<Self, CaseError> {
+        let c = Check { file: &case.source };
+        let cf = &case.file;
+        let nodes = case.rotor.shaft.len() + 1;
+        let node = |field: &str, n: usize| -> Result<usize, CaseError> {
+            if n < nodes {
+                Ok(n)
+            } else {
+                c.fail(
+                    field,
+                    n,
+                    &format!("must be a node of the rotor: 0..={}", nodes - 1),
+                )
+            }
+        };
+        let mut stators = Vec::new();
+        for (i, s) in cf.stator.iter().enumerate() {
+            let f = |k: &str| format!("stator[{i}].{k}");
+            stators.push(FeStator {
+                node: node(&f("node"), s.node)?,
+                contact_radius_m: c.positive(&f("contact_radius_m"), s.contact_radius_m, "m")?,
+                stator: Stator {
+                    clearance_m: c.positive(&f("clearance_m"), s.clearance_m, "m")?,
+                    stiffness_n_per_m: c.positive(
+                        &f("stiffness_n_per_m"),
+                        s.stiffness_n_per_m,
+                        "N/m",
+                    )?,
+                    friction_coefficient: c.non_negative(
+                        &f("friction_coefficient"),
+                        s.friction_coefficient,
+                        "-",
+                    )?,
+                    friction_law: match s.friction_law {
+                        FrictionLawName::Paper => FrictionLaw::Paper,
+                        FrictionLawName::Sliding => FrictionLaw::Sliding {
+                            velocity_scale_m_s: c.positive(
+                                &f("sliding_velocity_scale_m_s"),
+                                s.sliding_velocity_scale_m_s,
+                                "m/s",
+                            )?,
+                        },
+                    },
+                },
+            });
+        }
+        let mut probe_nodes = Vec::new();
+        for (i, p) in cf.probe.iter().enumerate() {
+            probe_nodes.push(node(&format!("probe[{i}].node"), p.node)?);
+        }
+        let drive_section = cf.drive.clone().unwrap_or_default();
+        if drive_section.load.is_some() {
+            return c.fail(
+                "drive.load",
+                "given",
+                "a load torque is not supported for finite-element rotors yet",
+            );
+        }
+        let rotor = FeRotor::new(case.rotor.clone());
+        let j = transient::rigid_inertia_kg_m2(&rotor);
+        let four_dof = CaseFile {
+            drive: drive_section,
+            ..CaseFile::default()
+        };
+        let drive = Case::drive(&c, &four_dof, j)?;
+        if matches!(drive, crate::model::Drive::PrescribedSpeed { .. }) {
+            return c.fail(
+                "drive.profile",
+                "\"prescribed-speed\"",
+                "is not supported for finite-element rotors yet: use a torque drive (ramp, cycloid, constant-torque, ...)",
+            );
+        }
+        let s = cf.solver.clone().unwrap_or_default();
+        let method = match s.method {
+            MethodName::Dop853 => ode::Method::Dop853,
+            MethodName::Dopri5 => ode::Method::Dopri5,
+            MethodName::Abm => ode::Method::AdamsPece,
+            MethodName::Rk4 => {
+                return c.fail(
+                    "solver.method",
+                    "\"rk4\"",
+                    "a finite-element start-up needs an adaptive method: dop853, dopri5 or abm",
+                )
+            }
+        };
+        let rtol = c.within("solver.rtol", s.rtol, 1e-14, 1e-2, false, false)?;
+        let end = c.positive("solver.end_time_s", s.end_time_s, "s")?;
+        let dt = c.positive("solver.output_step_s", s.output_step_s, "s")?;
+        if let Some(h) = s.max_step_s {
+            c.positive("solver.max_step_s", h, "s")?;
+        }
+        if s.event_samples == 0 {
+            return c.fail("solver.event_samples", 0, "must be at least 1");
+        }
+        let reduction = match s.reduction {
+            ReductionName::None => Reduction::None,
+            ReductionName::Modal => Reduction::Modal {
+                cutoff_rad_s: c.positive(
+                    "solver.modal_cutoff_rad_s",
+                    s.modal_cutoff_rad_s,
+                    "rad/s",
+                )?,
+            },
+        };
+        let stop = cf.stop.clone().unwrap_or_else(StopSection::default);
+        let runaway = c.positive(
+            "stop.runaway_clearance_multiple",
+            stop.runaway_clearance_multiple,
+            "-",
+        )?;
+        let dry_whip = c.positive("stop.dry_whip_contact_s", stop.dry_whip_contact_s, "s")?;
+        let options = ode::Options {
+            rtol,
+            max_step: s.max_step_s.unwrap_or(f64::INFINITY),
+            event_samples: s.event_samples,
+            max_steps: s.max_steps,
+            ..ode::Options::default()
+        };
+        Ok(Self {
+            case: case.clone(),
+            spec: TransientSpec {
+                rotor: case.rotor.clone(),
+                stators,
+                probe_nodes,
+                drive,
+                reduction,
+                runaway_clearance_multiple: runaway,
+            },
+            settings: RunSettings {
+                name: case.name.clone(),
+                method,
+                options,
+                end_time_s: end,
+                output_step_s: dt,
+                runaway_clearance_multiple: runaway,
+                dry_whip_contact_s: dry_whip,
+                warnings: Vec::new(),
+            },
+        })
+    }
+
+    /// Builds the model, and sets the absolute tolerances for its state layout.
+    pub fn model(&mut self) -> Result<FeTransient, CaseError> {
+        let model = FeTransient::new(self.spec.clone()).map_err(|e| CaseError::Invalid {
+            file: self.case.source.clone(),
+            field: "solver.reduction".into(),
+            value: format!("{:?}", self.spec.reduction),
+            allowed: e.to_string(),
+        })?;
+        let o = model.ode_options(self.settings.options.rtol);
+        self.settings.options.atol = o.atol;
+        Ok(model)
+    }
+}
