@@ -185,3 +185,95 @@ fn jeffcott_fe_with_the_fig9_stator_first_touches_when_the_4dof_does() {
     );
     assert!(sink.contacts.iter().all(|c| c.stator == 0));
 }
+
+/// The two-disk example with a light rub at disk 2 and a 4 s ramp, to just past the first
+/// contacts: the modal reduction converges on the full-order model as the cutoff rises.
+#[test]
+fn modal_reduction_converges_on_the_full_order_model_with_rub() {
+    let stator = FeStator {
+        node: 2,
+        contact_radius_m: 0.14,
+        stator: Stator {
+            clearance_m: 3e-6,
+            stiffness_n_per_m: 1e8,
+            friction_coefficient: 0.1,
+            friction_law: FrictionLaw::Sliding {
+                velocity_scale_m_s: 1e-3,
+            },
+        },
+    };
+    let run = |reduction: Reduction| {
+        let rotor = example("two-disk.toml");
+        let j = FeTransient::new(TransientSpec {
+            rotor: rotor.clone(),
+            stators: Vec::new(),
+            probe_nodes: vec![2, 4],
+            drive: ramp(1.0),
+            reduction: Reduction::None,
+            runaway_clearance_multiple: 3.0,
+        })
+        .expect("model")
+        .rigid_inertia_kg_m2();
+        let drive = Drive::InverseDynamics {
+            profile: SpeedProfile::Ramp {
+                initial_rad_s: 0.0,
+                target_rad_s: rpm_to_rad_s(10_000.0),
+                ramp_time_s: 4.0,
+            },
+            rigid_inertia_kg_m2: j,
+        };
+        let mut model = FeTransient::new(TransientSpec {
+            rotor,
+            stators: vec![stator.clone()],
+            probe_nodes: vec![2, 4],
+            drive,
+            reduction,
+            runaway_clearance_multiple: 3.0,
+        })
+        .expect("model");
+        let settings = RunSettings {
+            name: "two-disk-rub".into(),
+            method: ode::Method::Dop853,
+            options: model.ode_options(1e-9),
+            end_time_s: 0.93,
+            output_step_s: 1e-3,
+            runaway_clearance_multiple: 3.0,
+            dry_whip_contact_s: 0.02,
+            warnings: Vec::new(),
+        };
+        let mut sink = MemorySink::default();
+        let r = run_model(&mut model, &settings, &mut sink, RunControl::default()).expect("run");
+        (r.summary, model.coordinates())
+    };
+    let (full, n) = run(Reduction::None);
+    let t_full = full.first_contact_time_s.expect("contact");
+    let mut errors = Vec::new();
+    for cutoff in [1_000.0, 3_000.0, 10_000.0] {
+        let (s, m) = run(Reduction::Modal {
+            cutoff_rad_s: cutoff,
+        });
+        let e_t = rel(s.first_contact_time_s.expect("contact"), t_full);
+        let e_r = rel(s.probes[1].r_max_m, full.probes[1].r_max_m);
+        println!(
+            "cutoff {cutoff} rad/s: {m} of {n} coordinates, first contact error {e_t:e}, R_max(node4) error {e_r:e}, contacts {} vs {}",
+            s.contact_count, full.contact_count
+        );
+        assert!(
+            s.energy.residual_j.abs() < 1e-6 * s.energy.vibration_scale_j,
+            "energy"
+        );
+        errors.push((e_t, e_r, s.contact_count));
+    }
+    // 1000 rad/s drops the 2nd bending pair's neighbours: an error of order 1e-3 in the
+    // contact time; from 3000 rad/s on it is below 1e-4 and shrinks.
+    assert!(
+        errors[0].0 > errors[1].0 && errors[1].0 > errors[2].0,
+        "{errors:?}"
+    );
+    assert!(errors[2].0 < 2e-5 && errors[2].1 < 2e-4, "{errors:?}");
+    assert_eq!(errors[2].2, full.contact_count);
+    assert!(
+        full.energy.residual_j.abs() < 1e-6 * full.energy.vibration_scale_j,
+        "full-order energy"
+    );
+}
