@@ -19,7 +19,7 @@ pub enum AnyCaseFile {
     /// The paper's 4-DOF rotor (`model` = `lateral-torsional` or `lateral`, or absent).
     FourDof(Box<CaseFile>),
     /// A finite-element rotor (`model = "finite-element"`).
-    FiniteElement(FeCaseFile),
+    FiniteElement(Box<FeCaseFile>),
 }
 
 /// Whether case text selects the finite-element schema (text that is not TOML does not:
@@ -44,7 +44,7 @@ pub fn load_any_case_file(path: &std::path::Path) -> Result<AnyCaseFile, CaseErr
     let file = path.display().to_string();
     let text = read_case_text(path)?;
     if is_finite_element_text(&text) {
-        parse_fe_case_text(&text, &file).map(AnyCaseFile::FiniteElement)
+        parse_fe_case_text(&text, &file).map(|c| AnyCaseFile::FiniteElement(Box::new(c)))
     } else {
         parse_case_text(&text, &file).map(|c| AnyCaseFile::FourDof(Box::new(c)))
     }

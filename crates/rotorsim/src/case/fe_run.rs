@@ -75,7 +75,7 @@ impl FeRun {
         for (i, p) in cf.probe.iter().enumerate() {
             probe_nodes.push(node(&format!("probe[{i}].node"), p.node)?);
         }
-        let drive_section = cf.drive.clone().unwrap_or_default();
+        let drive_section = cf.drive.as_deref().cloned().unwrap_or_default();
         if drive_section.load.is_some() {
             return c.fail(
                 "drive.load",
@@ -97,7 +97,7 @@ impl FeRun {
                 "is not supported for finite-element rotors yet: use a torque drive (ramp, cycloid, constant-torque, ...)",
             );
         }
-        let s = cf.solver.clone().unwrap_or_default();
+        let s = cf.solver.as_deref().cloned().unwrap_or_default();
         let method = match s.method {
             MethodName::Dop853 => ode::Method::Dop853,
             MethodName::Dopri5 => ode::Method::Dopri5,
@@ -129,7 +129,7 @@ impl FeRun {
                 )?,
             },
         };
-        let stop = cf.stop.clone().unwrap_or_else(StopSection::default);
+        let stop: StopSection = cf.stop.clone().unwrap_or_default();
         let runaway = c.positive(
             "stop.runaway_clearance_multiple",
             stop.runaway_clearance_multiple,

@@ -37,10 +37,10 @@ pub struct FeCaseFile {
     pub probe: Vec<ProbeEntry>,
     /// The drive of the start-up (the 4-DOF schema's `[drive]`); default the paper's ramp.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub drive: Option<super::schema::DriveSection>,
+    pub drive: Option<Box<super::schema::DriveSection>>,
     /// Integration and reduction settings of the start-up.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub solver: Option<FeSolverSection>,
+    pub solver: Option<Box<FeSolverSection>>,
     /// The stop rules (the 4-DOF schema's `[stop]`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stop: Option<super::schema::StopSection>,
