@@ -13,6 +13,7 @@ pub mod interface;
 pub mod model;
 pub mod output;
 pub mod simulate;
+pub mod sweep;
 pub mod units;
 pub mod verify;
 

@@ -1,0 +1,234 @@
+//! One run of a sweep: its case from the run index, the run, and its row of the table.
+
+use super::expand::Sweep;
+use super::table::{Cell, ColumnSpec, ColumnType};
+use crate::case::Case;
+use crate::interface::{Column, StatorInfo};
+use crate::simulate::{self, ContactRecord, RecordSink, RunControl, Summary};
+use std::sync::atomic::AtomicBool;
+
+/// The summary's scalars in the table, after `run_id`, the varied values, `outcome` and
+/// `message`: (column, type, value from the summary).
+type Extract = fn(&Summary) -> Cell;
+const SUMMARY_COLUMNS: &[(&str, ColumnType, Extract)] = &[
+    ("stop_time_s", ColumnType::Float, |s| {
+        Cell::Float(s.stop_time_s)
+    }),
+    ("r_max_m", ColumnType::Float, |s| Cell::Float(s.r_max_m)),
+    ("t_at_r_max_s", ColumnType::Float, |s| {
+        Cell::Float(s.t_at_r_max_s)
+    }),
+    ("speed_at_r_max_rpm", ColumnType::Float, |s| {
+        Cell::Float(s.speed_at_r_max_rpm)
+    }),
+    ("contact_count", ColumnType::Int, |s| int(s.contact_count)),
+    ("contact_time_s", ColumnType::Float, |s| {
+        Cell::Float(s.contact_time_s)
+    }),
+    ("first_contact_time_s", ColumnType::Float, |s| {
+        opt(s.first_contact_time_s)
+    }),
+    ("first_contact_speed_rpm", ColumnType::Float, |s| {
+        opt(s.first_contact_speed_rpm)
+    }),
+    ("max_penetration_m", ColumnType::Float, |s| {
+        Cell::Float(s.max_penetration_m)
+    }),
+    ("max_normal_force_n", ColumnType::Float, |s| {
+        Cell::Float(s.max_normal_force_n)
+    }),
+    ("psi_max_abs_rad", ColumnType::Float, |s| {
+        Cell::Float(s.psi_max_abs_rad)
+    }),
+    ("final_speed_rpm", ColumnType::Float, |s| {
+        Cell::Float(s.final_speed_rpm)
+    }),
+    ("energy_motor_work_j", ColumnType::Float, |s| {
+        Cell::Float(s.energy.motor_work_j)
+    }),
+    ("energy_kinetic_j", ColumnType::Float, |s| {
+        Cell::Float(s.energy.kinetic_j)
+    }),
+    ("energy_strain_j", ColumnType::Float, |s| {
+        Cell::Float(s.energy.strain_j)
+    }),
+    ("energy_dissipated_j", ColumnType::Float, |s| {
+        Cell::Float(s.energy.dissipated_j)
+    }),
+    ("energy_cross_coupling_work_j", ColumnType::Float, |s| {
+        Cell::Float(s.energy.cross_coupling_work_j)
+    }),
+    ("energy_friction_work_j", ColumnType::Float, |s| {
+        Cell::Float(s.energy.friction_work_j)
+    }),
+    ("energy_load_work_j", ColumnType::Float, |s| {
+        opt(s.energy.load_work_j)
+    }),
+    ("energy_residual_j", ColumnType::Float, |s| {
+        Cell::Float(s.energy.residual_j)
+    }),
+    ("energy_vibration_scale_j", ColumnType::Float, |s| {
+        Cell::Float(s.energy.vibration_scale_j)
+    }),
+    ("solver_steps", ColumnType::Int, |s| int(s.solver.steps)),
+    ("solver_rejected", ColumnType::Int, |s| {
+        int(s.solver.rejected)
+    }),
+    ("solver_rhs_calls", ColumnType::Int, |s| {
+        int(s.solver.rhs_calls)
+    }),
+    ("solver_events", ColumnType::Int, |s| int(s.solver.events)),
+    (
+        "warnings",
+        ColumnType::Int,
+        |s| int(s.warnings.len() as u64),
+    ),
+    ("wall_time_s", ColumnType::Float, |s| {
+        Cell::Float(s.wall_time_s)
+    }),
+];
+
+/// Columns that measure the machine, not the physics: they differ between reruns.
+pub const WALL_CLOCK_COLUMNS: &[&str] = &["wall_time_s"];
+
+/// Outcome of a point whose case (base plus its values) is not valid.
+pub const INVALID_CASE: &str = "invalid-case";
+/// Outcome of a point whose run panicked (a bug): recorded, the sweep goes on.
+pub const PANIC: &str = "panic";
+
+fn int(v: u64) -> Cell {
+    i64::try_from(v).map_or(Cell::Null, Cell::Int)
+}
+
+fn opt(v: Option<f64>) -> Cell {
+    v.map_or(Cell::Null, Cell::Float)
+}
+
+/// The table's columns for `sweep`: `run_id`, the varied keys, `outcome`, `message`, then
+/// the summary's scalars.
+pub fn columns(sweep: &Sweep) -> Vec<ColumnSpec> {
+    let spec = |name: &str, kind| ColumnSpec {
+        name: name.into(),
+        kind,
+    };
+    let mut cols = vec![spec("run_id", ColumnType::Int)];
+    cols.extend(sweep.parameters.iter().map(|p| spec(&p.key, p.kind)));
+    cols.push(spec("outcome", ColumnType::Text));
+    cols.push(spec("message", ColumnType::Text));
+    cols.extend(SUMMARY_COLUMNS.iter().map(|(n, k, _)| spec(n, *k)));
+    cols
+}
+
+/// The cells of the varied values of run `index`.
+pub fn value_cells(sweep: &Sweep, index: u64) -> Vec<Cell> {
+    sweep
+        .values(index)
+        .into_iter()
+        .map(|v| match v {
+            toml::Value::Integer(i) => Cell::Int(i),
+            toml::Value::Float(f) => Cell::Float(f),
+            toml::Value::Boolean(b) => Cell::Bool(b),
+            toml::Value::String(s) => Cell::Text(s),
+            other => Cell::Text(other.to_string()),
+        })
+        .collect()
+}
+
+/// A sink that keeps nothing: the summary is all a sweep row needs.
+struct NullSink;
+
+impl RecordSink for NullSink {
+    fn begin(&mut self, _: &[Column], _: &[StatorInfo]) -> std::io::Result<()> {
+        Ok(())
+    }
+    fn row(&mut self, _: &[f64]) -> std::io::Result<()> {
+        Ok(())
+    }
+    fn contact(&mut self, _: &ContactRecord) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// What became of one point.
+pub enum PointResult {
+    /// A row for the table (also for a point that failed).
+    Row(Vec<Cell>),
+    /// Interrupted: no row; a resumed sweep runs it again.
+    Interrupted,
+}
+
+/// Runs point `index` of `sweep`. With `keep` a folder, the run's files (time series,
+/// contacts, summary, case) go there. Only a failure to write those files is an error;
+/// an invalid case, a solver failure or a panic is a row.
+pub fn run_point(
+    sweep: &Sweep,
+    index: u64,
+    keep: Option<&std::path::Path>,
+    interrupt: Option<&AtomicBool>,
+) -> Result<PointResult, crate::output::OutputError> {
+    let mut row = vec![Cell::Int(index as i64)];
+    row.extend(value_cells(sweep, index));
+    let source = format!("{} (run {index})", sweep.base_source);
+    let case = crate::case::apply_overrides(&sweep.base, &sweep.sets(index), &source)
+        .and_then(|file| Case::from_file(&file, &source));
+    let case = match case {
+        Ok(c) => c,
+        Err(e) => {
+            row.push(Cell::Text(INVALID_CASE.into()));
+            row.push(Cell::Text(e.to_string()));
+            row.extend(SUMMARY_COLUMNS.iter().map(|_| Cell::Null));
+            return Ok(PointResult::Row(row));
+        }
+    };
+    let control = || RunControl {
+        max_wall_s: sweep.max_wall_s,
+        interrupt,
+        ..RunControl::default()
+    };
+    let outcome = match keep {
+        Some(dir) => {
+            std::fs::create_dir_all(dir).map_err(|source| crate::output::OutputError::Io {
+                path: dir.display().to_string(),
+                source,
+            })?;
+            let mut sink = crate::output::FileSink::create(dir)?;
+            let run = catch(|| simulate::run(&case, &mut sink, control()));
+            if let Some(Ok(result)) = &run {
+                let case_toml = toml::to_string(&case.file).unwrap_or_default();
+                sink.finish(&result.summary, &case_toml)?;
+            }
+            run
+        }
+        None => catch(|| simulate::run(&case, &mut NullSink, control())),
+    };
+    match outcome {
+        Some(Ok(result)) => {
+            let s = &result.summary;
+            if matches!(s.outcome_detail, simulate::Outcome::Interrupted { .. }) {
+                return Ok(PointResult::Interrupted);
+            }
+            row.push(Cell::Text(s.outcome.clone()));
+            row.push(Cell::Text(s.outcome_description.clone()));
+            row.extend(SUMMARY_COLUMNS.iter().map(|(_, _, f)| f(s)));
+        }
+        Some(Err(e)) => {
+            return Err(crate::output::OutputError::Io {
+                path: keep.map(|d| d.display().to_string()).unwrap_or_default(),
+                source: e,
+            })
+        }
+        None => {
+            row.push(Cell::Text(PANIC.into()));
+            row.push(Cell::Text(
+                "the run panicked (a bug in rotorsim; please report it with the sweep file)".into(),
+            ));
+            row.extend(SUMMARY_COLUMNS.iter().map(|_| Cell::Null));
+        }
+    }
+    Ok(PointResult::Row(row))
+}
+
+/// Runs `f`, turning a panic into `None`.
+fn catch<T>(f: impl FnOnce() -> T) -> Option<T> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).ok()
+}

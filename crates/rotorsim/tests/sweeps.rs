@@ -1,0 +1,438 @@
+//! Sweeps: shards merged equal the whole sweep, resume after interruption, a changed sweep
+//! file refused, failing points recorded, Monte Carlo draws independent of the sharding.
+
+use rotorsim::sweep::{self, Cell, ColumnType, Shard, Sweep, SweepError, SweepOptions, Table};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rotorsim-sweeps-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temporary folder");
+    dir
+}
+
+/// fig9 briefly (no contact before 3.5 s), a 3 x 2 grid with a zipped partner, and a
+/// normal draw, 2 samples per grid point: 12 runs.
+const SWEEP: &str = r#"
+[sweep]
+samples = 2
+seed = 11
+[base]
+paper_case = "fig9-torsion-stiff-rub"
+set = { "solver.end_time_s" = 0.2, "solver.output_step_s" = 1e-3 }
+[[parameter]]
+key = "stator.clearance_m"
+values = [1.5e-5, 1.6e-5, 1.7e-5]
+[[parameter]]
+key = "stator.friction_coefficient"
+from = 0.1
+to = 0.3
+steps = 2
+group = "f"
+[[parameter]]
+key = "rotor.torsional_damping_ratio"
+values = [1e-3, 2e-3]
+group = "f"
+[[parameter]]
+key = "rotor.unbalance_mass_kg"
+distribution = "normal"
+mean = 1e-4
+std = 1e-5
+"#;
+
+fn sweep_of(text: &str) -> Sweep {
+    Sweep::from_text(text, Path::new("test-sweep.toml")).expect("a valid sweep file")
+}
+
+fn run(sweep: &Sweep, dir: &Path, shard: Shard) -> sweep::SweepReport {
+    let opts = SweepOptions {
+        out_dir: dir.to_path_buf(),
+        shard,
+        threads: Some(2),
+        ..Default::default()
+    };
+    sweep::run_sweep(sweep, &opts).expect("the sweep runs")
+}
+
+/// The table without its wall-clock columns, which differ between any two runs.
+fn physics(table: &Table) -> Table {
+    let keep: Vec<usize> = (0..table.columns.len())
+        .filter(|&i| !sweep::WALL_CLOCK_COLUMNS.contains(&table.columns[i].name.as_str()))
+        .collect();
+    Table {
+        columns: keep.iter().map(|&i| table.columns[i].clone()).collect(),
+        rows: table
+            .rows
+            .iter()
+            .map(|r| keep.iter().map(|&i| r[i].clone()).collect())
+            .collect(),
+    }
+}
+
+fn read_csv(dir: &Path, table: &Table) -> Table {
+    let text = std::fs::read_to_string(dir.join("sweep.csv")).expect("sweep.csv");
+    Table::from_csv(&text, &table.columns, "sweep.csv").expect("sweep.csv parses")
+}
+
+#[test]
+fn three_shards_merged_equal_the_whole_sweep_row_for_row() {
+    let sweep = sweep_of(SWEEP);
+    assert_eq!(sweep.len(), 12);
+    let root = tmp("shards");
+    let whole = run(&sweep, &root.join("whole"), Shard::default())
+        .table
+        .expect("a table");
+    assert_eq!(whole.rows.len(), 12);
+    let mut dirs = Vec::new();
+    for k in 1..=3 {
+        let dir = root.join(format!("shard-{k}"));
+        let report = run(&sweep, &dir, Shard { k, n: 3 });
+        assert_eq!(report.points, 4, "12 runs in 3 interleaved shards");
+        dirs.push(dir);
+    }
+    // Any order of the folders.
+    dirs.reverse();
+    let merged = sweep::merge(&dirs, &root.join("merged"))
+        .expect("the shards merge")
+        .table;
+    assert_eq!(physics(&merged), physics(&whole));
+    // The files say the same as the tables returned, Parquet with its types.
+    assert_eq!(read_csv(&root.join("merged"), &merged), merged);
+    let parquet = Table::from_parquet(&root.join("merged/sweep.parquet")).expect("sweep.parquet");
+    assert_eq!(parquet, merged);
+    let kind = |name: &str| parquet.columns[parquet.column_index(name).expect(name)].kind;
+    assert_eq!(kind("run_id"), ColumnType::Int);
+    assert_eq!(kind("stator.clearance_m"), ColumnType::Float);
+    assert_eq!(kind("outcome"), ColumnType::Text);
+    assert_eq!(kind("contact_count"), ColumnType::Int);
+    // The grid is in order: the first parameter slowest, the Monte Carlo sample fastest.
+    let c = merged
+        .column_index("stator.clearance_m")
+        .expect("clearance column");
+    let f = merged
+        .column_index("stator.friction_coefficient")
+        .expect("friction column");
+    let z = merged
+        .column_index("rotor.torsional_damping_ratio")
+        .expect("zipped column");
+    assert_eq!(merged.rows[0][c], Cell::Float(1.5e-5));
+    assert_eq!(merged.rows[4][c], Cell::Float(1.6e-5));
+    assert_eq!(merged.rows[2][f], Cell::Float(0.3));
+    assert_eq!(
+        merged.rows[2][z],
+        Cell::Float(2e-3),
+        "a group varies together"
+    );
+    assert!(merged
+        .rows
+        .iter()
+        .all(|r| r[merged.column_index("outcome").expect("outcome")]
+            == Cell::Text("completed".into())));
+
+    // A shard left out, or given twice, is refused.
+    let missing = sweep::merge(&dirs[..2], &root.join("bad"));
+    assert!(
+        matches!(missing, Err(SweepError::Merge(ref m)) if m.contains("missing")),
+        "{missing:?}"
+    );
+    let doubled = sweep::merge(&[dirs[0].clone(), dirs[0].clone()], &root.join("bad"));
+    assert!(
+        matches!(doubled, Err(SweepError::Merge(ref m)) if m.contains("in both")),
+        "{doubled:?}"
+    );
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+#[test]
+fn an_interrupted_sweep_resumed_gives_the_same_table() {
+    let sweep = sweep_of(SWEEP);
+    let root = tmp("resume");
+    let whole = run(&sweep, &root.join("whole"), Shard::default())
+        .table
+        .expect("a table");
+    let dir = root.join("interrupted");
+    let flag = AtomicBool::new(false);
+    // Raise the interruption after the third point, as Ctrl-C would.
+    let progress = |done: usize, _: usize| {
+        if done >= 3 {
+            flag.store(true, Ordering::SeqCst);
+        }
+    };
+    let opts = SweepOptions {
+        out_dir: dir.clone(),
+        threads: Some(1),
+        interrupt: Some(&flag),
+        progress: Some(&progress),
+        ..Default::default()
+    };
+    let first = sweep::run_sweep(&sweep, &opts).expect("the interrupted sweep returns");
+    assert!(first.interrupted);
+    assert!(
+        first.table.is_none() && !dir.join("sweep.csv").exists(),
+        "no table until complete"
+    );
+    assert_eq!(first.ran, 3);
+    let resumed = run(&sweep, &dir, Shard::default());
+    assert_eq!(
+        (resumed.skipped, resumed.ran),
+        (3, 9),
+        "the resumed sweep runs only what is left"
+    );
+    assert_eq!(physics(&resumed.table.expect("a table")), physics(&whole));
+    // A third run has nothing left to do and writes the same table again.
+    let again = run(&sweep, &dir, Shard::default());
+    assert_eq!((again.skipped, again.ran), (12, 0));
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+#[test]
+fn a_changed_sweep_file_is_refused_on_resume() {
+    let root = tmp("changed");
+    let sweep = sweep_of(SWEEP);
+    run(&sweep, &root, Shard::default());
+    let changed = sweep_of(&SWEEP.replace("1.7e-5]", "1.8e-5]"));
+    let opts = SweepOptions {
+        out_dir: root.clone(),
+        ..Default::default()
+    };
+    let refused = sweep::run_sweep(&changed, &opts);
+    assert!(
+        matches!(refused, Err(SweepError::Changed { ref why, .. }) if why.contains("changed")),
+        "{refused:?}"
+    );
+    // Another shard in the same folder is refused too.
+    let other_shard = SweepOptions {
+        out_dir: root.clone(),
+        shard: Shard { k: 1, n: 2 },
+        ..Default::default()
+    };
+    assert!(matches!(
+        sweep::run_sweep(&sweep, &other_shard),
+        Err(SweepError::Changed { .. })
+    ));
+    // --force starts over.
+    let forced = SweepOptions {
+        out_dir: root.clone(),
+        force: true,
+        threads: Some(2),
+        ..Default::default()
+    };
+    let report = sweep::run_sweep(&changed, &forced).expect("forced");
+    assert_eq!((report.skipped, report.ran), (0, 12));
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+#[test]
+fn a_failing_point_is_a_row_not_a_crash() {
+    let text = r#"
+[base]
+paper_case = "fig9-torsion-stiff-rub"
+set = { "solver.end_time_s" = 0.2 }
+[[parameter]]
+key = "stator.clearance_m"
+values = [-1e-5, 1.7e-5]
+[[parameter]]
+key = "solver.max_steps"
+values = [10, 100000000]
+"#;
+    let sweep = sweep_of(text);
+    let root = tmp("failing");
+    let report = run(&sweep, &root, Shard::default());
+    let table = report.table.expect("a table despite the failures");
+    let o = table.column_index("outcome").expect("outcome");
+    let m = table.column_index("message").expect("message");
+    let r = table.column_index("r_max_m").expect("r_max_m");
+    let outcomes: Vec<&Cell> = table.rows.iter().map(|row| &row[o]).collect();
+    let text_cell = |s: &str| Cell::Text(s.into());
+    assert_eq!(
+        outcomes,
+        [
+            &text_cell("invalid-case"),
+            &text_cell("invalid-case"),
+            &text_cell("solver-failure"),
+            &text_cell("completed")
+        ]
+    );
+    assert!(
+        matches!(&table.rows[0][m], Cell::Text(t) if t.contains("clearance")),
+        "{:?}",
+        table.rows[0][m]
+    );
+    assert_eq!(
+        table.rows[0][r],
+        Cell::Null,
+        "an invalid case has no results"
+    );
+    assert!(
+        matches!(&table.rows[2][m], Cell::Text(t) if t.contains("solver failure")),
+        "{:?}",
+        table.rows[2][m]
+    );
+    assert!(
+        matches!(table.rows[2][r], Cell::Float(_)),
+        "a solver failure keeps what it computed"
+    );
+    assert_eq!(
+        report.failed.iter().map(|f| f.0).collect::<Vec<_>>(),
+        [0, 1, 2]
+    );
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+#[test]
+fn monte_carlo_draws_are_equal_across_shard_counts() {
+    let text = r#"
+[sweep]
+samples = 10
+seed = 2024
+[base]
+paper_case = "fig9-torsion-stiff-rub"
+set = { "solver.end_time_s" = 0.02 }
+[[parameter]]
+key = "stator.clearance_m"
+values = [1.5e-5, 1.7e-5]
+[[parameter]]
+key = "stator.friction_coefficient"
+distribution = "uniform"
+low = 0.1
+high = 0.3
+[[parameter]]
+key = "rotor.unbalance_mass_kg"
+distribution = "lognormal"
+mu = -9.2
+sigma = 0.1
+"#;
+    let sweep = sweep_of(text);
+    let root = tmp("draws");
+    let reference = run(&sweep, &root.join("n1"), Shard::default())
+        .table
+        .expect("a table");
+    let params = 1..=3;
+    for n in [2, 3, 7] {
+        let dirs: Vec<PathBuf> = (1..=n).map(|k| root.join(format!("n{n}-{k}"))).collect();
+        for (k, d) in dirs.iter().enumerate() {
+            run(&sweep, d, Shard { k: k as u64 + 1, n });
+        }
+        let merged = sweep::merge(&dirs, &root.join(format!("n{n}")))
+            .expect("merge")
+            .table;
+        for (a, b) in merged.rows.iter().zip(&reference.rows) {
+            assert_eq!(
+                a[params.clone()],
+                b[params.clone()],
+                "run {:?} with {n} shards",
+                a[0]
+            );
+        }
+    }
+    let f = reference
+        .column_index("stator.friction_coefficient")
+        .expect("friction");
+    let mus: Vec<f64> = reference
+        .rows
+        .iter()
+        .map(|r| match r[f] {
+            Cell::Float(x) => x,
+            _ => f64::NAN,
+        })
+        .collect();
+    assert!(mus.iter().all(|&x| (0.1..0.3).contains(&x)), "{mus:?}");
+    let distinct = mus.windows(2).all(|w| (w[0] - w[1]).abs() > 0.0);
+    assert!(distinct, "every run draws its own value");
+    // Another seed draws other values.
+    let reseeded = sweep_of(&text.replace("seed = 2024", "seed = 2025"));
+    let v0 = |s: &Sweep| s.values(0)[1].as_float();
+    assert_ne!(v0(&sweep), v0(&reseeded));
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+#[test]
+fn sweep_files_are_checked_with_the_field_named() {
+    let bad = |text: &str, field: &str| {
+        let e = Sweep::from_text(text, Path::new("s.toml")).expect_err("refused");
+        assert!(e.to_string().contains(field), "{e} should name {field}");
+        assert!(e.is_bad_input());
+    };
+    let base = "[base]\npaper_case = \"fig9-torsion-stiff-rub\"\n";
+    bad(
+        &format!(
+            "{base}[[parameter]]\nkey = \"a\"\nfrom = 0.0\nto = 1.0\nsteps = 3\nscale = \"log\""
+        ),
+        "parameter[0].from",
+    );
+    bad(&format!("{base}[[parameter]]\nkey = \"a\"\nvalues = [1, 2]\ngroup = \"g\"\n[[parameter]]\nkey = \"b\"\nvalues = [1]\ngroup = \"g\""), "parameter[1].group");
+    bad(
+        &format!("{base}[sweep]\nsamples = 4\n[[parameter]]\nkey = \"a\"\nvalues = [1]"),
+        "sweep.samples",
+    );
+    bad(
+        &format!(
+            "{base}[[parameter]]\nkey = \"a\"\ndistribution = \"normal\"\nmean = 1.0\nstd = 1.0"
+        ),
+        "sweep.samples",
+    );
+    bad(
+        &format!("{base}[[parameter]]\nkey = \"a\"\nvalues = [1, \"x\"]"),
+        "parameter[0].values",
+    );
+    bad("[base]\npaper_case = \"nope\"", "base.paper_case");
+    bad(
+        "[base]\npaper_case = \"fig9-torsion-stiff-rub\"\nset = { \"stator.clearance_m\" = -1.0 }",
+        "clearance",
+    );
+    // A log grid's ends are exact and its steps equal ratios.
+    let log = sweep_of(&format!("{base}[[parameter]]\nkey = \"stator.clearance_m\"\nfrom = 1e-6\nto = 1e-4\nsteps = 3\nscale = \"log\""));
+    let v: Vec<f64> = (0..3).filter_map(|i| log.values(i)[0].as_float()).collect();
+    assert_eq!(v[0], 1e-6);
+    assert_eq!(v[2], 1e-4);
+    assert!((v[1] / 1e-5 - 1.0).abs() < 1e-12, "{v:?}");
+}
+
+#[test]
+fn tables_round_trip_through_csv_text_with_commas_quotes_and_gaps() {
+    use rotorsim::sweep::ColumnSpec;
+    let columns = vec![
+        ColumnSpec {
+            name: "run_id".into(),
+            kind: ColumnType::Int,
+        },
+        ColumnSpec {
+            name: "note".into(),
+            kind: ColumnType::Text,
+        },
+        ColumnSpec {
+            name: "x".into(),
+            kind: ColumnType::Float,
+        },
+        ColumnSpec {
+            name: "flag".into(),
+            kind: ColumnType::Bool,
+        },
+    ];
+    let table = Table {
+        columns,
+        rows: vec![
+            vec![
+                Cell::Int(0),
+                Cell::Text("a, \"b\"\nc".into()),
+                Cell::Float(0.1 + 0.2),
+                Cell::Bool(true),
+            ],
+            vec![
+                Cell::Int(1),
+                Cell::Text(String::new()),
+                Cell::Null,
+                Cell::Null,
+            ],
+            vec![
+                Cell::Int(2),
+                Cell::Null,
+                Cell::Float(-1.5e-300),
+                Cell::Bool(false),
+            ],
+        ],
+    };
+    let back = Table::from_csv(&table.to_csv(), &table.columns, "t.csv").expect("parses");
+    assert_eq!(back, table);
+}
