@@ -5,6 +5,7 @@ mod args;
 mod fe_commands;
 mod progress;
 mod run_commands;
+mod sweep_commands;
 
 use args::{BifurcationArgs, CaseArgs, PlotArgs, RunArgs, SteadyArgs};
 
@@ -59,6 +60,11 @@ enum Command {
     Modes(fe_commands::ModesArgs),
     /// Static deflection of a finite-element rotor under gravity, with bearing reactions.
     Static(fe_commands::FeCaseArgs),
+    /// Run a sweep file: every point on all cores (or one shard of a job array), one row
+    /// per run in DIR/sweep.csv and DIR/sweep.parquet; re-running resumes.
+    Sweep(sweep_commands::SweepArgs),
+    /// Join the tables of sweep shards into one, checking that no run is missing or doubled.
+    Merge(sweep_commands::MergeArgs),
     /// List the built-in cases.
     Cases,
     /// Case-file helpers.
@@ -89,6 +95,8 @@ fn main() -> ExitCode {
         Command::Plot(a) => run_commands::plot(a),
         Command::Modes(a) => fe_commands::modes(a),
         Command::Static(a) => fe_commands::static_deflection(a),
+        Command::Sweep(a) => sweep_commands::sweep(a),
+        Command::Merge(a) => sweep_commands::merge(a),
         Command::Cases => {
             for (name, what) in case::PAPER_CASES {
                 println!("{name:26} {what}");
