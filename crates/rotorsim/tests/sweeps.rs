@@ -384,8 +384,9 @@ fn sweep_files_are_checked_with_the_field_named() {
     // A log grid's ends are exact and its steps equal ratios.
     let log = sweep_of(&format!("{base}[[parameter]]\nkey = \"stator.clearance_m\"\nfrom = 1e-6\nto = 1e-4\nsteps = 3\nscale = \"log\""));
     let v: Vec<f64> = (0..3).filter_map(|i| log.values(i)[0].as_float()).collect();
-    assert_eq!(v[0], 1e-6);
-    assert_eq!(v[2], 1e-4);
+    // Exactly the written numbers, not within rounding of them.
+    assert_eq!(v[0].to_bits(), 1e-6f64.to_bits());
+    assert_eq!(v[2].to_bits(), 1e-4f64.to_bits());
     assert!((v[1] / 1e-5 - 1.0).abs() < 1e-12, "{v:?}");
 }
 
