@@ -7,6 +7,7 @@ cargo build --release
 cargo bench -p ode --bench jeffcott_rub
 cargo bench -p rotorsim --bench rotor
 for i in 1 2 3 4 5; do /usr/bin/time -f "paper: %e s wall, %M KB" ./target/release/rotorsim paper -o /tmp/rotorsim-paper-bench; done
+for j in 1 2; do rm -rf /tmp/sweep-bench-$j; /usr/bin/time -f "sweep -j $j: %e s wall, %U s user" ./target/release/rotorsim sweep examples/sweeps/bench-1000.toml -o /tmp/sweep-bench-$j -j $j -q; done
 [ -x bench/.venv/bin/python ] || bench/setup_venv.sh
 bench/.venv/bin/python bench/scipy_jeffcott.py 5
 bench/.venv/bin/python bench/scipy_paper.py 3
