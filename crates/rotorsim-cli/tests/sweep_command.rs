@@ -141,7 +141,7 @@ fn sigint_keeps_the_finished_rows_and_a_rerun_resumes() {
         return;
     }
     assert_eq!(code, Some(130));
-    assert!(done >= 1 && done < 48, "{done} rows kept");
+    assert!((1..48).contains(&done), "{done} rows kept");
     assert!(
         !dir.join("out/sweep.csv").exists(),
         "no table from an interrupted sweep"
