@@ -10,6 +10,7 @@ pub mod analysis;
 pub mod case;
 pub mod fe;
 pub mod interface;
+pub mod linear;
 pub mod model;
 pub mod output;
 pub mod simulate;
