@@ -3,6 +3,7 @@
 mod analysis_commands;
 mod args;
 mod fe_commands;
+mod linear_commands;
 mod progress;
 mod run_commands;
 
@@ -59,6 +60,14 @@ enum Command {
     Modes(fe_commands::ModesArgs),
     /// Static deflection of a finite-element rotor under gravity, with bearing reactions.
     Static(fe_commands::FeCaseArgs),
+    /// Campbell diagram: damped frequencies, log decrements, critical speeds and the onset of
+    /// instability against speed (finite-element or 4-DOF case).
+    Campbell(linear_commands::CampbellArgs),
+    /// Steady unbalance response against speed: Bode plot, peaks, amplification factors,
+    /// separation margins.
+    UnbalanceResponse(linear_commands::UnbalanceArgs),
+    /// Undamped critical speed map against an isotropic bearing stiffness (finite-element case).
+    CriticalSpeeds(linear_commands::CriticalArgs),
     /// List the built-in cases.
     Cases,
     /// Case-file helpers.
@@ -89,6 +98,9 @@ fn main() -> ExitCode {
         Command::Plot(a) => run_commands::plot(a),
         Command::Modes(a) => fe_commands::modes(a),
         Command::Static(a) => fe_commands::static_deflection(a),
+        Command::Campbell(a) => linear_commands::campbell(a),
+        Command::UnbalanceResponse(a) => linear_commands::unbalance_response(a),
+        Command::CriticalSpeeds(a) => linear_commands::critical_speeds(a),
         Command::Cases => {
             for (name, what) in case::PAPER_CASES {
                 println!("{name:26} {what}");
