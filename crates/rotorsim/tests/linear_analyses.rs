@@ -132,7 +132,7 @@ fn fd_jacobian(sys: &RotorSystem, omega: f64, idx: &[usize]) -> Vec<Vec<f64>> {
             idx.iter()
                 .map(|&j| {
                     let h = step(j);
-                    let (mut up, mut down) = (y0.clone(), y0.clone());
+                    let (mut up, mut down) = (y0, y0);
                     up[j] += h;
                     down[j] -= h;
                     (f(&up)[i] - f(&down)[i]) / (2.0 * h)

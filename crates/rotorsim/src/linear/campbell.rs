@@ -106,6 +106,11 @@ pub struct Campbell {
     pub unstable_at_first_speed: bool,
 }
 
+/// A real part within this fraction of the highest |lambda| at the first speed counts as
+/// neutral (an undamped mode's rounding), not unstable: the onset is the root of
+/// max Re lambda - this tolerance.
+const NEUTRAL_RELATIVE: f64 = 1e-10;
+
 /// Below this MAC an assignment is doubted and the speed step is halved for the tracking.
 const MAC_REFINE: f64 = 0.9;
 /// Most halvings of one step.
@@ -146,7 +151,7 @@ fn assign(refs: &[Vec<faer::c64>], cands: &[LinearMode]) -> Vec<(usize, f64)> {
     out
 }
 
-/// The tracked modes at `to`, following `refs` (the vectors at `from`), halving the step
+/// The tracked modes at `to` and the largest Re lambda there, following `refs` (the vectors at `from`), halving the step
 /// where a MAC falls below [`MAC_REFINE`].
 fn advance<R: LinearRotor + ?Sized>(
     rotor: &R,
@@ -154,24 +159,30 @@ fn advance<R: LinearRotor + ?Sized>(
     from: f64,
     to: f64,
     depth: u32,
-) -> Result<Vec<(LinearMode, f64)>, SpeedError> {
+) -> Result<(Vec<(LinearMode, f64)>, f64), SpeedError> {
     let cands = modes_at(rotor, to)?;
+    let least = cands
+        .iter()
+        .map(|m| m.eigenvalue.re)
+        .fold(f64::NEG_INFINITY, f64::max);
     let a = assign(refs, &cands);
     let doubtful = a.iter().any(|&(c, v)| c == usize::MAX || v < MAC_REFINE);
     if doubtful && depth < MAX_DEPTH {
         let mid = 0.5 * (from + to);
-        let half = advance(rotor, refs, from, mid, depth + 1)?;
+        let half = advance(rotor, refs, from, mid, depth + 1)?.0;
         let mid_refs: Vec<_> = half.iter().map(|(m, _)| m.vector.clone()).collect();
         return advance(rotor, &mid_refs, mid, to, depth + 1);
     }
-    Ok(a.into_iter()
+    let tracked = a
+        .into_iter()
         .map(|(c, v)| match cands.get(c) {
             Some(m) => (m.clone(), v),
             // More tracks than modes: repeat the best remaining guess (cannot happen when the
             // number of tracks is at most the number of modes).
             None => (cands[0].clone(), 0.0),
         })
-        .collect())
+        .collect();
+    Ok((tracked, least))
 }
 
 /// The largest Re lambda of the non-rigid modes at `omega` (1/s).
@@ -188,9 +199,9 @@ pub fn campbell<R: LinearRotor + ?Sized>(
     opts: &CampbellOptions,
 ) -> Result<Campbell, SpeedError> {
     let speeds = &opts.speeds_rad_s;
-    let first = modes_at(rotor, speeds.first().copied().unwrap_or(0.0))?;
-    let n = opts.modes.min(first.len());
-    let mut current: Vec<LinearMode> = first.into_iter().take(n).collect();
+    let first_all = modes_at(rotor, speeds.first().copied().unwrap_or(0.0))?;
+    let n = opts.modes.min(first_all.len());
+    let mut current: Vec<LinearMode> = first_all.iter().take(n).cloned().collect();
     let mut tracks: Vec<CampbellTrack> = current
         .iter()
         .enumerate()
@@ -199,13 +210,21 @@ pub fn campbell<R: LinearRotor + ?Sized>(
             points: vec![point(speeds[0], m, 1.0)],
         })
         .collect();
-    let mut least = vec![least_stable(rotor, speeds[0])?];
+    let neutral = NEUTRAL_RELATIVE
+        * first_all
+            .iter()
+            .map(|m| m.natural_frequency_rad_s)
+            .fold(0.0, f64::max);
+    let mut least = vec![first_all
+        .iter()
+        .map(|m| m.eigenvalue.re)
+        .fold(f64::NEG_INFINITY, f64::max)];
     let mut critical = Vec::new();
     let mut onset = None;
     for w in speeds.windows(2) {
         let (a, b) = (w[0], w[1]);
         let refs: Vec<_> = current.iter().map(|m| m.vector.clone()).collect();
-        let next = advance(rotor, &refs, a, b, 0)?;
+        let (next, lb) = advance(rotor, &refs, a, b, 0)?;
         for (k, (m, v)) in next.iter().enumerate() {
             tracks[k].points.push(point(b, m, *v));
             for &h in &opts.harmonics {
@@ -218,7 +237,7 @@ pub fn campbell<R: LinearRotor + ?Sized>(
                     let one = [current[k].vector.clone()];
                     let root = brent(
                         |s| {
-                            let found = advance(rotor, &one, a, s, MAX_DEPTH)?;
+                            let found = advance(rotor, &one, a, s, MAX_DEPTH)?.0;
                             Ok(found[0].0.damped_frequency_rad_s - h_f * s)
                         },
                         a,
@@ -226,7 +245,7 @@ pub fn campbell<R: LinearRotor + ?Sized>(
                         opts.speed_rtol * b,
                     )?;
                     if let Some(s) = root {
-                        let at = advance(rotor, &one, a, s, MAX_DEPTH)?;
+                        let at = advance(rotor, &one, a, s, MAX_DEPTH)?.0;
                         critical.push(CriticalSpeed {
                             track: k,
                             harmonic: h,
@@ -240,10 +259,14 @@ pub fn campbell<R: LinearRotor + ?Sized>(
                 }
             }
         }
-        let lb = least_stable(rotor, b)?;
         let la = *least.last().unwrap_or(&lb);
-        if onset.is_none() && la <= 0.0 && lb > 0.0 {
-            onset = brent(|s| least_stable(rotor, s), a, b, opts.speed_rtol * b)?;
+        if onset.is_none() && la <= neutral && lb > neutral {
+            onset = brent(
+                |s| Ok(least_stable(rotor, s)? - neutral),
+                a,
+                b,
+                opts.speed_rtol * b,
+            )?;
         }
         least.push(lb);
         current = next.into_iter().map(|(m, _)| m).collect();
@@ -253,7 +276,7 @@ pub fn campbell<R: LinearRotor + ?Sized>(
         speeds_rad_s: speeds.clone(),
         tracks,
         critical_speeds: critical,
-        unstable_at_first_speed: least.first().is_some_and(|&l| l > 0.0),
+        unstable_at_first_speed: least.first().is_some_and(|&l| l > neutral),
         least_stable_real_part: least,
         onset_of_instability_rad_s: onset,
         onset_of_instability_rpm: onset.map(rad_s_to_rpm),

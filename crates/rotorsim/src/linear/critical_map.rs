@@ -116,29 +116,40 @@ fn synchronous(rotor: &FeRotor, count: usize) -> Result<Vec<MapPoint>, ()> {
             b[(n + i, j)] = -g[(gi, gj)];
         }
     }
-    let gevd = faer::linalg::solvers::GeneralizedEigen::new_from_real(a.as_ref(), b.as_ref())
-        .map_err(|_| ())?;
-    let (sa, sb, u) = (gevd.S_a(), gevd.S_b(), gevd.U());
+    // K is definite once the bearings carry the rotor, so solve for mu = 1 / Omega^2:
+    // diag(K, K)^-1 B z = mu z, a standard problem (QZ on the indefinite B is slow).
+    use faer::linalg::solvers::Solve;
+    let kl = Mat::from_fn(n, n, |i, j| a[(i, j)]);
+    let llt = kl.llt(faer::Side::Lower).map_err(|_| ())?;
+    let top = Mat::from_fn(n, 2 * n, |i, j| b[(i, j)]);
+    let bottom = Mat::from_fn(n, 2 * n, |i, j| b[(n + i, j)]);
+    let (t, bt) = (llt.solve(&top), llt.solve(&bottom));
+    let c = Mat::from_fn(
+        2 * n,
+        2 * n,
+        |i, j| if i < n { t[(i, j)] } else { bt[(i - n, j)] },
+    );
+    let evd = c.eigen().map_err(|_| ())?;
+    let (s, u) = (evd.S(), evd.U());
     let stations: Vec<(usize, usize)> = (0..rotor.nodes()).map(|p| (5 * p, 5 * p + 1)).collect();
-    // Station x, y positions in the lateral list.
     let pos = |g: usize| lat.iter().position(|&l| l == g);
     let local: Vec<(usize, usize)> = stations
         .iter()
         .filter_map(|&(x, y)| Some((pos(x)?, pos(y)?)))
         .collect();
+    let mu_max = (0..2 * n).map(|j| s[j].norm()).fold(0.0, f64::max);
     let mut found: Vec<(f64, Whirl)> = Vec::new();
     for j in 0..2 * n {
-        if sb[j].norm() == 0.0 {
+        let mu = s[j];
+        if !(mu.re > 1e-12 * mu_max && mu.im.abs() <= 1e-8 * mu.re) {
             continue;
         }
-        let w2 = sa[j] / sb[j];
-        if !(w2.re.is_finite() && w2.re > 0.0 && w2.im.abs() <= 1e-8 * w2.re) {
-            continue;
-        }
-        let phi: Vec<c64> = (0..n)
-            .map(|i| c64::new(u[(i, j)].re, 0.0) + c64::new(0.0, 1.0) * u[(n + i, j)].re)
-            .collect();
-        found.push((w2.re.sqrt(), whirl_of(&phi, &local)));
+        // A real eigenvalue's eigenvector is a complex multiple of a real one.
+        let re: f64 = (0..2 * n).map(|i| u[(i, j)].re.powi(2)).sum();
+        let im: f64 = (0..2 * n).map(|i| u[(i, j)].im.powi(2)).sum();
+        let part = |i: usize| if re >= im { u[(i, j)].re } else { u[(i, j)].im };
+        let phi: Vec<c64> = (0..n).map(|i| c64::new(part(i), part(n + i))).collect();
+        found.push((1.0 / mu.re.sqrt(), whirl_of(&phi, &local)));
     }
     found.sort_by(|x, y| x.0.total_cmp(&y.0));
     // Each root comes twice ((a, b) and (-b, a)).

@@ -45,7 +45,7 @@ pub fn brent<E>(
         }
         if e.abs() >= tol && fa.abs() > fb.abs() {
             let s = fb / fa;
-            let (mut p, mut q) = if a == c {
+            let (mut p, mut q) = if a.to_bits() == c.to_bits() {
                 (2.0 * m * s, 1.0 - s)
             } else {
                 let q = fa / fc;
