@@ -4,6 +4,7 @@ mod analysis_commands;
 mod args;
 mod fe_commands;
 mod fe_run_command;
+mod linear_commands;
 mod progress;
 mod run_commands;
 mod sweep_commands;
@@ -66,6 +67,14 @@ enum Command {
     Sweep(sweep_commands::SweepArgs),
     /// Join the tables of sweep shards into one, checking that no run is missing or doubled.
     Merge(sweep_commands::MergeArgs),
+    /// Campbell diagram: damped frequencies, log decrements, critical speeds and the onset of
+    /// instability against speed (finite-element or 4-DOF case).
+    Campbell(linear_commands::CampbellArgs),
+    /// Steady unbalance response against speed: Bode plot, peaks, amplification factors,
+    /// separation margins.
+    UnbalanceResponse(linear_commands::UnbalanceArgs),
+    /// Undamped critical speed map against an isotropic bearing stiffness (finite-element case).
+    CriticalSpeeds(linear_commands::CriticalArgs),
     /// List the built-in cases.
     Cases,
     /// Case-file helpers.
@@ -98,6 +107,9 @@ fn main() -> ExitCode {
         Command::Static(a) => fe_commands::static_deflection(a),
         Command::Sweep(a) => sweep_commands::sweep(a),
         Command::Merge(a) => sweep_commands::merge(a),
+        Command::Campbell(a) => linear_commands::campbell(a),
+        Command::UnbalanceResponse(a) => linear_commands::unbalance_response(a),
+        Command::CriticalSpeeds(a) => linear_commands::critical_speeds(a),
         Command::Cases => {
             for (name, what) in case::PAPER_CASES {
                 println!("{name:26} {what}");
