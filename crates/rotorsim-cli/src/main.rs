@@ -2,6 +2,7 @@
 
 mod analysis_commands;
 mod args;
+mod demo_command;
 mod fe_commands;
 mod fe_run_command;
 mod linear_commands;
@@ -58,6 +59,9 @@ enum Command {
     /// Plot run folders: deflections, radius with the clearance, orbit, psi, speed, torques
     /// and the speed deficit, read from the files by column name; several folders overlay.
     Plot(PlotArgs),
+    /// Demonstrations: `sommerfeld`, a weak motor captured below the critical speed.
+    #[command(subcommand)]
+    Demo(DemoCommand),
     /// Damped modes of a finite-element rotor at a speed: modes.json, modes.csv, plots.
     Modes(fe_commands::ModesArgs),
     /// Static deflection of a finite-element rotor under gravity, with bearing reactions.
@@ -103,6 +107,7 @@ fn main() -> ExitCode {
         Command::Bifurcation(a) => analysis_commands::bifurcation(a),
         Command::Waterfall(a) => analysis_commands::waterfall(a),
         Command::Plot(a) => run_commands::plot(a),
+        Command::Demo(DemoCommand::Sommerfeld(a)) => demo_command::sommerfeld(a),
         Command::Modes(a) => fe_commands::modes(a),
         Command::Static(a) => fe_commands::static_deflection(a),
         Command::Sweep(a) => sweep_commands::sweep(a),
@@ -206,4 +211,12 @@ pub(crate) fn load(
     };
     let file = case::apply_overrides(&file, sets, &source)?;
     Case::from_file(&file, &source)
+}
+
+/// The demonstrations.
+#[derive(clap::Subcommand)]
+enum DemoCommand {
+    /// The Sommerfeld effect: an ideal drive, a weak motor captured at the critical speed and a
+    /// stronger one that passes, on the paper's rotor with a large unbalance.
+    Sommerfeld(demo_command::DemoArgs),
 }
