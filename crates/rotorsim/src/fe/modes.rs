@@ -222,13 +222,26 @@ pub fn modes(rotor: &FeRotor, omega_rad_s: f64) -> Result<ModalResults, EigenErr
     })
 }
 
-fn describe(rotor: &FeRotor, lambda: c64, mut q: Vec<c64>) -> Mode {
+/// Natural frequency |lambda|, damping ratio, log decrement and kind of the mode (lambda, q).
+pub(crate) struct ModalProperties {
+    pub(crate) natural_frequency_rad_s: f64,
+    pub(crate) damping_ratio: f64,
+    pub(crate) log_decrement: Option<f64>,
+    pub(crate) kind: ModeKind,
+}
+
+/// The properties of mode (lambda, q) of a rotor with mass matrix `m`; the kind from the
+/// kinetic-energy split q^H M q (lateral and torsional DOFs never share an entry of M).
+pub(crate) fn modal_properties(
+    m: &Mat<f64>,
+    is_torsional: impl Fn(usize) -> bool,
+    lambda: c64,
+    q: &[c64],
+) -> ModalProperties {
     let wn = lambda.norm();
     let zeta = if wn > 0.0 { -lambda.re / wn } else { 0.0 };
     let log_decrement = (zeta.abs() < 1.0 && lambda.im > 0.0)
         .then(|| 2.0 * std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt());
-    // Kinetic-energy split q^H M q: lateral and torsional DOFs never share an entry of M.
-    let m = rotor.mass();
     let (mut lateral, mut torsional) = (0.0, 0.0);
     for i in 0..q.len() {
         let mut mq = c64::new(0.0, 0.0);
@@ -236,17 +249,31 @@ fn describe(rotor: &FeRotor, lambda: c64, mut q: Vec<c64>) -> Mode {
             mq += q[j] * m[(i, j)];
         }
         let e = (q[i].conj() * mq).re;
-        if rotor.is_torsional(i) {
+        if is_torsional(i) {
             torsional += e;
         } else {
             lateral += e;
         }
     }
-    let kind = if torsional > lateral {
-        ModeKind::Torsional
-    } else {
-        ModeKind::Lateral
-    };
+    ModalProperties {
+        natural_frequency_rad_s: wn,
+        damping_ratio: zeta,
+        log_decrement,
+        kind: if torsional > lateral {
+            ModeKind::Torsional
+        } else {
+            ModeKind::Lateral
+        },
+    }
+}
+
+fn describe(rotor: &FeRotor, lambda: c64, mut q: Vec<c64>) -> Mode {
+    let ModalProperties {
+        natural_frequency_rad_s: wn,
+        damping_ratio: zeta,
+        log_decrement,
+        kind,
+    } = modal_properties(rotor.mass(), |i| rotor.is_torsional(i), lambda, &q);
     normalise(rotor, &mut q, kind);
     let nodes = rotor.nodes();
     let amp = |c: c64| [c.re, c.im];

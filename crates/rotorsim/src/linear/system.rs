@@ -220,29 +220,12 @@ fn split_degenerate<R: LinearRotor + ?Sized>(rotor: &R, modes: &mut [(c64, Vec<c
 
 /// Frequencies, damping, whirl and kind of the mode (lambda, q).
 pub fn describe_mode<R: LinearRotor + ?Sized>(rotor: &R, lambda: c64, q: Vec<c64>) -> LinearMode {
-    let wn = lambda.norm();
-    let zeta = if wn > 0.0 { -lambda.re / wn } else { 0.0 };
-    let log_decrement = (zeta.abs() < 1.0 && lambda.im > 0.0)
-        .then(|| 2.0 * std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt());
-    let m = rotor.mass();
-    let (mut lateral, mut torsional) = (0.0, 0.0);
-    for i in 0..q.len() {
-        let mut mq = c64::new(0.0, 0.0);
-        for j in 0..q.len() {
-            mq += q[j] * m[(i, j)];
-        }
-        let e = (q[i].conj() * mq).re;
-        if rotor.is_torsional(i) {
-            torsional += e;
-        } else {
-            lateral += e;
-        }
-    }
-    let kind = if torsional > lateral {
-        ModeKind::Torsional
-    } else {
-        ModeKind::Lateral
-    };
+    let fe::modes::ModalProperties {
+        natural_frequency_rad_s: wn,
+        damping_ratio: zeta,
+        log_decrement,
+        kind,
+    } = fe::modes::modal_properties(&rotor.mass(), |i| rotor.is_torsional(i), lambda, &q);
     let whirl = match kind {
         ModeKind::Torsional => Whirl::None,
         ModeKind::Lateral => whirl_of(&q, &rotor.stations()),
