@@ -290,7 +290,12 @@ fn describe(rotor: &FeRotor, lambda: c64, mut q: Vec<c64>) -> Mode {
         .collect();
     let whirl = match kind {
         ModeKind::Torsional => Whirl::None,
-        ModeKind::Lateral => whirl_of(&q, nodes),
+        ModeKind::Lateral => {
+            let stations: Vec<(usize, usize)> = (0..nodes)
+                .map(|n| (dof::index(n, dof::X), dof::index(n, dof::Y)))
+                .collect();
+            whirl_of(&q, &stations)
+        }
     };
     Mode {
         eigenvalue: amp(lambda),
@@ -330,10 +335,12 @@ fn normalise(rotor: &FeRotor, q: &mut [c64], kind: ModeKind) {
 /// x = Re(a e^{i w t}), y = Re(b e^{i w t}) turns from x towards y (forward) when
 /// Im(conj(a) b) < 0; orbits that are straight lines (|Im| tiny against |a|^2 + |b|^2) do not
 /// count. The same rule as ROSS's `Orbit` (phase of y minus phase of x in (0, pi): backward).
-fn whirl_of(q: &[c64], nodes: usize) -> Whirl {
-    let orbits: Vec<(f64, f64)> = (0..nodes)
-        .map(|n| {
-            let (a, b) = (q[dof::index(n, dof::X)], q[dof::index(n, dof::Y)]);
+/// `stations` are the (x, y) DOF index pairs of the orbits to judge.
+pub(crate) fn whirl_of(q: &[c64], stations: &[(usize, usize)]) -> Whirl {
+    let orbits: Vec<(f64, f64)> = stations
+        .iter()
+        .map(|&(ix, iy)| {
+            let (a, b) = (q[ix], q[iy]);
             ((a.conj() * b).im, a.norm_sqr() + b.norm_sqr())
         })
         .collect();

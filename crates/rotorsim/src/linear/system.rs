@@ -242,32 +242,4 @@ pub fn describe_mode<R: LinearRotor + ?Sized>(rotor: &R, lambda: c64, q: Vec<c64
     }
 }
 
-/// The rule of [`fe::modes`]: forward at a station when Im(conj(x) y) < 0, straight-line and
-/// negligible orbits ignored.
-pub(crate) fn whirl_of(q: &[c64], stations: &[(usize, usize)]) -> Whirl {
-    let orbits: Vec<(f64, f64)> = stations
-        .iter()
-        .map(|&(ix, iy)| {
-            let (a, b) = (q[ix], q[iy]);
-            ((a.conj() * b).im, a.norm_sqr() + b.norm_sqr())
-        })
-        .collect();
-    let biggest = orbits.iter().map(|o| o.1).fold(0.0, f64::max);
-    let (mut forward, mut backward) = (false, false);
-    for (s, size) in orbits {
-        if size <= 1e-8 * biggest || s.abs() <= 1e-6 * size {
-            continue;
-        }
-        if s < 0.0 {
-            forward = true;
-        } else {
-            backward = true;
-        }
-    }
-    match (forward, backward) {
-        (true, false) => Whirl::Forward,
-        (false, true) => Whirl::Backward,
-        (true, true) => Whirl::Mixed,
-        (false, false) => Whirl::None,
-    }
-}
+pub(crate) use crate::fe::modes::whirl_of;
