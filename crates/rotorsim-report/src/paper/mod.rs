@@ -6,7 +6,9 @@ mod plots;
 mod report;
 mod runs;
 
-use rotorsim::case::{paper_case, CaseError, FrictionLawName, StatorSection, PAPER_CASES};
+use rotorsim::case::{
+    paper_case, CaseError, FrictionLawName, StatorSection, PAPER_CASES, SCALED_VARIANTS,
+};
 use rotorsim::output::OutputError;
 use runs::{Job, RunOutput};
 use std::collections::HashMap;
@@ -72,23 +74,6 @@ pub struct PaperSummary {
     /// Every PNG written (SVG beside each).
     pub figures: Vec<PathBuf>,
 }
-
-/// The paper's clearance and the no-rub peak it was chosen against.
-const SCALED: [(&str, &str, f64, f64); 3] = [
-    ("fig6-lateral-rub", "fig5-lateral", 2.65e-5, 2.88e-5),
-    (
-        "fig9-torsion-stiff-rub",
-        "fig8-torsion-stiff",
-        1.7e-5,
-        1.88e-5,
-    ),
-    (
-        "fig11-cross-coupled-rub",
-        "fig8-torsion-stiff",
-        1.7e-5,
-        1.88e-5,
-    ),
-];
 
 fn job(
     name: &str,
@@ -175,8 +160,8 @@ pub fn run_paper(opts: &PaperOptions) -> Result<PaperSummary, PaperError> {
     }
     // Phase 2: the rub cases with the clearance in the paper's ratio to rotorsim's no-rub peak.
     let mut jobs = Vec::new();
-    for (rub, no_rub, clearance, peak) in SCALED {
-        let scaled = clearance / peak * runs[no_rub].summary.r_max_m;
+    for v in SCALED_VARIANTS {
+        let (rub, scaled) = (v.rub, v.clearance_m(runs[v.no_rub].summary.r_max_m));
         for (suffix, factor, record) in [
             ("-scaled", 1.0, true),
             ("-scaled-tight", opts.tighten, false),

@@ -26,7 +26,10 @@ pub use fe_schema::{
 };
 pub use fe_validate::FeCase;
 pub use load::{apply_overrides, load_case_file, parse_case_text, read_case_text};
-pub use paper_cases::{paper_case, PAPER_CASES};
+pub use paper_cases::{
+    builtin_case_names, builtin_cases, paper_case, scaled_variant, ScaledVariant, FIG4_DRIVE,
+    PAPER_CASES, SCALED_VARIANTS,
+};
 pub use schema::{
     BearingSection, CaseFile, ContactDampingModel, ContactDampingTable, CrossCouplingSetting,
     CrossCouplingTable, DriveProfile, DriveSection, FormulationName, FrictionLawName,

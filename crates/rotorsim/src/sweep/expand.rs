@@ -101,12 +101,11 @@ impl Sweep {
         }
         let (base, base_source) = match (&b.paper_case, &b.case, &b.inline) {
             (Some(name), _, _) => {
-                let case = case::paper_case(name).ok_or_else(|| {
-                    let names: Vec<&str> = case::PAPER_CASES.iter().map(|c| c.0).collect();
+                let case = crate::simulate::builtin_case(name)?.ok_or_else(|| {
                     invalid(
                         "base.paper_case",
                         name.clone(),
-                        &format!("one of {}", names.join(", ")),
+                        &format!("one of {}", case::builtin_case_names()),
                     )
                 })?;
                 (case, format!("built-in case {name}"))
