@@ -270,4 +270,10 @@ pub trait Model: OdeSystem {
     }
     /// The final state's components worth reporting in `summary.json` (`final_state`).
     fn reported_state(&self, y: &[f64]) -> Vec<f64>;
+    /// The names, with units, of [`Model::reported_state`]'s components, in order
+    /// (`final_state_names` in `summary.json`); by default `state_0`, `state_1`, ...
+    fn reported_state_names(&self) -> Vec<String> {
+        let n = self.reported_state(&vec![0.0; self.dimension()]).len();
+        (0..n).map(|i| format!("state_{i}")).collect()
+    }
 }

@@ -268,4 +268,18 @@ impl Model for RotorSystem {
     fn reported_state(&self, y: &[f64]) -> Vec<f64> {
         y[..8].to_vec()
     }
+    fn reported_state_names(&self) -> Vec<String> {
+        [
+            "theta_rad",
+            "psi_rad",
+            "x_m",
+            "y_m",
+            "theta_dot_rad_s",
+            "psi_dot_rad_s",
+            "x_dot_m_s",
+            "y_dot_m_s",
+        ]
+        .map(String::from)
+        .to_vec()
+    }
 }

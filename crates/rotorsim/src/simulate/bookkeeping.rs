@@ -153,6 +153,7 @@ pub(crate) fn finish<M: Model + ?Sized>(
         samples,
         warnings: Vec::new(),
         final_state: model.reported_state(y),
+        final_state_names: model.reported_state_names(),
         probes: model
             .probes()
             .iter()

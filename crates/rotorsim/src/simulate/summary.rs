@@ -71,6 +71,8 @@ pub struct Summary {
     /// State at the stop time: for the 4-DOF rotor theta, psi, X, Y (rad, rad, m, m) and
     /// their rates.
     pub final_state: Vec<f64>,
+    /// The names (with units) of `final_state`'s components, in order.
+    pub final_state_names: Vec<String>,
     /// R_max with its time and speed at each probe (the first is the one the top-level
     /// `r_max_m` keys report).
     pub probes: Vec<ProbeSummary>,

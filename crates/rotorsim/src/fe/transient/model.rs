@@ -220,4 +220,7 @@ impl Model for FeTransient {
         let m = self.basis.m;
         vec![y[0], y[m + 1]]
     }
+    fn reported_state_names(&self) -> Vec<String> {
+        vec!["theta_rad".into(), "theta_dot_rad_s".into()]
+    }
 }
