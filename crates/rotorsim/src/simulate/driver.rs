@@ -42,6 +42,17 @@ pub struct RunControl<'a> {
     /// Count the summary (extremes, contacts, the energy audit) from this time on (s): a
     /// steady run's discarded transient stays out of it. The integration stops there exactly.
     pub count_from_s: Option<f64>,
+    /// A second, usually finer, output grid from the same dense output, handed to its own
+    /// sink (orbit figures at the resolution they need); the integration does not change.
+    pub dense_record: Option<DenseRecord<'a>>,
+}
+
+/// A second output grid: rows every `step_s` (s) to `sink`, the columns of the main grid.
+pub struct DenseRecord<'a> {
+    /// Grid spacing (s), > 0.
+    pub step_s: f64,
+    /// Where its rows go.
+    pub sink: &'a mut dyn RecordSink,
 }
 
 /// How to run a model: what the case says beyond the model itself.
@@ -181,6 +192,17 @@ pub fn run_model<M: Model>(
         Integrator::new(&*model, settings.method, settings.options.clone(), 0.0, &y0)
             .map(|i| (g, i))
     });
+    // The optional second grid; a spacing it cannot use (<= 0) is the same error as the main one.
+    let mut dense_grid = match control.dense_record.as_ref() {
+        Some(d) => match UniformGrid::new(0.0, d.step_s, end) {
+            Ok(g) => Some(g),
+            Err(e) => return Err(std::io::Error::other(format!("dense_record: {e}"))),
+        },
+        None => None,
+    };
+    if let Some(d) = control.dense_record.as_mut() {
+        d.sink.begin(&columns, &stators)?;
+    }
     let (mut grid, mut integ) = match started_up {
         Ok(gi) => gi,
         Err(e) => {
@@ -219,6 +241,17 @@ pub fn run_model<M: Model>(
                 break;
             }
             sink.row(&row)?;
+        }
+        if let (Some(g), Some(d)) = (dense_grid.as_mut(), control.dense_record.as_mut()) {
+            while let Some(tg) = g.next_up_to(integ.t()) {
+                if integ.dense(tg, &mut buf).is_err() {
+                    break;
+                }
+                model.record(tg, &buf, &mut row);
+                if row.iter().all(|v| v.is_finite()) {
+                    d.sink.row(&row)?;
+                }
+            }
         }
         if let Some((time_s, reason)) = bad_row {
             break Outcome::SolverFailure { time_s, reason };

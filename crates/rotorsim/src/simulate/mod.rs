@@ -3,13 +3,17 @@
 //! energy audit.
 
 mod bookkeeping;
+mod builtin;
 mod driver;
 mod outcome;
 mod record;
 mod summary;
 
 pub use crate::interface::EnergyAudit;
-pub use driver::{run, run_model, PoincarePoint, Progress, RunControl, RunResult, RunSettings};
+pub use builtin::builtin_case;
+pub use driver::{
+    run, run_model, DenseRecord, PoincarePoint, Progress, RunControl, RunResult, RunSettings,
+};
 pub use outcome::Outcome;
 pub use record::{write_csv_row, ContactRecord, MemorySink, RecordSink, Sample, Whirl};
 pub use summary::{ProbeSummary, SolverReport, Summary};
