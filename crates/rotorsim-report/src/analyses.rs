@@ -3,8 +3,8 @@
 //! JSON and PNG/SVG plots.
 
 use crate::charts::{
-    render_heat_map, render_line_chart, render_scatter_chart, HeatMap, LineChart, PointSet,
-    ScatterChart, Series,
+    render_cascade, render_heat_map, render_line_chart, render_scatter_chart, Cascade, HeatMap,
+    LineChart, PointSet, ScatterChart, Series,
 };
 use crate::paper::PaperError;
 use rayon::prelude::*;
@@ -116,6 +116,32 @@ pub fn write_steady(
         },
         &dir.join("full_spectrum"),
     )?;
+    // The same spectrum on a log amplitude scale, where small sub-harmonics and the backward
+    // whirl show beside the 1X peak.
+    let floor = r.spectrum.amplitude.iter().fold(0.0f64, |m, &a| m.max(a)) * 1e-8;
+    render_line_chart(
+        &LineChart {
+            title: title("full spectrum of X + iY, log amplitude (negative: backward whirl)"),
+            x_label: "frequency / rotation frequency (order)".into(),
+            y_label: "log10 of the amplitude in µm".into(),
+            series: vec![Series {
+                label: String::new(),
+                points: r
+                    .spectrum
+                    .frequency_hz
+                    .iter()
+                    .zip(&r.spectrum.amplitude)
+                    .filter(|(f, _)| f.abs() <= f_max)
+                    .map(|(f, a)| (f / r.rotation_hz, (a.max(floor) * MICRO).log10()))
+                    .filter(|p| p.1.is_finite())
+                    .collect(),
+                color: (31, 119, 180),
+            }],
+            marks_x: Vec::new(),
+            size: (900, 420),
+        },
+        &dir.join("full_spectrum_log"),
+    )?;
     if let Some(l) = &r.lyapunov {
         render_line_chart(
             &LineChart {
@@ -165,6 +191,25 @@ impl SweepParameter {
             Self::Speed => "speed",
             Self::Clearance => "clearance",
             Self::Friction => "friction",
+        }
+    }
+
+    /// The parameter's key with its unit, as the CSV column and JSON field are named: the
+    /// case-file key for clearance and friction, `speed_rpm` for the speed.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Speed => "speed_rpm",
+            Self::Clearance => "stator.clearance_m",
+            Self::Friction => "stator.friction_coefficient",
+        }
+    }
+
+    /// The unit of the parameter's values ("-" for the friction coefficient).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::Speed => "rpm",
+            Self::Clearance => "m",
+            Self::Friction => "-",
         }
     }
 
@@ -223,6 +268,59 @@ pub fn sweep(
     continuation: bool,
     on_point: &(dyn Fn() + Sync),
 ) -> Result<Vec<SweepPoint>, CaseError> {
+    if continuation {
+        Ok(continued(base, param, values, opts, None, on_point)?.0)
+    } else {
+        values
+            .par_iter()
+            .map(|&v| steady_point(base, param, v, opts, None, on_point).map(|(p, _)| p))
+            .collect()
+    }
+}
+
+/// A hysteresis run: `values` in order with continuation (the up branch), then back in
+/// reverse order continuing from the up branch's last state (the down branch).
+pub fn sweep_up_down(
+    base: &CaseFile,
+    param: SweepParameter,
+    values: &[f64],
+    opts: &SteadyOptions,
+    on_point: &(dyn Fn() + Sync),
+) -> Result<(Vec<SweepPoint>, Vec<SweepPoint>), CaseError> {
+    let (up, state) = continued(base, param, values, opts, None, on_point)?;
+    let reversed: Vec<f64> = values.iter().rev().copied().collect();
+    let (down, _) = continued(base, param, &reversed, opts, state, on_point)?;
+    Ok((up, down))
+}
+
+/// The points of `values` one after another, each from the previous one's final state (the
+/// first from `state`); returns them and the last completed point's final state.
+fn continued(
+    base: &CaseFile,
+    param: SweepParameter,
+    values: &[f64],
+    opts: &SteadyOptions,
+    mut state: Option<Vec<f64>>,
+    on_point: &(dyn Fn() + Sync),
+) -> Result<(Vec<SweepPoint>, Option<Vec<f64>>), CaseError> {
+    let mut out = Vec::with_capacity(values.len());
+    for &v in values {
+        let (p, r) = steady_point(base, param, v, opts, state.take(), on_point)?;
+        state = (r.summary.outcome == "completed").then_some(r.final_state);
+        out.push(p);
+    }
+    Ok((out, state))
+}
+
+/// One steady run of a sweep, at `value`, from `initial` (rest when `None`).
+fn steady_point(
+    base: &CaseFile,
+    param: SweepParameter,
+    value: f64,
+    opts: &SteadyOptions,
+    initial: Option<Vec<f64>>,
+    on_point: &(dyn Fn() + Sync),
+) -> Result<(SweepPoint, SteadyResult), CaseError> {
     let one = |value: f64, initial| -> Result<(SweepPoint, SteadyResult), CaseError> {
         let mut o = opts.clone();
         if o.interrupt
@@ -245,21 +343,7 @@ pub fn sweep(
         };
         Ok((p, r))
     };
-    if continuation {
-        let mut out = Vec::with_capacity(values.len());
-        let mut state = None;
-        for &v in values {
-            let (p, r) = one(v, state)?;
-            state = (r.summary.outcome == "completed").then_some(r.final_state);
-            out.push(p);
-        }
-        Ok(out)
-    } else {
-        values
-            .par_iter()
-            .map(|&v| one(v, None).map(|(p, _)| p))
-            .collect()
-    }
+    one(value, initial)
 }
 
 /// Checks that `dir` holds no results of another sweep (another case or parameter, as
@@ -289,38 +373,84 @@ pub fn write_sweep(
     name: &str,
     dir: &Path,
 ) -> Result<(), PaperError> {
+    write_branches(&[("", points)], param, name, dir)
+}
+
+/// Writes a hysteresis run (its up and down branches, [`sweep_up_down`]): `bifurcation.csv`
+/// with a `direction` column, `bifurcation.json` with `up` and `down` point lists, and the
+/// diagram with the up branch as filled dots and the down branch as rings.
+pub fn write_sweep_up_down(
+    up: &[SweepPoint],
+    down: &[SweepPoint],
+    param: SweepParameter,
+    name: &str,
+    dir: &Path,
+) -> Result<(), PaperError> {
+    write_branches(&[("up", up), ("down", down)], param, name, dir)
+}
+
+fn point_json(p: &SweepPoint) -> serde_json::Value {
+    serde_json::json!({
+        "value": p.value,
+        "response": p.response,
+        "outcome": p.outcome,
+        "contacts": p.contacts,
+        "lyapunov_1_s": p.lyapunov_1_s,
+        "section": p.section.iter().map(|&(x, y)| serde_json::json!({
+            "x_m": x,
+            "y_m": y,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// One branch (`("", points)`) or the up and down branches of a hysteresis run.
+fn write_branches(
+    branches: &[(&str, &[SweepPoint])],
+    param: SweepParameter,
+    name: &str,
+    dir: &Path,
+) -> Result<(), PaperError> {
     std::fs::create_dir_all(dir).map_err(io(dir))?;
-    let mut csv = String::from("parameter,x_m,y_m,response,outcome,lyapunov_1_s\n");
-    for p in points {
+    let two = branches.len() > 1;
+    let mut csv = format!(
+        "{}{},section_x_m,section_y_m,response,outcome,lyapunov_1_s\n",
+        if two { "direction," } else { "" },
+        param.key()
+    );
+    for (direction, p) in branches
+        .iter()
+        .flat_map(|(d, pts)| pts.iter().map(move |p| (*d, p)))
+    {
         // An exponent not asked for (or not computed) is an empty field, never NaN.
         let l = p
             .lyapunov_1_s
             .filter(|l| l.is_finite())
             .map_or(String::new(), |l| format!("{l:e}"));
         for (x, y) in &p.section {
+            let direction = if two {
+                format!("{direction},")
+            } else {
+                String::new()
+            };
             let _ = writeln!(
                 csv,
-                "{},{x:e},{y:e},{},{},{l}",
+                "{direction}{},{x:e},{y:e},{},{},{l}",
                 p.value, p.response, p.outcome
             );
         }
     }
     write_atomic(&dir.join("bifurcation.csv"), csv.as_bytes())?;
-    let json = serde_json::to_string_pretty(&serde_json::json!({
+    let mut doc = serde_json::json!({
         "case": name,
         "parameter": param.name(),
-        "points": points
-            .iter()
-            .map(|p| serde_json::json!({
-                "value": p.value,
-                "response": p.response,
-                "outcome": p.outcome,
-                "contacts": p.contacts,
-                "lyapunov_1_s": p.lyapunov_1_s,
-            }))
-            .collect::<Vec<_>>(),
-    }))
-    .map_err(|e| PaperError::Io {
+        "parameter_key": param.key(),
+        "parameter_unit": param.unit(),
+    });
+    for (direction, pts) in branches {
+        let key = if two { *direction } else { "points" };
+        doc[key] = pts.iter().map(point_json).collect::<Vec<_>>().into();
+    }
+    let json = serde_json::to_string_pretty(&doc).map_err(|e| PaperError::Io {
         path: "bifurcation.json".into(),
         source: std::io::Error::other(e),
     })?;
@@ -330,11 +460,28 @@ pub fn write_sweep(
     } else {
         1.0
     };
-    let sets = by_response(points, scale);
-    let only = match (sets.len(), points.first()) {
-        (1, Some(p)) => format!(", every point {}", p.response),
+    let mut sets = Vec::new();
+    for (direction, pts) in branches {
+        let mut branch = by_response(pts, scale, *direction == "down");
+        if two {
+            for s in &mut branch {
+                s.label = format!("{direction}: {}", s.label);
+            }
+        }
+        sets.extend(branch);
+    }
+    let all: Vec<&SweepPoint> = branches.iter().flat_map(|b| b.1.iter()).collect();
+    let only = match all.first() {
+        Some(p) if all.iter().all(|q| q.response == p.response) => {
+            format!(", every point {}", p.response)
+        }
         _ => String::new(),
     };
+    if !only.is_empty() && !two {
+        for s in &mut sets {
+            s.label.clear();
+        }
+    }
     render_scatter_chart(
         &ScatterChart {
             title: format!("{name}: bifurcation diagram (X at the Poincare section{only})"),
@@ -370,7 +517,10 @@ fn order_lines(speed_rpm: &[f64]) -> Vec<Series> {
     .collect()
 }
 
-/// Colours of the response classes, in order of first appearance.
+/// Colour of the aperiodic points.
+const APERIODIC_COLOUR: (u8, u8, u8) = (40, 40, 40);
+
+/// Colours of period-1, period-2, ... (period-6 and above share the last).
 const CLASS_COLOURS: [(u8, u8, u8); 6] = [
     (31, 119, 180),
     (255, 127, 14),
@@ -382,7 +532,7 @@ const CLASS_COLOURS: [(u8, u8, u8); 6] = [
 
 /// The section points of a sweep as one coloured set per response class (period-1,
 /// period-2, aperiodic, ...), with the parameter scaled by `scale`.
-fn by_response(points: &[SweepPoint], scale: f64) -> Vec<PointSet> {
+fn by_response(points: &[SweepPoint], scale: f64, hollow: bool) -> Vec<PointSet> {
     let mut sets: Vec<PointSet> = Vec::new();
     for p in points {
         let i = match sets.iter().position(|s| s.label == p.response) {
@@ -391,7 +541,8 @@ fn by_response(points: &[SweepPoint], scale: f64) -> Vec<PointSet> {
                 sets.push(PointSet {
                     label: p.response.clone(),
                     points: Vec::new(),
-                    color: CLASS_COLOURS[sets.len() % CLASS_COLOURS.len()],
+                    color: class_colour(&p.response),
+                    hollow,
                 });
                 sets.len() - 1
             }
@@ -400,11 +551,20 @@ fn by_response(points: &[SweepPoint], scale: f64) -> Vec<PointSet> {
             .points
             .extend(p.section.iter().map(|s| (p.value * scale, s.0 * MICRO)));
     }
-    if sets.len() == 1 {
-        // One class: say it in the title, not in a single-entry legend.
-        sets[0].label.clear();
-    }
     sets
+}
+
+/// The colour of a response class: the same class has the same colour in both branches
+/// (period-n by n, aperiodic its own).
+fn class_colour(response: &str) -> (u8, u8, u8) {
+    let k = match response
+        .strip_prefix("period-")
+        .and_then(|n| n.parse::<usize>().ok())
+    {
+        Some(n) => n.saturating_sub(1),
+        None => return APERIODIC_COLOUR,
+    };
+    CLASS_COLOURS[k.min(CLASS_COLOURS.len() - 1)]
 }
 
 /// Writes `waterfall.csv` (speed, frequency, amplitude) and its colour map.
@@ -428,11 +588,33 @@ pub fn write_waterfall(w: &Waterfall, name: &str, dir: &Path) -> Result<(), Pape
             y: w.frequency_hz.clone(),
             values: w.amplitude_m.clone(),
             decades: 3.0,
+            linear: false,
             value_label: "amplitude (m)".into(),
             overlays: order_lines(&w.speed_rpm),
             size: (980, 560),
         },
         &dir.join("waterfall"),
     )?;
+    // The cascade view: every window's spectrum as a line on its speed (at most 60 lines,
+    // evenly chosen, so that they stay apart).
+    let every = w.speed_rpm.len().div_ceil(60).max(1);
+    let rows: Vec<usize> = (0..w.speed_rpm.len()).step_by(every).collect();
+    let mut cascade = Cascade {
+        title: String::new(),
+        frequency_hz: w.frequency_hz.clone(),
+        speed_rpm: rows.iter().map(|&i| w.speed_rpm[i]).collect(),
+        amplitude: rows
+            .iter()
+            .map(|&i| w.amplitude_m[i].iter().map(|a| a * MICRO).collect())
+            .collect(),
+        unit: "µm".into(),
+        peak_rows: 6.0,
+        size: (980, 640),
+    };
+    cascade.title = format!(
+        "{name}: cascade of X + iY spectra, line height {} rpm per µm",
+        crate::charts::tick_label(cascade.rpm_per_unit(), (0.0, cascade.rpm_per_unit()))
+    );
+    render_cascade(&cascade, &dir.join("waterfall_cascade"))?;
     Ok(())
 }

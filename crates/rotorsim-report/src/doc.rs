@@ -99,19 +99,97 @@ fn inline(s: &str) -> String {
     out
 }
 
+/// The anchor of a heading: lower-case letters and digits, every other run of characters one
+/// hyphen ("Fig. 4: the drive" -> "fig-4-the-drive"); case keys such as `fig9-torsion-stiff-rub`
+/// keep their name.
+pub fn anchor(text: &str) -> String {
+    let mut out = String::new();
+    for c in text.chars() {
+        if c.is_ascii_alphanumeric() {
+            out.push(c.to_ascii_lowercase());
+        } else if !out.is_empty() && !out.ends_with('-') {
+            out.push('-');
+        }
+    }
+    while out.ends_with('-') {
+        out.pop();
+    }
+    if out.is_empty() {
+        out.push_str("section");
+    }
+    out
+}
+
+/// Unique anchors for the headings of `blocks`, in order (a repeated heading gets `-2`, `-3`).
+fn anchors(blocks: &[Block]) -> Vec<Option<String>> {
+    let mut seen: Vec<String> = Vec::new();
+    blocks
+        .iter()
+        .map(|b| match b {
+            Block::Heading(_, text) => {
+                let base = anchor(text);
+                let mut id = base.clone();
+                let mut k = 1;
+                while seen.contains(&id) {
+                    k += 1;
+                    id = format!("{base}-{k}");
+                }
+                seen.push(id.clone());
+                Some(id)
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// The table of contents: the level-2 and level-3 headings, linked to their anchors, placed
+/// after the first level-1 heading.
+fn table_of_contents(blocks: &[Block], ids: &[Option<String>]) -> String {
+    let mut out = String::from("<nav id=\"contents\"><h2>Contents</h2>\n<ul>\n");
+    let mut open_sub = false;
+    for (b, id) in blocks.iter().zip(ids) {
+        let (Block::Heading(level @ 2..=3, text), Some(id)) = (b, id) else {
+            continue;
+        };
+        if *level == 3 && !open_sub {
+            out.push_str("<ul>\n");
+            open_sub = true;
+        } else if *level == 2 && open_sub {
+            out.push_str("</ul>\n");
+            open_sub = false;
+        }
+        let _ = writeln!(out, "<li><a href=\"#{id}\">{}</a></li>", inline(text));
+    }
+    if open_sub {
+        out.push_str("</ul>\n");
+    }
+    out.push_str("</ul></nav>\n");
+    out
+}
+
 /// Self-contained HTML of the blocks: images are read from `base` and embedded as data URIs,
-/// so the page needs no network and no neighbouring files.
+/// so the page needs no network and no neighbouring files. Every heading carries an anchor
+/// ([`anchor`]) and a table of contents of the level-2 and level-3 headings follows the
+/// title. A missing image becomes a `missing-image` paragraph (which
+/// tools/check_report_browser.sh reports).
 pub fn to_html(blocks: &[Block], title: &str, base: &Path) -> String {
+    let ids = anchors(blocks);
+    let mut toc_done = false;
     let mut out = String::new();
     let _ = write!(
         out,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.45}}table{{border-collapse:collapse;margin:1em 0;font-size:0.92em}}td,th{{border:1px solid #bbb;padding:4px 8px;vertical-align:top}}th{{background:#eee}}img{{max-width:100%;border:1px solid #ddd}}code{{background:#f3f3f3;padding:0 3px}}</style></head><body>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.45}}table{{border-collapse:collapse;margin:1em 0;font-size:0.92em;max-width:100%}}td{{overflow-wrap:anywhere}}td,th{{border:1px solid #bbb;padding:4px 8px;vertical-align:top}}th{{background:#eee}}img{{max-width:100%;border:1px solid #ddd}}code{{background:#f3f3f3;padding:0 3px}}</style></head><body>\n",
         escape(title)
     );
-    for b in blocks {
+    for (b, id) in blocks.iter().zip(&ids) {
         match b {
             Block::Heading(level, text) => {
-                let _ = writeln!(out, "<h{level}>{}</h{level}>", inline(text));
+                let id = id.as_deref().unwrap_or("section");
+                let _ = writeln!(out, "<h{level} id=\"{id}\">{}</h{level}>", inline(text));
+                if *level == 1 && !toc_done {
+                    out.push_str(&table_of_contents(blocks, &ids));
+                    toc_done = true;
+                }
             }
             Block::Para(text) => {
                 let _ = writeln!(out, "<p>{}</p>", inline(text));
@@ -151,7 +229,7 @@ pub fn to_html(blocks: &[Block], title: &str, base: &Path) -> String {
                 Err(e) => {
                     let _ = writeln!(
                         out,
-                        "<p>(image {} missing: {})</p>",
+                        "<p class=\"missing-image\">(image {} missing: {})</p>",
                         escape(path),
                         escape(&e.to_string())
                     );
@@ -161,4 +239,41 @@ pub fn to_html(blocks: &[Block], title: &str, base: &Path) -> String {
     }
     out.push_str("</body></html>\n");
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{anchor, to_html, Block};
+
+    #[test]
+    fn headings_get_unique_anchors_and_a_linked_table_of_contents() {
+        assert_eq!(anchor("Fig. 4: the drive"), "fig-4-the-drive");
+        assert_eq!(anchor("fig9-torsion-stiff-rub"), "fig9-torsion-stiff-rub");
+        let blocks = vec![
+            Block::Heading(1, "Report".into()),
+            Block::Heading(2, "Figures".into()),
+            Block::Heading(3, "fig5-lateral".into()),
+            Block::Heading(3, "fig6-lateral-rub".into()),
+            Block::Heading(2, "Figures".into()),
+            Block::Image {
+                path: "absent.png".into(),
+                alt: "absent".into(),
+            },
+        ];
+        let html = to_html(&blocks, "t", std::path::Path::new("/nonexistent"));
+        for id in ["figures", "fig5-lateral", "fig6-lateral-rub", "figures-2"] {
+            assert!(html.contains(&format!(" id=\"{id}\"")), "no anchor {id}");
+            assert!(
+                html.contains(&format!("href=\"#{id}\"")),
+                "no contents link {id}"
+            );
+        }
+        // The contents follow the title, before the first section.
+        let (toc, h2) = (
+            html.find("id=\"contents\""),
+            html.find("<h2 id=\"figures\""),
+        );
+        assert!(toc.is_some_and(|t| h2.is_some_and(|h| t < h)));
+        assert!(html.contains("class=\"missing-image\""));
+    }
 }

@@ -9,8 +9,9 @@ mod font;
 pub mod paper;
 
 pub use charts::{
-    render_heat_map, render_line_chart, render_orbit_chart, render_scatter_chart, Frame, HeatMap,
-    LineChart, OrbitChart, PlotError, PointSet, Rendered, ScatterChart, Series,
+    render_cascade, render_heat_map, render_line_chart, render_orbit_chart, render_scatter_chart,
+    Cascade, Frame, HeatMap, LineChart, OrbitChart, PlotError, PointSet, Rendered, ScatterChart,
+    Series,
 };
 pub mod analyses;
 pub mod plot;

@@ -4,8 +4,8 @@
 //! trailing ".0" or "-0", and rendering needs no system fonts.
 
 use rotorsim_report::{
-    render_heat_map, render_line_chart, render_orbit_chart, render_scatter_chart, Frame, HeatMap,
-    LineChart, OrbitChart, PointSet, ScatterChart, Series,
+    render_cascade, render_heat_map, render_line_chart, render_orbit_chart, render_scatter_chart,
+    Cascade, Frame, HeatMap, LineChart, OrbitChart, PointSet, ScatterChart, Series,
 };
 use std::path::{Path, PathBuf};
 
@@ -240,6 +240,7 @@ fn scatter_points_land_where_their_values_say_and_classes_get_a_legend() {
         label: label.into(),
         points: (0..20).map(|i| (f64::from(i), v)).collect(),
         color,
+        hollow: false,
     };
     let chart = ScatterChart {
         title: "Bifurcation".into(),
@@ -282,6 +283,7 @@ fn heat_map_shades_the_largest_cell_brightest_within_its_edges() {
         y,
         values,
         decades: 3.0,
+        linear: false,
         value_label: "amplitude (m)".into(),
         overlays: Vec::new(),
         size: (900, 560),
@@ -299,4 +301,80 @@ fn heat_map_shades_the_largest_cell_brightest_within_its_edges() {
     let (_, t, r, b) = f.plot_px;
     let bar = (r + 1..img.w as i32).any(|x| (t..b).any(|y| close(img.at(x, y), [250, 230, 30])));
     assert!(bar, "no colour bar");
+}
+
+#[test]
+fn down_branch_rings_are_hollow_and_up_branch_dots_filled() {
+    let set = |label: &str, v: f64, hollow| PointSet {
+        label: label.into(),
+        points: (0..4).map(|i| (f64::from(i) * 10.0, v)).collect(),
+        color: (31, 119, 180),
+        hollow,
+    };
+    let chart = ScatterChart {
+        title: "Hysteresis".into(),
+        x_label: "speed (rpm)".into(),
+        y_label: "X (µm)".into(),
+        sets: vec![
+            set("up: period-1", 1.0, false),
+            set("down: period-1", -1.0, true),
+        ],
+        equal_axes: false,
+        circle: None,
+        size: (700, 420),
+    };
+    let out = render_scatter_chart(&chart, &dir("rings").join("s")).expect("renders");
+    let img = decode(&out.png);
+    let f = out.frame;
+    // Eight points in the plotting area: the largest marker (radius 4; a ring 5).
+    for i in 0..4 {
+        let x = f64::from(i) * 10.0;
+        let (ux, uy) = f.to_pixel((x, 1.0));
+        assert!(
+            close(img.at(ux, uy), BLUE),
+            "up dot centre {:?}",
+            img.at(ux, uy)
+        );
+        let (dx, dy) = f.to_pixel((x, -1.0));
+        assert!(
+            !close(img.at(dx, dy), BLUE),
+            "down ring filled at its centre"
+        );
+        assert!(img.has_near((dx + 5, dy), 1, BLUE), "no ring around {x}");
+    }
+    legend_is_off_the_data(&f, &img, &[BLUE]);
+}
+
+#[test]
+fn cascade_lines_stand_on_their_speeds_and_hide_what_lies_behind_their_peaks() {
+    // Three spectra over -100..100 Hz: a 1X peak of 2 µm at 1000 rpm (front), a flat line at
+    // 2000 and at 3000 rpm. The peak rises 6 line spacings (6000 rpm), past both lines behind.
+    let f: Vec<f64> = (0..=200).map(|i| -100.0 + f64::from(i)).collect();
+    let peak: Vec<f64> = f
+        .iter()
+        .map(|&x| if (x - 20.0).abs() < 3.0 { 2.0 } else { 0.0 })
+        .collect();
+    let chart = Cascade {
+        title: "Cascade".into(),
+        frequency_hz: f.clone(),
+        speed_rpm: vec![1000.0, 2000.0, 3000.0],
+        amplitude: vec![peak, vec![0.0; f.len()], vec![0.0; f.len()]],
+        unit: "µm".into(),
+        peak_rows: 6.0,
+        size: (900, 600),
+    };
+    assert!((chart.rpm_per_unit() - 3000.0).abs() < 1e-9);
+    let out = render_cascade(&chart, &dir("cascade").join("c")).expect("renders");
+    let img = decode(&out.png);
+    let fr = out.frame;
+    assert!(fr.y_range.0 < 1000.0 && fr.y_range.1 > 7000.0, "{fr:?}");
+    // The peak's top at 1000 + 2 x 3000 rpm, the lines behind it where there is no peak.
+    assert!(img.has_near(fr.to_pixel((20.0, 7000.0)), 2, BLUE));
+    assert!(img.has_near(fr.to_pixel((-50.0, 2000.0)), 1, BLUE));
+    assert!(img.has_near(fr.to_pixel((-50.0, 3000.0)), 1, BLUE));
+    // Inside the peak the 2000 rpm line is hidden by the front line's white underside.
+    assert!(
+        !img.has_near(fr.to_pixel((20.0, 2000.0)), 1, BLUE),
+        "line behind the peak shows"
+    );
 }

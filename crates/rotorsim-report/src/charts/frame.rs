@@ -41,6 +41,8 @@ pub(crate) enum Swatch {
     Tick(RGBColor),
     /// A filled dot (marked points).
     Dot(RGBColor),
+    /// An open ring (a second branch of points).
+    Ring(RGBColor),
 }
 
 /// One legend entry.
@@ -127,6 +129,9 @@ pub(crate) fn titled<DB: DrawingBackend>(
                 }
                 Swatch::Dot(c) => {
                     band.draw(&Circle::new((x + 10, y), 3, c.filled()))?;
+                }
+                Swatch::Ring(c) => {
+                    band.draw(&Circle::new((x + 10, y), 3, c.stroke_width(1)))?;
                 }
             }
             band.draw(&Text::new(e.label.clone(), (x + 26, y - 7), font.clone()))?;

@@ -3,9 +3,11 @@
 //! ([`envelope`]); legends sit in a band above the plotting area; every render returns the
 //! [`Frame`] (where the plotting area and legend landed, and the axis ranges).
 
+mod cascade;
 mod decimate;
 mod frame;
 
+pub use cascade::{render_cascade, Cascade};
 pub use decimate::envelope;
 use frame::{axes, frame_of, titled, DrawResult, Entry, Swatch};
 pub use frame::{tick_label, Frame};
@@ -82,6 +84,8 @@ pub struct Rendered {
 
 const CONTACT_RED: RGBColor = RGBColor(214, 39, 40);
 const STATOR_GREY: RGBColor = RGBColor(90, 90, 90);
+/// The cells of a linear colour map that have no value.
+const NO_VALUE_GREY: RGBColor = RGBColor(200, 200, 200);
 
 fn rgb(c: (u8, u8, u8)) -> RGBColor {
     RGBColor(c.0, c.1, c.2)
@@ -187,6 +191,23 @@ fn bounds<'p>(points: impl Iterator<Item = &'p (f64, f64)>) -> ((f64, f64), (f64
         ),
         |((x0, x1), (y0, y1)), &(x, y)| ((x0.min(x), x1.max(x)), (y0.min(y), y1.max(y))),
     )
+}
+
+/// The points of `points` at least `min_step` from the last one kept (and the last point).
+fn thinned(points: &[(f64, f64)], min_step: f64) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(points.len());
+    for &p in points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()) {
+        match out.last() {
+            Some(q) if (p.0 - q.0).hypot(p.1 - q.1) < min_step => {}
+            _ => out.push(p),
+        }
+    }
+    if let (Some(&last), Some(kept)) = (points.last(), out.last()) {
+        if last != *kept && last.0.is_finite() && last.1.is_finite() {
+            out.push(last);
+        }
+    }
+    out
 }
 
 /// A circle of radius `r` about the origin, as a closed polyline.
@@ -312,9 +333,12 @@ fn draw_orbit<DB: DrawingBackend>(
         60,
         true,
     )?;
+    // Points closer than a pixel to the last one drawn add nothing but breaks in a 1 px line
+    // (a dense orbit has hundreds per revolution near the centre): they are skipped.
+    let unit_px = 2.0 * ex / w;
     for s in &chart.orbits {
         ctx.draw_series(LineSeries::new(
-            s.points.iter().copied(),
+            thinned(&s.points, unit_px),
             rgb(s.color).stroke_width(1),
         ))?;
     }
@@ -342,6 +366,8 @@ pub struct PointSet {
     pub points: Vec<(f64, f64)>,
     /// Colour (RGB).
     pub color: (u8, u8, u8),
+    /// Drawn as open rings rather than filled dots (the down branch of a hysteresis run).
+    pub hollow: bool,
 }
 
 /// Points (x, y) without lines: Poincare sections, bifurcation diagrams.
@@ -370,6 +396,7 @@ impl ScatterChart {
             label: String::new(),
             points,
             color: (31, 119, 180),
+            hollow: false,
         }]
     }
 }
@@ -394,7 +421,11 @@ fn draw_scatter<DB: DrawingBackend>(
         .filter(|s| !s.label.is_empty())
         .map(|s| Entry {
             label: s.label.clone(),
-            swatch: Swatch::Dot(rgb(s.color)),
+            swatch: if s.hollow {
+                Swatch::Ring(rgb(s.color))
+            } else {
+                Swatch::Dot(rgb(s.color))
+            },
         })
         .collect();
     let (body, legend_px) = titled(root, &chart.title, &legend)?;
@@ -432,18 +463,25 @@ fn draw_scatter<DB: DrawingBackend>(
     let radius = marker_radius(n, f64::from(w) * f64::from(h));
     for s in &chart.sets {
         let c = rgb(s.color);
+        // A ring one pixel larger than the dots, so that a dot inside it stays visible.
+        let style = if s.hollow {
+            c.stroke_width(1)
+        } else {
+            c.filled()
+        };
+        let r = if s.hollow { radius + 1 } else { radius };
         ctx.draw_series(
             s.points
                 .iter()
                 .filter(|p| p.0.is_finite() && p.1.is_finite())
-                .map(|&p| Circle::new(p, radius, c.filled())),
+                .map(|&p| Circle::new(p, r, style)),
         )?;
     }
     Ok(frame_of(&ctx, legend_px))
 }
 
-/// A colour map: values on a grid of x (rows) and y (columns), shaded by log10 of the value,
-/// with a colour bar of its scale.
+/// A colour map: values on a grid of x (rows) and y (columns), shaded by log10 of the value
+/// (or linearly, from the smallest to the largest), with a colour bar of its scale.
 #[derive(Debug, Clone)]
 pub struct HeatMap {
     /// Title.
@@ -458,8 +496,11 @@ pub struct HeatMap {
     pub y: Vec<f64>,
     /// Values per row and column (> 0 to be shaded).
     pub values: Vec<Vec<f64>>,
-    /// Decades shown below the largest value.
+    /// Decades shown below the largest value (log shading).
     pub decades: f64,
+    /// Shade linearly from the smallest to the largest finite value instead of by log10;
+    /// a non-finite value is a grey cell.
+    pub linear: bool,
     /// What the colour bar measures, with unit (for example "amplitude (µm)").
     pub value_label: String,
     /// Lines drawn over the map (order lines: 1X, 2X, -1X), each a labelled series.
@@ -514,6 +555,24 @@ fn draw_heat<DB: DrawingBackend>(
     } else {
         0.0
     };
+    // Linear shading: the finite values' range (a constant spans one unit about itself).
+    let (lin_lo, lin_hi) = {
+        let (lo, hi) = map
+            .values
+            .iter()
+            .flatten()
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        if !lo.is_finite() {
+            (0.0, 1.0)
+        } else if hi > lo {
+            (lo, hi)
+        } else {
+            (lo - 0.5, hi + 0.5)
+        }
+    };
     let x_range = (xe[0], xe[xe.len() - 1]);
     let y_range = (ye[0], ye[ye.len() - 1]);
     let mut ctx = axes(
@@ -524,10 +583,19 @@ fn draw_heat<DB: DrawingBackend>(
         70,
         false,
     )?;
-    ctx.plotting_area().fill(&ramp(0.0))?;
+    ctx.plotting_area()
+        .fill(&if map.linear { NO_VALUE_GREY } else { ramp(0.0) })?;
     for (i, row) in map.values.iter().enumerate() {
         for (j, &v) in row.iter().enumerate() {
-            if v > 0.0 && top > 0.0 {
+            if map.linear {
+                if v.is_finite() {
+                    let s = (v - lin_lo) / (lin_hi - lin_lo);
+                    ctx.draw_series(std::iter::once(Rectangle::new(
+                        [(xe[i], ye[j]), (xe[i + 1], ye[j + 1])],
+                        ramp(s).filled(),
+                    )))?;
+                }
+            } else if v > 0.0 && top > 0.0 {
                 let s = (v.log10() - floor) / map.decades;
                 if s > 0.0 {
                     ctx.draw_series(std::iter::once(Rectangle::new(
@@ -549,7 +617,9 @@ fn draw_heat<DB: DrawingBackend>(
     }
     let frame = frame_of(&ctx, legend_px);
     // The colour bar: the same ramp against log10 of the value, over the decades shown.
-    let (lo, hi) = if top > 0.0 {
+    let (lo, hi) = if map.linear {
+        (lin_lo, lin_hi)
+    } else if top > 0.0 {
         (floor, top.log10())
     } else {
         (0.0, 1.0)
@@ -566,7 +636,13 @@ fn draw_heat<DB: DrawingBackend>(
         let b = lo + (hi - lo) * f64::from(k + 1) / f64::from(steps);
         Rectangle::new([(0.0, a), (1.0, b)], ramp((a - lo) / (hi - lo)).filled())
     }))?;
-    let fmt = |v: &f64| format!("{:.0e}", 10f64.powf(*v));
+    let fmt = |v: &f64| {
+        if map.linear {
+            tick_label(*v, (lo, hi))
+        } else {
+            format!("{:.0e}", 10f64.powf(*v))
+        }
+    };
     bar_ctx
         .configure_mesh()
         .disable_mesh()

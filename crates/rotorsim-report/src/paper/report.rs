@@ -13,7 +13,7 @@ use std::collections::HashMap;
 const CONVENTIONS: &str = include_str!("../../../../docs/conventions.md");
 
 fn e(x: f64) -> String {
-    format!("{x:.4e}")
+    rotorsim::units::sci(x, 4)
 }
 
 fn pct(ours: f64, paper: f64) -> String {
@@ -95,11 +95,14 @@ pub(crate) fn build(
                 e(s.r_max_m),
                 format!("{:.3} s, {:.0} rpm", s.t_at_r_max_s, s.speed_at_r_max_rpm),
                 s.contact_count.to_string(),
-                e(s.psi_max_abs_rad),
+                match run.case.eom.params.kind {
+                    ModelKind::Lateral => "none".into(),
+                    ModelKind::LateralTorsional => e(s.psi_max_abs_rad),
+                },
                 format!("{:.0}", s.final_speed_rpm),
-                format!(
-                    "{:.1e}",
-                    s.energy.residual_j / s.energy.motor_work_j.abs().max(f64::MIN_POSITIVE)
+                rotorsim::units::sci(
+                    s.energy.residual_j / s.energy.motor_work_j.abs().max(f64::MIN_POSITIVE),
+                    1,
                 ),
             ]
         })
@@ -255,9 +258,9 @@ pub(crate) fn build(
                 (*k).clone(),
                 e(a.r_max_m),
                 e(t.r_max_m),
-                format!(
-                    "{:.1e}",
-                    (t.r_max_m - a.r_max_m).abs() / t.r_max_m.max(f64::MIN_POSITIVE)
+                rotorsim::units::sci(
+                    (t.r_max_m - a.r_max_m).abs() / t.r_max_m.max(f64::MIN_POSITIVE),
+                    1,
                 ),
                 format!("{} / {}", a.contact_count, t.contact_count),
                 format!(
@@ -339,7 +342,7 @@ fn friction_laws(runs: &[RunOutput]) -> Vec<Block> {
                 format!("{} at {:.4} s", s.outcome, s.stop_time_s),
                 e(s.r_max_m),
                 s.contact_count.to_string(),
-                format!("{:.4e}", s.energy.friction_work_j),
+                e(s.energy.friction_work_j),
                 format!("{:.0}", s.final_speed_rpm),
                 if reversed {
                     "yes (warned)".into()

@@ -5,8 +5,12 @@
 //! the reason reported; per-probe columns `x_<probe>_m`, `y_<probe>_m` (finite-element
 //! models) get their own deflection and orbit figures.
 
+mod dense;
+mod sweep_map;
 mod table;
 
+pub use dense::{DenseOrbit, DENSE_ORBIT_STEP_S};
+pub use sweep_map::{plot_sweep_map, MapChoice, SweepFolder, DEFAULT_SCALAR};
 pub use table::Table;
 
 use crate::charts::{
@@ -35,6 +39,14 @@ pub enum PlotRunError {
         /// The folder.
         dir: String,
         /// What is missing or unreadable.
+        reason: String,
+    },
+    /// A sweep folder whose heat map cannot be drawn as asked.
+    #[error("{dir}: no heat map: {reason}")]
+    Sweep {
+        /// The sweep folder (or the figure's path).
+        dir: String,
+        /// Why, with what is allowed.
         reason: String,
     },
     /// Creating the output folder failed.
@@ -98,6 +110,9 @@ pub struct RunFolder {
     pub commanded: Option<Commanded>,
     /// The drive profile's name as in case.toml (`ramp`, `constant-torque`, ...).
     pub drive_profile: Option<String>,
+    /// X and Y on a finer grid from the dense output (`run --plot`), drawn in the orbit
+    /// figure instead of the recorded samples.
+    pub dense_orbit: Option<DenseOrbit>,
 }
 
 impl RunFolder {
@@ -164,6 +179,7 @@ impl RunFolder {
             clearance_m,
             commanded,
             drive_profile,
+            dense_orbit: None,
         })
     }
 
@@ -503,7 +519,34 @@ fn orbit_figure(
     result: &mut PlotOutcome,
 ) -> Result<(), PlotRunError> {
     let mut orbits = Vec::new();
+    // The dense orbit (one run, the main probe): its own resolution in the title.
+    let dense = match (runs, xc) {
+        ([r], "x_m") => r.dense_orbit.as_ref().filter(|d| d.points.len() > 1),
+        _ => None,
+    };
+    let res = match dense {
+        Some(d) => format!(
+            "dense output every {}",
+            resolution(Some(d.step_s)).trim_end_matches(" samples")
+        ),
+        None => res.to_string(),
+    };
+    if let Some(d) = dense {
+        orbits.push(Series {
+            label: labels[0].clone(),
+            points: d
+                .points
+                .iter()
+                .map(|&(_, x, y)| (x * MICRO, y * MICRO))
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .collect(),
+            color: PALETTE[0],
+        });
+    }
     for (k, (r, label)) in runs.iter().zip(labels).enumerate() {
+        if dense.is_some() {
+            break;
+        }
         if let (Some(x), Some(y)) = (r.series.column(xc), r.series.column(yc)) {
             orbits.push(Series {
                 label: label.clone(),
@@ -529,12 +572,23 @@ fn orbit_figure(
     // Contact onsets, interpolated linearly between the samples around each onset.
     let contacts = if single && xc == "x_m" {
         let r = &runs[0];
-        match (
-            r.series.column("t_s"),
-            r.series.column(xc),
-            r.series.column(yc),
-        ) {
-            (Some(t), Some(x), Some(y)) => r
+        let columns = match dense {
+            Some(d) => Some((
+                d.points.iter().map(|p| p.0).collect::<Vec<_>>(),
+                d.points.iter().map(|p| p.1).collect::<Vec<_>>(),
+                d.points.iter().map(|p| p.2).collect::<Vec<_>>(),
+            )),
+            None => match (
+                r.series.column("t_s"),
+                r.series.column(xc),
+                r.series.column(yc),
+            ) {
+                (Some(t), Some(x), Some(y)) => Some((t.to_vec(), x.to_vec(), y.to_vec())),
+                _ => None,
+            },
+        };
+        match columns {
+            Some((t, x, y)) => r
                 .onsets()
                 .iter()
                 .filter_map(|&s| {
@@ -544,10 +598,10 @@ fn orbit_figure(
                     }
                     let u = (s - t[i - 1]) / (t[i] - t[i - 1]);
                     let lerp = |c: &[f64]| (c[i - 1] + u * (c[i] - c[i - 1])) * MICRO;
-                    Some((lerp(x), lerp(y)))
+                    Some((lerp(&x), lerp(&y)))
                 })
                 .collect(),
-            _ => Vec::new(),
+            None => Vec::new(),
         }
     } else {
         Vec::new()
