@@ -105,7 +105,9 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
 }
 
 pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
-    use rotorsim_report::analyses::{sweep, write_sweep, SweepParameter};
+    use rotorsim_report::analyses::{
+        sweep, sweep_up_down, write_sweep, write_sweep_up_down, SweepParameter,
+    };
     let case = match load_for_analysis(&a.case) {
         Ok(c) => c,
         Err(code) => return Ok(code),
@@ -182,18 +184,37 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         },
     );
     let tick = || bar.inc(1);
-    let mut points = sweep(&case.file, param, &values, &opts, a.continuation, &tick)?;
+    if a.up_down {
+        bar.set_length(2 * values.len() as u64);
+    }
+    let (mut points, mut down) = if a.up_down {
+        let (up, down) = sweep_up_down(&case.file, param, &values, &opts, &tick)?;
+        (up, Some(down))
+    } else {
+        (
+            sweep(&case.file, param, &values, &opts, a.continuation, &tick)?,
+            None,
+        )
+    };
     bar.finish_and_clear();
     let was_interrupted = raised(interrupt);
     if was_interrupted {
         // Keep the points that ran to their end; the rest stopped early.
         points.retain(|p| p.outcome != "interrupted");
+        if let Some(d) = down.as_mut() {
+            d.retain(|p| p.outcome != "interrupted");
+        }
         if points.is_empty() {
             eprintln!("interrupted: no point of the sweep finished; nothing written");
             return Ok(ExitCode::from(130));
         }
     }
-    write_sweep(&points, param, &case.name, &dir)?;
+    match &down {
+        Some(d) => write_sweep_up_down(&points, d, param, &case.name, &dir)?,
+        None => write_sweep(&points, param, &case.name, &dir)?,
+    }
+    // The down branch's points count with the up branch's below.
+    points.extend(down.unwrap_or_default());
     if was_interrupted {
         eprintln!(
             "interrupted: {} of {} points finished, written to {}",

@@ -68,6 +68,10 @@ pub(crate) struct BifurcationArgs {
     /// when run up and down).
     #[arg(long = "continue")]
     pub(crate) continuation: bool,
+    /// A hysteresis run: from --from to --to with continuation, then back from the last
+    /// state; the diagram overlays the up branch (dots) and the down branch (rings).
+    #[arg(long)]
+    pub(crate) up_down: bool,
     /// Also compute the largest Lyapunov exponent of every point.
     #[arg(long)]
     pub(crate) lyapunov: bool,
@@ -105,6 +109,10 @@ pub(crate) struct RunArgs {
     /// Stop after this much wall-clock time (s).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) max_wall_s: Option<f64>,
+    /// Also draw the run's figures into DIR/plots (as `rotorsim plot DIR`), the orbit from
+    /// the dense output every 0.1 ms rather than from the recorded samples.
+    #[arg(long)]
+    pub(crate) plot: bool,
 }
 
 #[derive(clap::Args)]
@@ -112,7 +120,14 @@ pub(crate) struct PlotArgs {
     /// Run folders (from `run`, `paper`, ...); two or more are overlaid, one line per run.
     #[arg(required = true, num_args = 1..)]
     pub(crate) dirs: Vec<PathBuf>,
-    /// Output directory (default: DIR/plots for one run, out/overlay for several).
+    /// Output directory (default: DIR/plots for one run or sweep, out/overlay for several).
     #[arg(short = 'o', long)]
     pub(crate) out: Option<PathBuf>,
+    /// For a sweep folder: the summary scalar of sweep.csv to shade (r_max_m,
+    /// contact_count, final_speed_rpm, ...).
+    #[arg(long, default_value = "r_max_m")]
+    pub(crate) scalar: String,
+    /// For a sweep folder: the two varied keys on the x and y axes (default: the first two).
+    #[arg(long, value_name = "X_KEY,Y_KEY", value_delimiter = ',', num_args = 2)]
+    pub(crate) axes: Vec<String>,
 }

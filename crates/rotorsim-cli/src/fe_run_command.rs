@@ -77,36 +77,51 @@ pub(crate) fn run_fe(args: RunArgs, path: PathBuf) -> anyhow::Result<ExitCode> {
             b.nq()
         );
         println!("outcome   {}", s.outcome_description);
+        use rotorsim::units::{fixed, sci};
         for p in &s.probes {
             println!(
-                "R_max     {:.4e} m at {} t = {:.4} s ({:.1} rpm)",
-                p.r_max_m, p.probe, p.t_at_r_max_s, p.speed_at_r_max_rpm
+                "R_max     {} m at {} t = {} s ({} rpm)",
+                sci(p.r_max_m, 4),
+                p.probe,
+                fixed(p.t_at_r_max_s, 4),
+                fixed(p.speed_at_r_max_rpm, 1)
             );
         }
+        if s.contact_count == 0 {
+            println!("contacts  0");
+        } else {
+            println!(
+                "contacts  {} ({} s in contact)",
+                s.contact_count,
+                sci(s.contact_time_s, 4)
+            );
+        }
+        println!("psi_max   {} rad", sci(s.psi_max_abs_rad, 4));
         println!(
-            "contacts  {} ({:.4e} s in contact)",
-            s.contact_count, s.contact_time_s
+            "speed     {} rpm at t = {} s",
+            fixed(s.final_speed_rpm, 1),
+            fixed(s.stop_time_s, 4)
         );
-        println!("psi_max   {:.4e} rad", s.psi_max_abs_rad);
         println!(
-            "speed     {:.1} rpm at t = {:.4} s",
-            s.final_speed_rpm, s.stop_time_s
+            "energy    motor work {} J, residual {} J of vibration scale {} J",
+            sci(s.energy.motor_work_j, 6),
+            sci(s.energy.residual_j, 3),
+            sci(s.energy.vibration_scale_j, 3)
         );
         println!(
-            "energy    motor work {:.6e} J, residual {:.3e} J of vibration scale {:.3e} J",
-            s.energy.motor_work_j, s.energy.residual_j, s.energy.vibration_scale_j
-        );
-        println!(
-            "solver    {} rtol {:e}: {} steps, {} rejected, {} rhs calls, {} events, {:.3} s",
+            "solver    {} rtol {}: {} steps, {} rejected, {} rhs calls, {} events, {} s",
             s.solver.method,
-            s.solver.rtol,
+            sci(s.solver.rtol, 0),
             s.solver.steps,
             s.solver.rejected,
             s.solver.rhs_calls,
             s.solver.events,
-            s.wall_time_s
+            fixed(s.wall_time_s, 3)
         );
         println!("results   {}", dir.display());
+    }
+    if args.plot {
+        crate::run_commands::plot_after_run(&dir, None, args.quiet)?;
     }
     Ok(crate::exit_status(&s.outcome_detail))
 }

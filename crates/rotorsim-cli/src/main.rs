@@ -116,8 +116,8 @@ fn main() -> ExitCode {
         Command::UnbalanceResponse(a) => linear_commands::unbalance_response(a),
         Command::CriticalSpeeds(a) => linear_commands::critical_speeds(a),
         Command::Cases => {
-            for (name, what) in case::PAPER_CASES {
-                println!("{name:26} {what}");
+            for (name, what) in case::builtin_cases() {
+                println!("{name:33} {what}");
             }
             Ok(ExitCode::SUCCESS)
         }
@@ -195,15 +195,14 @@ pub(crate) fn load(
 ) -> Result<Case, CaseError> {
     let (file, source): (CaseFile, String) = match (case_path, paper) {
         (Some(p), _) => (case::load_case_file(p)?, p.display().to_string()),
-        (None, Some(name)) => match case::paper_case(name) {
+        (None, Some(name)) => match rotorsim::simulate::builtin_case(name)? {
             Some(c) => (c, format!("built-in case {name}")),
             None => {
-                let names: Vec<&str> = case::PAPER_CASES.iter().map(|c| c.0).collect();
                 return Err(CaseError::Invalid {
                     file: "command line".into(),
                     field: "--paper-case".into(),
                     value: name.into(),
-                    allowed: format!("one of {}", names.join(", ")),
+                    allowed: format!("one of {}", case::builtin_case_names()),
                 });
             }
         },

@@ -77,10 +77,16 @@ pub(crate) fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let mut bar = progress::Bar::new(args.quiet, case.solver.end_time_s);
     let mut report = |p: simulate::Progress| bar.update(p);
     let interrupted = interrupt_flag();
+    let mut dense =
+        rotorsim_report::plot::DenseOrbit::new(rotorsim_report::plot::DENSE_ORBIT_STEP_S);
     let control = RunControl {
         max_wall_s: args.max_wall_s,
         interrupt: Some(interrupted),
         progress: Some(&mut report),
+        dense_record: args.plot.then_some(simulate::DenseRecord {
+            step_s: dense.step_s,
+            sink: &mut dense,
+        }),
         ..RunControl::default()
     };
     let result = simulate::run(&case, &mut sink, control)
@@ -90,38 +96,79 @@ pub(crate) fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     sink.finish(&result.summary, &case_toml)?;
     let s = &result.summary;
     if !args.quiet {
+        use rotorsim::units::{fixed, sci};
         println!("case      {}", s.case);
         println!("outcome   {}", s.outcome_description);
         println!(
-            "R_max     {:.4e} m at t = {:.4} s ({:.1} rpm)",
-            s.r_max_m, s.t_at_r_max_s, s.speed_at_r_max_rpm
+            "R_max     {} m at t = {} s ({} rpm)",
+            sci(s.r_max_m, 4),
+            fixed(s.t_at_r_max_s, 4),
+            fixed(s.speed_at_r_max_rpm, 1)
+        );
+        if s.contact_count == 0 {
+            println!("contacts  0");
+        } else {
+            println!(
+                "contacts  {} ({} s in contact)",
+                s.contact_count,
+                sci(s.contact_time_s, 4)
+            );
+        }
+        // The lateral model has no torsional degree of freedom: no psi to report.
+        let torsion = case.eom.params.kind != rotorsim::model::ModelKind::Lateral;
+        if torsion {
+            println!("psi_max   {} rad", sci(s.psi_max_abs_rad, 4));
+        } else {
+            println!("psi_max   none (the lateral model has no torsion)");
+        }
+        println!(
+            "speed     {} rpm at t = {} s",
+            fixed(s.final_speed_rpm, 1),
+            fixed(s.stop_time_s, 4)
         );
         println!(
-            "contacts  {} ({:.4e} s in contact)",
-            s.contact_count, s.contact_time_s
-        );
-        println!("psi_max   {:.4e} rad", s.psi_max_abs_rad);
-        println!(
-            "speed     {:.1} rpm at t = {:.4} s",
-            s.final_speed_rpm, s.stop_time_s
+            "energy    motor work {} J, residual {} J",
+            sci(s.energy.motor_work_j, 6),
+            sci(s.energy.residual_j, 3)
         );
         println!(
-            "energy    motor work {:.6e} J, residual {:.3e} J",
-            s.energy.motor_work_j, s.energy.residual_j
-        );
-        println!(
-            "solver    {} rtol {:e}: {} steps, {} rejected, {} rhs calls, {} events, {:.3} s",
+            "solver    {} rtol {}: {} steps, {} rejected, {} rhs calls, {} events, {} s",
             s.solver.method,
-            s.solver.rtol,
+            sci(s.solver.rtol, 0),
             s.solver.steps,
             s.solver.rejected,
             s.solver.rhs_calls,
             s.solver.events,
-            s.wall_time_s
+            fixed(s.wall_time_s, 3)
         );
         println!("results   {}", dir.display());
     }
+    if args.plot {
+        plot_after_run(&dir, Some(dense), args.quiet)?;
+    }
     Ok(crate::exit_status(&s.outcome_detail))
+}
+
+/// `run --plot`: the figures of the finished run folder `dir` into `dir/plots`, the orbit
+/// from `dense` when given.
+pub(crate) fn plot_after_run(
+    dir: &std::path::Path,
+    dense: Option<rotorsim_report::plot::DenseOrbit>,
+    quiet: bool,
+) -> anyhow::Result<()> {
+    use rotorsim_report::plot::{plot_runs, RunFolder};
+    let mut folder = RunFolder::load(dir)?;
+    folder.dense_orbit = dense;
+    let out = dir.join("plots");
+    let outcome = plot_runs(&[folder], &out)?;
+    if !quiet {
+        println!(
+            "plots     {} figures (PNG and SVG) in {}",
+            outcome.written.len(),
+            out.display()
+        );
+    }
+    Ok(())
 }
 
 pub(crate) fn paper(out: PathBuf, end_time_s: Option<f64>) -> anyhow::Result<ExitCode> {
@@ -217,8 +264,56 @@ pub(crate) fn verify(out: &std::path::Path, python: bool) -> anyhow::Result<Exit
     })
 }
 
+/// `plot SWEEPDIR`: the heat map of a summary scalar over two varied parameters.
+fn plot_sweep(args: &PlotArgs, dir: &std::path::Path) -> anyhow::Result<ExitCode> {
+    use rotorsim_report::plot::{plot_sweep_map, MapChoice, PlotRunError, SweepFolder};
+    let sweep = match SweepFolder::load(dir) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let out = args.out.clone().unwrap_or_else(|| dir.join("plots"));
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let choice = MapChoice {
+        scalar: args.scalar.clone(),
+        axes: match args.axes.as_slice() {
+            [x, y] => Some((x.clone(), y.clone())),
+            _ => None,
+        },
+    };
+    let name = dir
+        .file_name()
+        .map_or("sweep".into(), |n| n.to_string_lossy().into_owned());
+    let stem = out.join(format!("heat_map_{}", choice.scalar));
+    match plot_sweep_map(&sweep, &choice, &name, &stem) {
+        Ok(r) => {
+            println!("wrote {} (and SVG)", r.png.display());
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e @ PlotRunError::Sweep { .. }) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(2))
+        }
+        Err(e) => Err(e.into()),
+    }
+}
+
 pub(crate) fn plot(args: PlotArgs) -> anyhow::Result<ExitCode> {
-    use rotorsim_report::plot::{plot_runs, PlotRunError, RunFolder};
+    use rotorsim_report::plot::{plot_runs, PlotRunError, RunFolder, SweepFolder};
+    if let [one] = args.dirs.as_slice() {
+        if SweepFolder::is_sweep(one) {
+            return plot_sweep(&args, one);
+        }
+    }
+    if let Some(s) = args.dirs.iter().find(|d| SweepFolder::is_sweep(d)) {
+        eprintln!(
+            "error: {} is a sweep folder: plot it on its own (a heat map), not overlaid with runs",
+            s.display()
+        );
+        return Ok(ExitCode::from(2));
+    }
     let mut runs = Vec::with_capacity(args.dirs.len());
     for d in &args.dirs {
         match RunFolder::load(d) {
