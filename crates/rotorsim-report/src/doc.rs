@@ -178,7 +178,7 @@ pub fn to_html(blocks: &[Block], title: &str, base: &Path) -> String {
     let mut out = String::new();
     let _ = write!(
         out,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.45}}table{{border-collapse:collapse;margin:1em 0;font-size:0.92em;max-width:100%}}td{{overflow-wrap:anywhere}}td,th{{border:1px solid #bbb;padding:4px 8px;vertical-align:top}}th{{background:#eee}}img{{max-width:100%;border:1px solid #ddd}}code{{background:#f3f3f3;padding:0 3px}}</style></head><body>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.45}}table{{border-collapse:collapse;margin:1em 0;font-size:0.92em}}td,th{{border:1px solid #bbb;padding:4px 8px;vertical-align:top}}th{{background:#eee}}img{{max-width:100%;border:1px solid #ddd}}code{{background:#f3f3f3;padding:0 3px}}</style></head><body>\n",
         escape(title)
     );
     for (b, id) in blocks.iter().zip(&ids) {
