@@ -54,6 +54,17 @@ impl UniformGrid {
         }
     }
 
+    /// The next grid time not yet handed out, or `f64::INFINITY` past the end of the grid.
+    pub fn peek(&self) -> f64 {
+        let tg = self.t0 + self.next as f64 * self.dt;
+        let slack = 8.0 * f64::EPSILON * tg.abs().max(self.t_end.abs());
+        if tg <= self.t_end + slack {
+            tg
+        } else {
+            f64::INFINITY
+        }
+    }
+
     /// Number of grid points handed out so far.
     pub fn emitted(&self) -> u64 {
         self.next

@@ -41,6 +41,19 @@ pub enum OdeError {
         /// End of the last accepted step.
         end: f64,
     },
+    /// Dense output asked for in a step whose dense output was not formed: the caller said,
+    /// by [`crate::Integrator::set_next_output_time`], that it would not ask before a later time.
+    #[error("dense output at t = {t} asked for in the step [{start}, {end}], which was told no output was due before t = {promised}")]
+    DenseNotFormed {
+        /// The time asked for.
+        t: f64,
+        /// Start of the last accepted step.
+        start: f64,
+        /// End of the last accepted step.
+        end: f64,
+        /// The next output time the caller had announced.
+        promised: f64,
+    },
     /// A stop time inside the step already taken (after an event): the step cannot be undone.
     #[error("stop time {t_stop} lies inside the step already taken, which ends at {step_end}; pass a stop time >= {step_end}, or restart at the stop time first")]
     StopInsideStep {
@@ -70,6 +83,7 @@ impl OdeError {
             | Self::NonFiniteState { time, .. }
             | Self::TooManySteps { time, .. } => *time,
             Self::OutsideWindow { .. }
+            | Self::DenseNotFormed { .. }
             | Self::StopInsideStep { .. }
             | Self::InvalidOption { .. } => f64::NAN,
         }
@@ -82,6 +96,7 @@ impl OdeError {
             | Self::NonFiniteState { state, .. }
             | Self::TooManySteps { state, .. } => Some(state),
             Self::OutsideWindow { .. }
+            | Self::DenseNotFormed { .. }
             | Self::StopInsideStep { .. }
             | Self::InvalidOption { .. } => None,
         }

@@ -51,7 +51,20 @@ pub struct Integrator {
     /// Whether the current step still has unscanned time after `t`.
     window_open: bool,
     y_tmp: Vec<f64>,
+    /// The next time the caller will ask for dense output ([`Integrator::set_next_output_time`]);
+    /// `-inf`: every step.
+    next_output: f64,
+    /// Screening: the largest gap, per switching function, between the screening and the
+    /// coarse interpolant over the samples.
+    screen_margin: Vec<f64>,
+    screen_which: Vec<usize>,
+    y_coarse: Vec<f64>,
+    /// The gap at each sample, then the bound by which each sample may move.
+    screen_gap: Vec<f64>,
 }
+
+/// Headroom of the screening bound over the coarse interpolant's error estimate.
+const SCREEN_SAFETY: f64 = 4.0;
 
 impl Integrator {
     /// Starts `method` on `sys` from `y0` at `t0`.
@@ -93,6 +106,11 @@ impl Integrator {
             sample_g: Vec::with_capacity((opts_samples + 3) * m),
             window_open: false,
             y_tmp: vec![0.0; n],
+            next_output: f64::NEG_INFINITY,
+            screen_margin: vec![0.0; m],
+            screen_which: Vec::with_capacity(n),
+            y_coarse: vec![0.0; n],
+            screen_gap: Vec::with_capacity((opts_samples + 3) * m),
         };
         me.method.reset(sys, t0, y0, &me.opts, &mut me.stats);
         sys.switching(t0, y0, &mut me.g);
@@ -120,15 +138,41 @@ impl Integrator {
     }
 
     /// Dense output at `t` within [`Integrator::window`] (to round-off), written into `out`.
-    /// Outside it the interpolant would extrapolate: [`OdeError::OutsideWindow`].
+    /// Outside it the interpolant would extrapolate: [`OdeError::OutsideWindow`]. In a step that
+    /// ends before the time announced by [`Integrator::set_next_output_time`] the dense output
+    /// may not be formed: [`OdeError::DenseNotFormed`].
     pub fn dense(&self, t: f64, out: &mut [f64]) -> Result<(), OdeError> {
         let (start, end) = self.method.window();
         let slack = 16.0 * f64::EPSILON * start.abs().max(end.abs());
         if !(t >= start - slack && t <= end + slack) {
             return Err(OdeError::OutsideWindow { t, start, end });
         }
+        if !self.method.dense_ready() {
+            return Err(OdeError::DenseNotFormed {
+                t,
+                start,
+                end,
+                promised: self.next_output,
+            });
+        }
         self.method.interpolate(t, out);
         Ok(())
+    }
+
+    /// Announces the next time at which the caller will ask for dense output
+    /// ([`Integrator::dense`]); `f64::INFINITY` if it never will. Until it is called, every step
+    /// forms its dense output. Once it is, a DOP853 step that ends before `t` (to round-off)
+    /// forms its dense output (three more right-hand-side calls and the interpolant's
+    /// coefficients) only if a switching function may change sign in it: each is screened first
+    /// on a cheap interpolant (the quintic Hermite through the ends of this step and the one
+    /// before; the first step after a start or restart is always searched) with an estimated
+    /// bound of its distance from the dense output, and only a step where some function comes
+    /// within that bound of zero, or changes sign, is searched on the dense output. The events
+    /// found are the same as without the announcement as long as the bound holds. Other methods
+    /// form their dense output with every step anyway.
+    pub fn set_next_output_time(&mut self, t: f64) {
+        self.next_output = t;
+        self.method.set_deferred_dense(true);
     }
 
     /// Step statistics so far.
@@ -174,9 +218,13 @@ impl Integrator {
             self.method
                 .advance(sys, t_stop, &self.opts, &mut self.stats)?;
             self.window_open = true;
+            if self.method.dense_ready() || self.dense_needed(sys) {
+                self.method.form_dense(sys, &mut self.stats)?;
+                self.stats.dense_formed += 1;
+            }
         }
         let (t0, t1) = self.method.window();
-        if self.n_events > 0 {
+        if self.n_events > 0 && self.method.dense_ready() {
             if let Some(event) = self.scan_events(sys, t1 - t0) {
                 self.stats.events += 1;
                 return Ok(StepOutcome::Event(event));
@@ -193,6 +241,123 @@ impl Integrator {
         } else {
             StepOutcome::Step { t: t1 }
         })
+    }
+
+    /// Whether the step just taken, whose dense output is deferred, needs it: it holds the next
+    /// output time, or a switching function may change sign in it (see
+    /// [`Integrator::set_next_output_time`]).
+    fn dense_needed<S: OdeSystem + ?Sized>(&mut self, sys: &S) -> bool {
+        let (t0, t1) = self.method.window();
+        let slack = 16.0 * f64::EPSILON * t0.abs().max(t1.abs());
+        if self.next_output <= t1 + slack {
+            return true;
+        }
+        self.n_events > 0 && self.screen_events(sys)
+    }
+
+    /// The screening of [`Integrator::set_next_output_time`]: samples every switching function
+    /// at the times [`Integrator::scan_events`] uses, on the screening interpolant (DOP853: the
+    /// quintic Hermite through the last two steps' end values and slopes), and says whether the
+    /// search on the dense output could find anything. The bound `M` of a function's distance
+    /// between the two at a sample is [`SCREEN_SAFETY`] times the difference there between the
+    /// function on the screening interpolant and on the cubic Hermite of the step alone (the
+    /// error estimate of the lower order, as an embedded pair's), or the largest such
+    /// difference shaped to the sample's place in the step, if larger. The search cannot
+    /// find a sign change if all samples have one sign and lie farther than `M` from zero; it
+    /// cannot start a hidden-crossing search if no sample could be nearer zero than both
+    /// neighbours after moving each by up to `M`.
+    fn screen_events<S: OdeSystem + ?Sized>(&mut self, sys: &S) -> bool {
+        let (_, t1) = self.method.window();
+        let m = self.opts.event_samples;
+        let ne = self.n_events;
+        let span = t1 - self.t;
+        if span <= 0.0 {
+            return false;
+        }
+        let mut which = std::mem::take(&mut self.screen_which);
+        which.clear();
+        match sys.switching_reads() {
+            Some(w) => which.extend_from_slice(w),
+            None => which.extend(0..self.y.len()),
+        }
+        let prepared = self.method.screen_prepare(&which);
+        if !prepared {
+            self.screen_which = which;
+            return true;
+        }
+        let delta = 1e-3 * span / m as f64;
+        self.sample_t.clear();
+        self.sample_t.push(self.t);
+        self.sample_t.push(self.t + delta);
+        for j in 1..m {
+            self.sample_t.push(self.t + span * j as f64 / m as f64);
+        }
+        self.sample_t.push(t1 - delta);
+        self.sample_t.push(t1);
+        let count = self.sample_t.len();
+        self.sample_g.resize(count * ne, 0.0);
+        self.sample_g[..ne].copy_from_slice(&self.g);
+        self.screen_margin.iter_mut().for_each(|v| *v = 0.0);
+        self.screen_gap.clear();
+        self.screen_gap.resize(count * ne, 0.0);
+        for k in 1..count {
+            let tk = self.sample_t[k];
+            let gk = &mut self.sample_g[k * ne..(k + 1) * ne];
+            if k == count - 1 {
+                sys.switching(tk, self.method.state(), gk);
+            } else {
+                self.method
+                    .screen_interpolate(tk, &which, &mut self.y_tmp, &mut self.y_coarse);
+                sys.switching(tk, &self.y_tmp, gk);
+                sys.switching(tk, &self.y_coarse, &mut self.g_trial);
+                for i in 0..ne {
+                    // A NaN gap forms the dense output.
+                    let gap = (gk[i] - self.g_trial[i]).abs();
+                    let gap = if gap.is_nan() { f64::INFINITY } else { gap };
+                    self.screen_gap[k * ne + i] = gap;
+                    self.screen_margin[i] = self.screen_margin[i].max(gap);
+                }
+            }
+        }
+        self.screen_which = which;
+        // Both interpolants, and the dense output, match the values and slopes at the step's
+        // ends, so their differences vanish there like W(s) = s^2 (1 - s)^2: the bound at a
+        // sample is the larger of its own gap and the largest gap scaled by 16 W(s).
+        for k in 1..count - 1 {
+            let s_k = (self.sample_t[k] - self.t) / span;
+            let shape = 16.0 * (s_k * (1.0 - s_k)).powi(2);
+            for i in 0..ne {
+                let gap = &mut self.screen_gap[k * ne + i];
+                *gap = SCREEN_SAFETY * gap.max(shape * self.screen_margin[i]);
+            }
+        }
+        for i in 0..ne {
+            let hidden = sys.search_hidden_crossings(i);
+            let g = |k: usize| self.sample_g[k * ne + i];
+            // The exact samples (start, end) count as they are; the others may move by their
+            // bound.
+            let moves = |k: usize| self.screen_gap[k * ne + i];
+            if (0..count).all(|k| g(k) == 0.0 && moves(k) == 0.0) {
+                // Zero throughout (a frozen degree of freedom's rate): the search finds no
+                // sign change in it, and none of its samples is nearer zero than another.
+                continue;
+            }
+            for k in 0..count {
+                let gk = g(k);
+                if !(gk.abs() > moves(k)) || (k > 0 && crossing(g(k - 1), gk).is_some()) {
+                    return true;
+                }
+                if hidden && k > 0 && k + 1 < count {
+                    let nearest = gk.abs() - moves(k);
+                    if nearest < g(k - 1).abs() + moves(k - 1)
+                        && nearest <= g(k + 1).abs() + moves(k + 1)
+                    {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
     }
 
     /// Looks for the earliest sign change in (t, window end]. Each switching function is

@@ -13,4 +13,7 @@ pub struct Stats {
     pub events: u64,
     /// Restarts requested by the caller.
     pub restarts: u64,
+    /// Accepted steps whose dense output was formed (with [`crate::Integrator::set_next_output_time`],
+    /// only the steps holding an output time or a possible event; otherwise every step).
+    pub dense_formed: u64,
 }

@@ -21,6 +21,21 @@ pub(crate) struct Dop853 {
     packed: Vec<[f64; 8]>,
     err5: Vec<f64>,
     err3: Vec<f64>,
+    /// Form the dense output only when asked ([`StepMethod::form_dense`]), not with every step.
+    deferred: bool,
+    /// Whether `packed` holds the interpolant of the last accepted step.
+    dense_ready: bool,
+    /// Size of the last accepted step as the stages took it (t1 - t0 may differ in the last bit).
+    h_used: f64,
+    /// Start, state and slope of the step before the last one, while both lie in one segment
+    /// (no restart between): with the last step's ends they give the screening quintic.
+    prev_t: f64,
+    prev_y: Vec<f64>,
+    prev_f: Vec<f64>,
+    prev_valid: bool,
+    /// Per component: the cubic's d0, d1, d2 and the quintic's a, b (see `screen_prepare`).
+    screen: Vec<[f64; 5]>,
+    screen_sigma: f64,
 }
 
 impl Dop853 {
@@ -31,6 +46,15 @@ impl Dop853 {
             packed: vec![[0.0; 8]; n],
             err5: vec![0.0; n],
             err3: vec![0.0; n],
+            deferred: false,
+            dense_ready: true,
+            h_used: 0.0,
+            prev_t: 0.0,
+            prev_y: vec![0.0; n],
+            prev_f: vec![0.0; n],
+            prev_valid: false,
+            screen: vec![[0.0; 5]; n],
+            screen_sigma: -1.0,
         }
     }
 }
@@ -205,6 +229,8 @@ impl StepMethod for Dop853 {
         for (p, &yi) in self.packed.iter_mut().zip(y) {
             *p = [yi, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
         }
+        self.dense_ready = true;
+        self.prev_valid = false;
     }
 
     fn advance<S: OdeSystem + ?Sized>(
@@ -219,18 +245,50 @@ impl StepMethod for Dop853 {
             fac_max: 6.0,
             fac_min: 0.333,
         };
+        if self.deferred {
+            // The step about to start from (t1, y1) follows the one from (t0, y0).
+            let n = self.rk.n;
+            self.prev_valid = self.rk.t1 > self.rk.t0;
+            self.prev_t = self.rk.t0;
+            self.prev_y.copy_from_slice(&self.rk.y0);
+            self.prev_f.copy_from_slice(&self.rk.k[..n]);
+        }
         let (e5, e3) = (&mut self.err5, &mut self.err3);
-        let used = self
+        self.h_used = self
             .rk
             .advance(t_limit, opts, stats, &control, |rk, h, stats| {
                 trial(rk, e5, e3, sys, h, opts, stats)
             })?;
+        self.dense_ready = false;
+        if self.deferred {
+            return Ok(());
+        }
+        self.form_dense(sys, stats)
+    }
+
+    fn dense_ready(&self) -> bool {
+        self.dense_ready
+    }
+
+    fn set_deferred_dense(&mut self, on: bool) {
+        self.deferred = on;
+    }
+
+    fn form_dense<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        stats: &mut Stats,
+    ) -> Result<(), OdeError> {
+        if self.dense_ready {
+            return Ok(());
+        }
+        let h = self.h_used;
         build_dense(
             &mut self.rk,
             &mut self.dense,
             &mut self.packed,
             sys,
-            used,
+            h,
             stats,
         );
         if !self.packed.iter().flatten().all(|x| x.is_finite()) {
@@ -242,7 +300,50 @@ impl StepMethod for Dop853 {
                 state,
             }));
         }
+        self.dense_ready = true;
         Ok(())
+    }
+
+    fn screen_prepare(&mut self, which: &[usize]) -> bool {
+        let rk = &self.rk;
+        let n = rk.n;
+        let h = rk.t1 - rk.t0;
+        if !self.prev_valid || h <= 0.0 {
+            return false;
+        }
+        // The quintic through (t-1, t0, t1) with values and slopes is the cubic Hermite of
+        // [t0, t1] plus W(s) (a + b (s - sigma)), W = s^2 (1 - s)^2, s = (t - t0) / h, with a, b
+        // matching the value and slope at t-1 (s = sigma).
+        let sigma = (self.prev_t - rk.t0) / h;
+        let w = (sigma * (1.0 - sigma)).powi(2);
+        let dw = 2.0 * sigma * (1.0 - sigma) * (1.0 - 2.0 * sigma);
+        let f1 = &rk.k[STAGES * n..(STAGES + 1) * n];
+        for &i in which {
+            let (d0, d1, d2) = hermite(rk.y0[i], rk.y1[i], h * rk.k[i], h * f1[i]);
+            let inner = d1 + sigma * d2;
+            let q = d0 + (1.0 - sigma) * inner;
+            let value = rk.y0[i] + sigma * q;
+            let slope = q + sigma * (-inner + (1.0 - sigma) * d2);
+            let a = (self.prev_y[i] - value) / w;
+            let b = (h * self.prev_f[i] - slope - dw * a) / w;
+            self.screen[i] = [d0, d1, d2, a, b];
+        }
+        self.screen_sigma = sigma;
+        true
+    }
+
+    fn screen_interpolate(&self, t: f64, which: &[usize], fine: &mut [f64], coarse: &mut [f64]) {
+        let rk = &self.rk;
+        let s = (t - rk.t0) / (rk.t1 - rk.t0);
+        let s1 = 1.0 - s;
+        let w = (s * s1).powi(2);
+        let ds = s - self.screen_sigma;
+        for &i in which {
+            let [d0, d1, d2, a, b] = self.screen[i];
+            let cubic = rk.y0[i] + s * (d0 + s1 * (d1 + s * d2));
+            coarse[i] = cubic;
+            fine[i] = cubic + w * (a + b * ds);
+        }
     }
 
     fn window(&self) -> (f64, f64) {
@@ -260,6 +361,16 @@ impl StepMethod for Dop853 {
     fn interpolate_some(&self, t: f64, which: &[usize], out: &mut [f64]) {
         self.dense_at(t, which.iter().copied(), out);
     }
+}
+
+/// The cubic Hermite interpolant of one component in the nested form of the dense output,
+/// p(s) = y0 + s (d0 + (1 - s) (d1 + s d2)), from the end values and the end slopes times h:
+/// the first three of DOP853's dense-output coefficients.
+#[inline]
+fn hermite(y0: f64, y1: f64, hf0: f64, hf1: f64) -> (f64, f64, f64) {
+    let dy = y1 - y0;
+    let d1 = hf0 - dy;
+    (dy, d1, dy - hf1 - d1)
 }
 
 impl Dop853 {

@@ -44,6 +44,39 @@ pub(crate) trait StepMethod {
         let _ = which;
         self.interpolate(t, out);
     }
+    /// Whether the dense output of the last accepted step is formed (always, for methods that
+    /// do not defer it).
+    fn dense_ready(&self) -> bool {
+        true
+    }
+    /// Defer the dense output of each step until [`StepMethod::form_dense`] asks for it
+    /// (a method whose dense output costs nothing extra ignores this).
+    fn set_deferred_dense(&mut self, on: bool) {
+        let _ = on;
+    }
+    /// Forms the deferred dense output of the last accepted step (no-op if formed).
+    fn form_dense<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        stats: &mut Stats,
+    ) -> Result<(), OdeError> {
+        let _ = (sys, stats);
+        Ok(())
+    }
+    /// Prepares the screening interpolants of the components `which` for the last accepted
+    /// step, before its dense output is formed; false if there are none (no earlier step of
+    /// the same segment), and the dense output must be formed to search the step.
+    fn screen_prepare(&mut self, which: &[usize]) -> bool {
+        let _ = which;
+        false
+    }
+    /// The screening interpolant (`fine`) and a lower-order one (`coarse`) of the components
+    /// `which` at `t`: their difference estimates the coarse one's error, an overestimate of
+    /// the fine one's distance from the dense output.
+    fn screen_interpolate(&self, t: f64, which: &[usize], fine: &mut [f64], coarse: &mut [f64]) {
+        self.interpolate_some(t, which, fine);
+        self.interpolate_some(t, which, coarse);
+    }
 }
 
 /// Enum dispatch over the methods (one match per call, no allocation). One per integrator, so
@@ -109,6 +142,25 @@ impl StepMethod for AnyMethod {
     }
     fn interpolate_some(&self, t: f64, which: &[usize], out: &mut [f64]) {
         dispatch!(self, m => m.interpolate_some(t, which, out))
+    }
+    fn dense_ready(&self) -> bool {
+        dispatch!(self, m => m.dense_ready())
+    }
+    fn set_deferred_dense(&mut self, on: bool) {
+        dispatch!(self, m => m.set_deferred_dense(on))
+    }
+    fn form_dense<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        stats: &mut Stats,
+    ) -> Result<(), OdeError> {
+        dispatch!(self, m => m.form_dense(sys, stats))
+    }
+    fn screen_prepare(&mut self, which: &[usize]) -> bool {
+        dispatch!(self, m => m.screen_prepare(which))
+    }
+    fn screen_interpolate(&self, t: f64, which: &[usize], fine: &mut [f64], coarse: &mut [f64]) {
+        dispatch!(self, m => m.screen_interpolate(t, which, fine, coarse))
     }
 }
 

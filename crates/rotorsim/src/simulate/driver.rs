@@ -199,6 +199,13 @@ pub fn run_model<M: Model>(
             });
         }
     };
+    let wants_rows = sink.wants_rows();
+    if !wants_rows {
+        // No row will be asked for: steps skip the dense output unless an event may lie in
+        // them. (With rows, nearly every step of a 1 ms grid holds one: announcing each next
+        // row saved 1.6% of fig8's instructions, not worth a different rhs-call count.)
+        integ.set_next_output_time(f64::INFINITY);
+    }
     let outcome = loop {
         let t_stop = breakpoints[segment];
         let step = integ.step(&*model, t_stop);
@@ -206,6 +213,9 @@ pub fn run_model<M: Model>(
         // non-finite value is never written: the run stops before it.
         let mut bad_row = None;
         while let Some(tg) = grid.next_up_to(integ.t()) {
+            if !wants_rows {
+                continue;
+            }
             if let Err(e) = integ.dense(tg, &mut buf) {
                 bad_row = Some((tg, e.to_string()));
                 break;

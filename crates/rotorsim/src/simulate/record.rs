@@ -213,6 +213,13 @@ pub trait RecordSink {
     fn row(&mut self, row: &[f64]) -> std::io::Result<()>;
     /// A finished contact.
     fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()>;
+    /// Whether the sink keeps the rows (default: yes). A sink that discards them says no, and
+    /// the run then forms no grid rows: the integrator skips the dense output of every step
+    /// that holds no possible event. The summary is the same, except that a solution becoming
+    /// non-finite is then caught by the integrator rather than at a row.
+    fn wants_rows(&self) -> bool {
+        true
+    }
 }
 
 /// Keeps everything in memory (tests, analyses of short runs).

@@ -147,6 +147,9 @@ impl RecordSink for NullSink {
     fn contact(&mut self, _: &ContactRecord) -> std::io::Result<()> {
         Ok(())
     }
+    fn wants_rows(&self) -> bool {
+        false
+    }
 }
 
 /// What became of one point.
