@@ -344,7 +344,9 @@ impl Integrator {
             }
             for k in 0..count {
                 let gk = g(k);
-                if !(gk.abs() > moves(k)) || (k > 0 && crossing(g(k - 1), gk).is_some()) {
+                // False for a NaN sample.
+                let clear_of_zero = gk.abs() > moves(k);
+                if !clear_of_zero || (k > 0 && crossing(g(k - 1), gk).is_some()) {
                     return true;
                 }
                 if hidden && k > 0 && k + 1 < count {

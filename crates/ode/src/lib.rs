@@ -23,6 +23,12 @@
 //! finds a pair of sign changes that a check of the step's end points alone would miss, as long
 //! as the excursion is longer than the sample spacing; [`Options::max_step`] bounds that spacing
 //! for the caller who knows the shortest event it must see.
+//!
+//! Dense output on demand: a caller that says when it will next ask for dense output
+//! ([`Integrator::set_next_output_time`]) lets DOP853 skip forming it (three right-hand-side
+//! calls and the interpolant's coefficients) in every step that holds neither that time nor a
+//! possible sign change, found by screening the switching functions on a cheap interpolant with
+//! an error bound. The events found are the same.
 
 mod dense_grid;
 mod error;
