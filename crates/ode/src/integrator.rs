@@ -217,11 +217,12 @@ impl Integrator {
             }
             self.method
                 .advance(sys, t_stop, &self.opts, &mut self.stats)?;
-            self.window_open = true;
             if self.method.dense_ready() || self.dense_needed(sys) {
+                // On failure the method is back at the step's start, with no window open.
                 self.method.form_dense(sys, &mut self.stats)?;
                 self.stats.dense_formed += 1;
             }
+            self.window_open = true;
         }
         let (t0, t1) = self.method.window();
         if self.n_events > 0 && self.method.dense_ready() {
