@@ -221,7 +221,8 @@ pub fn run_model<M: Model>(
             });
         }
     };
-    let wants_rows = sink.wants_rows();
+    // A dense record reads the dense output too, so it keeps every step's dense output formed.
+    let wants_rows = sink.wants_rows() || control.dense_record.is_some();
     if !wants_rows {
         // No row will be asked for: steps skip the dense output unless an event may lie in
         // them. (With rows, nearly every step of a 1 ms grid holds one: announcing each next
