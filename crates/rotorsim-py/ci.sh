@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the `rotorsim` wheel with maturin in a fresh venv, installs it and runs the pytest
 # suite (which compares against the release CLI). Needs python3 (3.9+) with venv and pip, a
-# Rust toolchain, and PyPI for maturin, numpy, pandas and pytest. Run from anywhere.
+# Rust toolchain, and PyPI for maturin, numpy, pandas, pytest and dask[distributed] (the sweep
+# tests run a real two-process Dask LocalCluster). Run from anywhere.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -11,7 +12,7 @@ python3 -m venv --clear "$venv"
 # shellcheck disable=SC1091
 . "$venv/bin/activate"
 python -m pip install -q --upgrade pip
-python -m pip install -q "maturin>=1.7,<2" numpy pandas pytest
+python -m pip install -q "maturin>=1.7,<2" numpy pandas pytest "dask[distributed]"
 # The crate is not a default member, so the workspace clippy of .ci/run skips it: lint it here.
 (cd "$root" && cargo clippy --release -q -p rotorsim-py --all-targets -- -D warnings)
 # The CLI the tests compare against (already built by .ci/run: then a no-op).
@@ -21,5 +22,6 @@ rm -rf "$here/dist"
 python -m pip install -q --force-reinstall --no-deps "$here"/dist/rotorsim-*.whl
 # Run from the tests folder, so `import rotorsim` is the installed wheel, not the source tree.
 cd "$here/tests"
-ROTORSIM_CLI="$root/target/release/rotorsim" python -m pytest -q -p no:cacheprovider .
+# ROTORSIM_REQUIRE_DASK: the Dask test fails, rather than skips, without dask installed.
+ROTORSIM_REQUIRE_DASK=1 ROTORSIM_CLI="$root/target/release/rotorsim" python -m pytest -q -p no:cacheprovider .
 echo "rotorsim-py: wheel built, installed and tested in $(( $(date +%s) - started )) s"

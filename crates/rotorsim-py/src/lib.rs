@@ -3,7 +3,7 @@
 //!
 //! The native side does everything that takes time, with the GIL released: case parsing and
 //! validation (errors raised as `rotorsim.CaseError` with the CLI's message), runs (one, or
-//! many on all cores in order), steady runs, bifurcation sweeps and the modes of finite-element rotors. Long calls run on a worker
+//! many on all cores in order), sweep files and their points, steady runs, bifurcation sweeps and the modes of finite-element rotors. Long calls run on a worker
 //! thread while the calling thread polls Python's signal handlers, so Ctrl-C raises
 //! `KeyboardInterrupt` (the module installs no handler of its own).
 
@@ -12,6 +12,7 @@ mod case;
 mod fe;
 mod interrupt;
 mod run;
+mod sweep;
 
 use pyo3::prelude::*;
 
@@ -40,9 +41,12 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("VERSION", rotorsim::VERSION)?;
     m.add_class::<case::Case>()?;
     m.add_class::<fe::FeCase>()?;
+    m.add_class::<sweep::Sweep>()?;
     m.add_function(wrap_pyfunction!(case::paper_case_names, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_many, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::run_point, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::run_points, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::steady, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::bifurcation, m)?)?;
     m.add_function(wrap_pyfunction!(fe::modes, m)?)?;

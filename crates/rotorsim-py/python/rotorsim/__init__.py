@@ -9,6 +9,8 @@ package hands its results over as numpy float64 arrays and plain dicts.
 >>> result.summary["r_max_m"]          # the keys and values of summary.json
 >>> result.x, result.y                 # numpy float64 arrays on the 1 ms output grid
 >>> rotorsim.sweep(case, {"stator.clearance_m": [1.5e-5, 1.7e-5, 1.9e-5]})
+>>> rotorsim.sweep_file("examples/sweeps/clearance-friction.toml")   # as `rotorsim sweep`
+>>> rotorsim.sweep(rotorsim.Sweep.from_toml("study.toml"), client.get_executor())  # on Dask
 
 Finite-element rotors (``model = "finite-element"``, see examples/rotors/) load as
 :class:`FeCase`; :func:`modes` gives their damped modes at a speed.
@@ -22,19 +24,22 @@ release the GIL.
 from __future__ import annotations
 
 import json
+from concurrent.futures import Executor
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _native
-from ._native import Case, CaseError, FeCase, SolverError
+from ._native import Case, CaseError, FeCase, SolverError, Sweep
 from ._results import BifurcationResult, ModesResult, Result, SteadyResult
+from ._sweep import run_point, run_sweep, sweep_file
 
 __version__: str = _native.VERSION
 
 __all__ = [
     "Case",
     "FeCase",
+    "Sweep",
     "CaseError",
     "SolverError",
     "Result",
@@ -45,6 +50,8 @@ __all__ = [
     "run",
     "run_many",
     "sweep",
+    "sweep_file",
+    "run_point",
     "steady",
     "bifurcation",
     "modes",
@@ -146,19 +153,31 @@ def _flatten(d: Mapping[str, Any], prefix: str = "") -> Dict[str, Any]:
 
 
 def sweep(
-    base: Case,
-    variations: Union[Mapping[str, Sequence[Any]], Sequence[Mapping[str, Any]]],
+    base: Union[Case, Sweep],
+    variations: Union[Mapping[str, Sequence[Any]], Sequence[Mapping[str, Any]], Executor, None] = None,
     *,
+    executor: Optional[Executor] = None,
     workers: Optional[int] = None,
     max_wall_s: Optional[float] = None,
     as_pandas: Optional[bool] = None,
 ) -> Any:
-    """Runs variations of ``base`` on all cores and returns one row per run, in order.
+    """Runs a sweep and returns one row per run, in order.
 
-    ``variations`` maps dotted case keys to equally long lists of values, taken together
+    **A sweep file** (``base`` a :class:`Sweep`, ``Sweep.from_toml(path)``): every run of the
+    file, as ``rotorsim sweep``, into the table of its ``sweep.csv`` (the same columns: ``run_id``,
+    the varied keys, ``outcome``, ``message``, the summary's scalars; failed points are rows with
+    their outcome). ``executor`` (also the second argument) is any
+    ``concurrent.futures.Executor``: a ``ProcessPoolExecutor``, or a Dask cluster's
+    ``distributed.Client(...).get_executor()``; each point is sent to it as TOML text and comes
+    back as plain values. Without one the points run here on ``workers`` threads (all cores when
+    None). ``max_wall_s`` is the file's ``[sweep] max_wall_s``.
+
+    **Variations of a case** (``base`` a :class:`Case`): ``variations`` maps dotted case keys to
+    equally long lists of values, taken together
     (``{"stator.clearance_m": [1.5e-5, 1.7e-5], "stator.friction_coefficient": [0.1, 0.2]}``
     is two runs), or is a list of dicts of changes, one per run. Each variation is validated
-    first (a bad key raises :class:`CaseError` before anything runs).
+    first (a bad key raises :class:`CaseError` before anything runs). They run on ``workers``
+    threads here.
 
     The rows hold the variation's values, then every scalar of the run's summary (nested ones
     as ``energy.motor_work_j``, ``solver.steps``, ...; a missing value as NaN). Runs that end
@@ -166,6 +185,20 @@ def sweep(
     DataFrame when pandas is installed (``as_pandas=None``) or asked for, else a dict of
     arrays (numbers as numpy arrays, text as lists).
     """
+    if isinstance(base, Sweep):
+        if isinstance(variations, Executor):
+            if executor is not None:
+                raise TypeError("sweep: the executor is given twice")
+            executor, variations = variations, None
+        if variations is not None:
+            raise TypeError("sweep: a Sweep names its own parameters; the second argument is an executor")
+        if max_wall_s is not None:
+            raise ValueError("max_wall_s: a sweep file sets it as [sweep] max_wall_s")
+        return run_sweep(base, executor, workers=workers, as_pandas=as_pandas)
+    if executor is not None or isinstance(variations, Executor):
+        raise TypeError("sweep: an executor runs the points of a sweep file (a rotorsim.Sweep), not variations of a Case")
+    if variations is None:
+        raise TypeError("sweep: variations of the case are missing")
     base = _as_case(base)
     changes = _variations(variations)
     cases = [base.with_(**c) for c in changes]

@@ -110,3 +110,36 @@ def bifurcation(
 
 def modes(case: FeCase, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray]]:
     """Damped modes at ``speed_rpm``: (modes.json text, per-mode arrays)."""
+
+class Sweep:
+    """A checked sweep file (the schema of ``rotorsim sweep``): runs numbered from 0."""
+
+    @staticmethod
+    def from_toml(path: Union[str, "PathLike[str]"]) -> "Sweep":
+        """Reads and checks the sweep file at ``path`` (a relative ``base.case`` is relative to it)."""
+    @staticmethod
+    def from_toml_text(text: str, path: Union[str, "PathLike[str]"] = "sweep text") -> "Sweep":
+        """Checks sweep-file text; ``path`` names it and anchors a relative ``base.case``."""
+    def __len__(self) -> int: ...
+    @property
+    def columns(self) -> List[Tuple[str, str]]:
+        """The table's columns as (name, kind), kind one of "int", "float", "text", "bool"."""
+    @property
+    def parameters(self) -> List[str]:
+        """The varied keys, in column order."""
+    @property
+    def wall_clock_columns(self) -> List[str]:
+        """Columns that measure the machine, not the physics."""
+    @property
+    def hash(self) -> str:
+        """The hash of the sweep file and its base case file."""
+    def values(self, run_id: int) -> List[Any]:
+        """The varied values of run ``run_id``."""
+    def point(self, run_id: int) -> str:
+        """Run ``run_id`` as self-contained TOML text, for ``run_point`` in any process."""
+
+def run_point(point: str) -> List[Any]:
+    """Runs one point (``Sweep.point``): its row of the sweep table, cells in column order."""
+
+def run_points(sweep: Sweep, run_ids: Sequence[int], *, workers: Optional[int] = None) -> List[List[Any]]:
+    """Runs points of ``sweep`` on ``workers`` threads, rows in the order of ``run_ids``."""

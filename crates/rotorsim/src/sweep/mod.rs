@@ -5,12 +5,14 @@
 
 mod draw;
 mod expand;
+mod point;
 mod row;
 mod runner;
 mod schema;
 mod table;
 
 pub use expand::{Parameter, Sweep};
+pub use point::Point;
 pub use row::{columns, run_point, PointResult, INVALID_CASE, PANIC, WALL_CLOCK_COLUMNS};
 pub use runner::{merge, run_sweep, Manifest, MergeReport, Shard, SweepOptions, SweepReport};
 pub use schema::{BaseSection, DistributionName, ParameterEntry, Scale, SweepFile, SweepSection};

@@ -1,6 +1,7 @@
 //! One run of a sweep: its case from the run index, the run, and its row of the table.
 
 use super::expand::Sweep;
+use super::point::Point;
 use super::table::{Cell, ColumnSpec, ColumnType};
 use crate::case::Case;
 use crate::interface::{Column, StatorInfo};
@@ -121,8 +122,13 @@ pub fn columns(sweep: &Sweep) -> Vec<ColumnSpec> {
 
 /// The cells of the varied values of run `index`.
 pub fn value_cells(sweep: &Sweep, index: u64) -> Vec<Cell> {
-    sweep
-        .values(index)
+    cells_of(sweep.values(index))
+}
+
+/// Varied values as cells: numbers, booleans and strings as they are, arrays and tables as
+/// their TOML text.
+fn cells_of(values: Vec<toml::Value>) -> Vec<Cell> {
+    values
         .into_iter()
         .map(|v| match v {
             toml::Value::Integer(i) => Cell::Int(i),
@@ -166,66 +172,79 @@ pub fn run_point(
     keep: Option<&std::path::Path>,
     interrupt: Option<&AtomicBool>,
 ) -> Result<PointResult, crate::output::OutputError> {
-    let mut row = vec![Cell::Int(index as i64)];
-    row.extend(value_cells(sweep, index));
-    let source = format!("{} (run {index})", sweep.base_source);
-    let case = crate::case::apply_overrides(&sweep.base, &sweep.sets(index), &source)
-        .and_then(|file| Case::from_file(&file, &source));
-    let case = match case {
-        Ok(c) => c,
-        Err(e) => {
-            row.push(Cell::Text(INVALID_CASE.into()));
-            row.push(Cell::Text(e.to_string()));
-            row.extend(SUMMARY_COLUMNS.iter().map(|_| Cell::Null));
-            return Ok(PointResult::Row(row));
-        }
-    };
-    let control = || RunControl {
-        max_wall_s: sweep.max_wall_s,
-        interrupt,
-        ..RunControl::default()
-    };
-    let outcome = match keep {
-        Some(dir) => {
-            std::fs::create_dir_all(dir).map_err(|source| crate::output::OutputError::Io {
-                path: dir.display().to_string(),
-                source,
-            })?;
-            let mut sink = crate::output::FileSink::create(dir)?;
-            let run = catch(|| simulate::run(&case, &mut sink, control()));
-            if let Some(Ok(result)) = &run {
-                let case_toml = toml::to_string(&case.file).unwrap_or_default();
-                sink.finish(&result.summary, &case_toml)?;
+    sweep.point(index).run(keep, interrupt)
+}
+
+impl Point {
+    /// Runs the point, as [`run_point`] does for its run id.
+    pub fn run(
+        &self,
+        keep: Option<&std::path::Path>,
+        interrupt: Option<&AtomicBool>,
+    ) -> Result<PointResult, crate::output::OutputError> {
+        let point = self;
+        let mut row = vec![Cell::Int(point.run_id as i64)];
+        row.extend(cells_of(point.values.clone()));
+        let source = point.source.as_str();
+        let case = crate::case::apply_overrides(&point.base_case(), &point.sets, source)
+            .and_then(|file| Case::from_file(&file, source));
+        let case = match case {
+            Ok(c) => c,
+            Err(e) => {
+                row.push(Cell::Text(INVALID_CASE.into()));
+                row.push(Cell::Text(e.to_string()));
+                row.extend(SUMMARY_COLUMNS.iter().map(|_| Cell::Null));
+                return Ok(PointResult::Row(row));
             }
-            run
-        }
-        None => catch(|| simulate::run(&case, &mut NullSink, control())),
-    };
-    match outcome {
-        Some(Ok(result)) => {
-            let s = &result.summary;
-            if matches!(s.outcome_detail, simulate::Outcome::Interrupted { .. }) {
-                return Ok(PointResult::Interrupted);
+        };
+        let control = || RunControl {
+            max_wall_s: point.max_wall_s,
+            interrupt,
+            ..RunControl::default()
+        };
+        let outcome = match keep {
+            Some(dir) => {
+                std::fs::create_dir_all(dir).map_err(|source| crate::output::OutputError::Io {
+                    path: dir.display().to_string(),
+                    source,
+                })?;
+                let mut sink = crate::output::FileSink::create(dir)?;
+                let run = catch(|| simulate::run(&case, &mut sink, control()));
+                if let Some(Ok(result)) = &run {
+                    let case_toml = toml::to_string(&case.file).unwrap_or_default();
+                    sink.finish(&result.summary, &case_toml)?;
+                }
+                run
             }
-            row.push(Cell::Text(s.outcome.clone()));
-            row.push(Cell::Text(s.outcome_description.clone()));
-            row.extend(SUMMARY_COLUMNS.iter().map(|(_, _, f)| f(s)));
+            None => catch(|| simulate::run(&case, &mut NullSink, control())),
+        };
+        match outcome {
+            Some(Ok(result)) => {
+                let s = &result.summary;
+                if matches!(s.outcome_detail, simulate::Outcome::Interrupted { .. }) {
+                    return Ok(PointResult::Interrupted);
+                }
+                row.push(Cell::Text(s.outcome.clone()));
+                row.push(Cell::Text(s.outcome_description.clone()));
+                row.extend(SUMMARY_COLUMNS.iter().map(|(_, _, f)| f(s)));
+            }
+            Some(Err(e)) => {
+                return Err(crate::output::OutputError::Io {
+                    path: keep.map(|d| d.display().to_string()).unwrap_or_default(),
+                    source: e,
+                })
+            }
+            None => {
+                row.push(Cell::Text(PANIC.into()));
+                row.push(Cell::Text(
+                    "the run panicked (a bug in rotorsim; please report it with the sweep file)"
+                        .into(),
+                ));
+                row.extend(SUMMARY_COLUMNS.iter().map(|_| Cell::Null));
+            }
         }
-        Some(Err(e)) => {
-            return Err(crate::output::OutputError::Io {
-                path: keep.map(|d| d.display().to_string()).unwrap_or_default(),
-                source: e,
-            })
-        }
-        None => {
-            row.push(Cell::Text(PANIC.into()));
-            row.push(Cell::Text(
-                "the run panicked (a bug in rotorsim; please report it with the sweep file)".into(),
-            ));
-            row.extend(SUMMARY_COLUMNS.iter().map(|_| Cell::Null));
-        }
+        Ok(PointResult::Row(row))
     }
-    Ok(PointResult::Row(row))
 }
 
 /// Runs `f`, turning a panic into `None`.
