@@ -21,6 +21,21 @@ fn example(name: &str) -> RotorDescription {
     }
 }
 
+/// The two-disk example on 6 elements (disks at nodes 2 and 4, bearings at 0 and 6), so that
+/// its full-order run stays a test's length.
+fn two_disk_6_elements() -> RotorDescription {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/rotors/two-disk.toml");
+    let text = std::fs::read_to_string(path)
+        .expect("reads")
+        .replace("elements = 12", "elements = 6")
+        .replace("node = 4\n", "node = 2\n")
+        .replace("node = 8\n", "node = 4\n")
+        .replace("node = 12\n", "node = 6\n");
+    let cf = rotorsim::case::parse_fe_case_text(&text, "two-disk-6").expect("parses");
+    FeCase::from_file(&cf, "two-disk-6").expect("valid").rotor
+}
+
 fn ramp(j: f64) -> Drive {
     Drive::InverseDynamics {
         profile: SpeedProfile::Ramp {
@@ -60,6 +75,7 @@ fn run_fe(
         probe_nodes: vec![4],
         drive: ramp(1.0),
         reduction,
+        load: None,
         runaway_clearance_multiple: 3.0,
     })
     .expect("model");
@@ -70,6 +86,7 @@ fn run_fe(
         probe_nodes: vec![4],
         drive: ramp(j),
         reduction,
+        load: None,
         runaway_clearance_multiple: 3.0,
     })
     .expect("model");
@@ -207,13 +224,14 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
         },
     };
     let run = |reduction: Reduction| {
-        let rotor = example("two-disk.toml");
+        let rotor = two_disk_6_elements();
         let j = FeTransient::new(TransientSpec {
             rotor: rotor.clone(),
             stators: Vec::new(),
             probe_nodes: vec![2, 4],
             drive: ramp(1.0),
             reduction: Reduction::None,
+            load: None,
             runaway_clearance_multiple: 3.0,
         })
         .expect("model")
@@ -232,6 +250,7 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
             probe_nodes: vec![2, 4],
             drive,
             reduction,
+            load: None,
             runaway_clearance_multiple: 3.0,
         })
         .expect("model");

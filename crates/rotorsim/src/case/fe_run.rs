@@ -78,13 +78,6 @@ impl FeRun {
             probe_nodes.push(node(&format!("probe[{i}].node"), p.node)?);
         }
         let drive_section = cf.drive.as_deref().cloned().unwrap_or_default();
-        if drive_section.load.is_some() {
-            return c.fail(
-                "drive.load",
-                "given",
-                "a load torque is not supported for finite-element rotors yet",
-            );
-        }
         let rotor = FeRotor::new(case.rotor.clone());
         let j = transient::rigid_inertia_kg_m2(&rotor);
         let four_dof = CaseFile {
@@ -92,13 +85,7 @@ impl FeRun {
             ..CaseFile::default()
         };
         let drive = Case::drive(&c, &four_dof, j)?;
-        if matches!(drive, crate::model::Drive::PrescribedSpeed { .. }) {
-            return c.fail(
-                "drive.profile",
-                "\"prescribed-speed\"",
-                "is not supported for finite-element rotors yet: use a torque drive (ramp, cycloid, constant-torque, ...)",
-            );
-        }
+        let load = Case::load(&c, &four_dof)?;
         let s = cf.solver.as_deref().cloned().unwrap_or_default();
         let method = match s.method {
             MethodName::Dop853 => ode::Method::Dop853,
@@ -152,6 +139,7 @@ impl FeRun {
                 stators,
                 probe_nodes,
                 drive,
+                load,
                 reduction,
                 runaway_clearance_multiple: runaway,
             },

@@ -759,7 +759,7 @@ impl Case {
         })
     }
 
-    fn load(c: &Check<'_>, cf: &CaseFile) -> Result<Option<LoadTorque>, CaseError> {
+    pub(super) fn load(c: &Check<'_>, cf: &CaseFile) -> Result<Option<LoadTorque>, CaseError> {
         let Some(l) = &cf.drive.load else {
             return Ok(None);
         };

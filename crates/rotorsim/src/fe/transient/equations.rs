@@ -2,16 +2,7 @@
 //! coordinates, solved for the accelerations with the state-dependent mass matrix.
 
 use super::{FeTransient, Site};
-use crate::model::{ContactForce, ContactKinematics, DriveInput};
-
-/// The physical quantities of one evaluation, for the records.
-#[derive(Debug, Clone, Default)]
-pub struct Forces {
-    /// Motor torque on theta (N m).
-    pub motor_torque_nm: f64,
-    /// The contact at each stator (zero when open).
-    pub contacts: Vec<ContactForce>,
-}
+use crate::model::{ContactForce, ContactKinematics, Drive, DriveInput};
 
 #[inline]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -67,170 +58,196 @@ impl FeTransient {
             .unwrap_or(0.0)
     }
 
-    /// Evaluates the forces and, if `d` is given, the state derivative.
-    pub(crate) fn evaluate(&self, t: f64, y: &[f64], d: Option<&mut [f64]>) -> Forces {
+    /// The state derivative `d` at (t, y), and the contact at each stator into `contacts` if
+    /// given; returns the motor torque (N m): the drive's, or for a prescribed rotation the
+    /// torque it takes (the theta row of the equations solved for it). No allocation: the
+    /// scratch vectors live in the model.
+    pub(crate) fn evaluate(
+        &self,
+        t: f64,
+        y: &[f64],
+        d: &mut [f64],
+        mut contacts: Option<&mut [ContactForce]>,
+    ) -> f64 {
         let m = self.basis.m;
         let (theta, eta, w, etad) = self.split(y);
-        let dim = m + 1;
-        let want = d.is_some();
-        // Mass matrix A (dim x dim) and generalized forces r.
-        let mut a = vec![0.0; if want { dim * dim } else { 0 }];
-        let mut r = vec![0.0; dim];
-        let mut p_bearing = 0.0;
+        let mut guard = self.scratch.borrow_mut();
+        let sc = &mut *guard;
+        // Generalized forces: r[0] the theta row (motor and load added below), r[1..] the
+        // reduced coordinates' rows.
+        let r = &mut sc.r;
+        r.fill(0.0);
+        // Linear shaft: -K eta - K_skew eta - C_lat eta' - C_tor eta'.
+        let tmp = &mut sc.tmp;
+        let rq = &mut r[1..];
+        self.stiff_r.mul(eta, tmp);
+        rq.iter_mut().zip(tmp.iter()).for_each(|(a, b)| *a -= b);
         let mut p_cross = 0.0;
-        let mut p_friction = 0.0;
-        if want {
-            a[0] = self.j_total;
-            for i in 0..m {
-                a[1 + i] = self.coupling_r[i];
-                a[(1 + i) * dim] = self.coupling_r[i];
-                for j in 0..m {
-                    a[(1 + i) * dim + 1 + j] = self.mass_r[i * m + j];
-                }
+        if !self.skew_r.is_zero() {
+            self.skew_r.mul(eta, tmp);
+            rq.iter_mut().zip(tmp.iter()).for_each(|(a, b)| *a -= b);
+            p_cross -= dot(etad, tmp);
+        }
+        self.damp_lat_r.mul(etad, tmp);
+        rq.iter_mut().zip(tmp.iter()).for_each(|(a, b)| *a -= b);
+        let mut p_bearing = dot(etad, tmp);
+        let mut p_torsion = 0.0;
+        if !self.damp_tor_r.is_zero() {
+            self.damp_tor_r.mul(etad, tmp);
+            rq.iter_mut().zip(tmp.iter()).for_each(|(a, b)| *a -= b);
+            p_torsion = dot(etad, tmp);
+        }
+        // Unbalance: exact rotation at a = theta + psi + phase, spin S = theta' + psi'; the
+        // mass coupling D_i = u (-sin a e_x + cos a e_y) goes to the mass solve as its two
+        // coefficients.
+        for (k, u) in self.unbalances.iter().enumerate() {
+            let nm = self.node_motion(y, &u.site);
+            let spin = w + nm.psid;
+            let (sn, cs) = (theta + nm.psi + u.phase_rad).sin_cos();
+            let c = u.u_kg_m * spin * spin;
+            self.add(r, u.site.ix, c * cs);
+            self.add(r, u.site.iy, c * sn);
+            sc.coef[k] = (-u.u_kg_m * sn, u.u_kg_m * cs);
+        }
+        // Gyroscopic moments at each node's spin, in the skew form
+        // f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) v_j, which does no work.
+        if !self.gyro.is_empty() {
+            let (v, om, f) = (&mut sc.gyro_v, &mut sc.gyro_om, &mut sc.gyro_f);
+            for (c, &(i, ip)) in self.gyro_dofs.iter().enumerate() {
+                v[c] = dot(self.basis.row(i), etad);
+                om[c] = w + ip.map_or(0.0, |p| dot(self.basis.row(p), etad));
+                f[c] = 0.0;
             }
-            // Linear shaft: -K eta - K_skew eta - C eta'.
-            for i in 0..m {
-                let (ks, kk, cl, ct) = (
-                    &self.stiff_r[i * m..(i + 1) * m],
-                    &self.skew_r[i * m..(i + 1) * m],
-                    &self.damp_lat_r[i * m..(i + 1) * m],
-                    &self.damp_tor_r[i * m..(i + 1) * m],
-                );
-                r[1 + i] = -dot(ks, eta) - dot(kk, eta) - dot(cl, etad) - dot(ct, etad);
+            for &(ci, cj, g) in &self.gyro {
+                f[ci] -= 0.5 * g * (om[ci] + om[cj]) * v[cj];
+            }
+            for (c, &(i, _)) in self.gyro_dofs.iter().enumerate() {
+                self.add(r, i, f[c]);
             }
         }
-        let motor = self.motor_torque(t, theta, w);
-        r[0] += motor;
-        // Projects a physical force on q position i into r.
-        let add = |r: &mut [f64], i: usize, f: f64| {
-            for (rj, p) in r[1..].iter_mut().zip(self.basis.row(i)) {
-                *rj += p * f;
+        // Speed-dependent bearings at the current speed: all of their stiffness force is
+        // audited as bearing work, their damping as bearing dissipation.
+        for sb in &self.speed_bearings {
+            let nm = self.node_motion(y, &sb.site);
+            let c = sb.bearing.coefficients(w);
+            let (k, cc) = (c.stiffness(), c.damping());
+            let (q, qd) = ([nm.x, nm.y], [nm.xd, nm.yd]);
+            let mut fk = [0.0; 2];
+            let mut fc = [0.0; 2];
+            for i in 0..2 {
+                fk[i] = -(k[i][0] * q[0] + k[i][1] * q[1]);
+                fc[i] = -(cc[i][0] * qd[0] + cc[i][1] * qd[1]);
             }
-        };
-        if want {
-            // Unbalance: exact rotation at a = theta + psi + phase, spin S = theta' + psi'.
-            for u in &self.unbalances {
-                let nm = self.node_motion(y, &u.site);
-                let spin = w + nm.psid;
-                let (sn, cs) = (theta + nm.psi + u.phase_rad).sin_cos();
-                let c = u.u_kg_m * spin * spin;
-                add(&mut r, u.site.ix, c * cs);
-                add(&mut r, u.site.iy, c * sn);
-                // Mass coupling vector d (x: -u sin a, y: u cos a) with theta and psi.
-                let (rx, ry) = (self.basis.row(u.site.ix), self.basis.row(u.site.iy));
-                let dvec: Vec<f64> = rx
-                    .iter()
-                    .zip(ry)
-                    .map(|(px, py)| -u.u_kg_m * sn * px + u.u_kg_m * cs * py)
-                    .collect();
-                for j in 0..m {
-                    a[1 + j] += dvec[j];
-                    a[(1 + j) * dim] += dvec[j];
-                }
-                if let Some(ip) = u.site.ipsi {
-                    let pr = self.basis.row(ip);
-                    for i in 0..m {
-                        for j in 0..m {
-                            a[(1 + i) * dim + 1 + j] += pr[i] * dvec[j] + dvec[i] * pr[j];
-                        }
-                    }
-                }
-            }
-            // Gyroscopic moments at each node's spin, in the skew form
-            // f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) v_j, which does no work.
-            if !self.gyro.is_empty() {
-                let nt = self.gyro_dofs.len();
-                let mut v = vec![0.0; nt];
-                let mut om = vec![0.0; nt];
-                for (c, &(i, ip)) in self.gyro_dofs.iter().enumerate() {
-                    v[c] = dot(self.basis.row(i), etad);
-                    om[c] = w + ip.map_or(0.0, |p| dot(self.basis.row(p), etad));
-                }
-                let mut f = vec![0.0; nt];
-                for &(ci, cj, g) in &self.gyro {
-                    f[ci] -= 0.5 * g * (om[ci] + om[cj]) * v[cj];
-                }
-                for (c, &(i, _)) in self.gyro_dofs.iter().enumerate() {
-                    add(&mut r, i, f[c]);
-                }
-            }
-            // Speed-dependent bearings at the current speed: all of their stiffness force is
-            // audited as bearing work, their damping as bearing dissipation.
-            for sb in &self.speed_bearings {
-                let nm = self.node_motion(y, &sb.site);
-                let c = sb.bearing.coefficients(w);
-                let (k, cc) = (c.stiffness(), c.damping());
-                let (q, qd) = ([nm.x, nm.y], [nm.xd, nm.yd]);
-                let mut fk = [0.0; 2];
-                let mut fc = [0.0; 2];
-                for i in 0..2 {
-                    fk[i] = -(k[i][0] * q[0] + k[i][1] * q[1]);
-                    fc[i] = -(cc[i][0] * qd[0] + cc[i][1] * qd[1]);
-                }
-                add(&mut r, sb.site.ix, fk[0] + fc[0]);
-                add(&mut r, sb.site.iy, fk[1] + fc[1]);
-                p_cross += fk[0] * qd[0] + fk[1] * qd[1];
-                p_bearing -= fc[0] * qd[0] + fc[1] * qd[1];
-            }
+            self.add(r, sb.site.ix, fk[0] + fc[0]);
+            self.add(r, sb.site.iy, fk[1] + fc[1]);
+            p_cross += fk[0] * qd[0] + fk[1] * qd[1];
+            p_bearing -= fc[0] * qd[0] + fc[1] * qd[1];
         }
         // Rub at each closed stator: normal and friction force at the node, friction torque
         // on the node's absolute angle theta + psi (the theta row and the psi row).
-        let mut contacts = vec![ContactForce::default(); self.fe_stators.len()];
+        let mut p_friction = 0.0;
         for (k, st) in self.fe_stators.iter().enumerate() {
-            if !self.closed[k] {
-                continue;
-            }
+            let mut cf = ContactForce::default();
             let site = &self.stator_sites[k];
-            let nm = self.node_motion(y, site);
-            let rr = nm.x.hypot(nm.y);
-            if rr <= 0.0 {
-                continue;
-            }
-            let kin = ContactKinematics {
-                x: nm.x,
-                y: nm.y,
-                r: rr,
-                x_dot: nm.xd,
-                y_dot: nm.yd,
-                spin_rad_s: w + nm.psid,
-            };
-            let cf = ContactForce::closed(&st.stator, st.contact_radius_m, &kin);
-            if want {
-                add(&mut r, site.ix, cf.fx_n);
-                add(&mut r, site.iy, cf.fy_n);
-                r[0] += cf.friction_torque_nm;
-                if let Some(ip) = site.ipsi {
-                    add(&mut r, ip, cf.friction_torque_nm);
+            if self.closed[k] {
+                let nm = self.node_motion(y, site);
+                let rr = nm.x.hypot(nm.y);
+                if rr > 0.0 {
+                    let kin = ContactKinematics {
+                        x: nm.x,
+                        y: nm.y,
+                        r: rr,
+                        x_dot: nm.xd,
+                        y_dot: nm.yd,
+                        spin_rad_s: w + nm.psid,
+                    };
+                    cf = ContactForce::closed(&st.stator, st.contact_radius_m, &kin);
+                    self.add(r, site.ix, cf.fx_n);
+                    self.add(r, site.iy, cf.fy_n);
+                    r[0] += cf.friction_torque_nm;
+                    if let Some(ip) = site.ipsi {
+                        self.add(r, ip, cf.friction_torque_nm);
+                    }
+                    p_friction += cf.friction_power_w(&kin);
                 }
-                p_friction += cf.friction_power_w(&kin);
             }
-            contacts[k] = cf;
+            if let Some(c) = contacts.as_deref_mut() {
+                c[k] = cf;
+            }
         }
-        if let Some(d) = d {
-            solve_spd(&mut a, &mut r, dim);
-            d[0] = w;
-            d[1..=m].copy_from_slice(etad);
-            d[m + 1..2 * m + 2].copy_from_slice(&r);
-            let quad = |mat: &[f64], u: &[f64], v: &[f64]| -> f64 {
-                (0..m)
-                    .map(|i| u[i] * dot(&mat[i * m..(i + 1) * m], v))
-                    .sum()
-            };
-            let au = 2 * m + 2;
-            d[au] = motor * w;
-            d[au + 1] = quad(&self.damp_lat_r, etad, etad) + p_bearing;
-            d[au + 2] = quad(&self.damp_tor_r, etad, etad);
-            d[au + 3] = -quad(&self.skew_r, etad, eta) + p_cross;
-            d[au + 4] = p_friction;
+        let load = self.load.map_or(0.0, |l| l.torque_nm(w));
+        r[0] -= load;
+        let (theta_dd, motor) = match self.prescribed_acceleration(t) {
+            None => {
+                let motor = self.motor_torque(t, theta, w);
+                r[0] += motor;
+                self.mass.solve(&sc.coef, r, &mut sc.mass);
+                (r[0], motor)
+            }
+            Some(a) => {
+                // theta'' = a imposed: the coupling column c = b + sum D_i times a moves to
+                // the right-hand side, the q rows are solved, and the theta row gives the
+                // torque J a + c . eta'' - (friction - load).
+                let c = &mut sc.tmp;
+                c.copy_from_slice(&self.coupling_r);
+                for (k, u) in self.unbalances.iter().enumerate() {
+                    let (ds, dc) = sc.coef[k];
+                    let (rx, ry) = (self.basis.row(u.site.ix), self.basis.row(u.site.iy));
+                    for ((ci, px), py) in c.iter_mut().zip(rx).zip(ry) {
+                        *ci += ds * px + dc * py;
+                    }
+                }
+                let rq = &mut r[1..];
+                rq.iter_mut()
+                    .zip(c.iter())
+                    .for_each(|(ri, ci)| *ri -= ci * a);
+                self.mass.solve(&sc.coef, rq, &mut sc.mass);
+                let motor = self.j_total * a + dot(c, rq) - r[0];
+                r[0] = a;
+                (a, motor)
+            }
+        };
+        d[0] = w;
+        d[1..=m].copy_from_slice(etad);
+        d[m + 1] = theta_dd;
+        d[m + 2..2 * m + 2].copy_from_slice(&r[1..]);
+        let au = 2 * m + 2;
+        // The motor's and the load's work less the rigid spin's kinetic energy J theta''
+        // theta' (booked apart in the last slot), so that every term of the balance is of
+        // the vibration's size and the residual is not lost in the roundoff of 1/2 J theta'^2.
+        let rigid = self.j_total * theta_dd * w;
+        d[au] = (motor - load) * w - rigid;
+        d[au + 1] = p_bearing;
+        d[au + 2] = p_torsion;
+        d[au + 3] = p_cross;
+        d[au + 4] = p_friction;
+        d[au + 5] = -load * w;
+        d[au + 6] = rigid;
+        motor
+    }
+
+    /// The imposed theta'' of a prescribed rotation, `None` when theta is free.
+    #[inline]
+    fn prescribed_acceleration(&self, t: f64) -> Option<f64> {
+        match &self.drive {
+            Drive::PrescribedSpeed { profile } => {
+                Some(profile.acceleration_in(t, self.drive_phase))
+            }
+            _ => None,
         }
-        Forces {
-            motor_torque_nm: motor,
-            contacts,
+    }
+
+    /// Adds a physical force `f` on q position `i` into the reduced rows r[1..].
+    #[inline]
+    fn add(&self, r: &mut [f64], i: usize, f: f64) {
+        for (rj, p) in r[1..].iter_mut().zip(self.basis.row(i)) {
+            *rj += p * f;
         }
     }
 
     /// Kinetic energy T = 1/2 J theta'^2 + theta' b.eta' + 1/2 eta' M eta' + the unbalance
-    /// coupling sum u S (y' cos a - x' sin a) (J); returns (T, T of the deflections alone).
+    /// coupling sum u S (y' cos a - x' sin a) (J); returns (T - 1/2 J theta'^2, T of the
+    /// deflections alone): the kinetic energy less the rigid spin's, summed without it.
     pub(crate) fn kinetic_energy_j(&self, y: &[f64]) -> (f64, f64) {
         let m = self.basis.m;
         let (theta, _, w, etad) = self.split(y);
@@ -238,7 +255,7 @@ impl FeTransient {
             * (0..m)
                 .map(|i| etad[i] * dot(&self.mass_r[i * m..(i + 1) * m], etad))
                 .sum::<f64>();
-        let mut t = 0.5 * self.j_total * w * w + w * dot(&self.coupling_r, etad) + deflection;
+        let mut t = w * dot(&self.coupling_r, etad) + deflection;
         for u in &self.unbalances {
             let nm = self.node_motion(y, &u.site);
             let (sn, cs) = (theta + nm.psi + u.phase_rad).sin_cos();
@@ -247,14 +264,10 @@ impl FeTransient {
         (t, deflection)
     }
 
-    /// Strain energy 1/2 eta' K eta plus the closed contacts' springs (J).
+    /// Strain energy 1/2 eta^T K eta plus the closed contacts' springs (J).
     pub(crate) fn strain_energy_j(&self, y: &[f64]) -> f64 {
-        let m = self.basis.m;
         let (_, eta, _, _) = self.split(y);
-        let mut v: f64 = 0.5
-            * (0..m)
-                .map(|i| eta[i] * dot(&self.stiff_r[i * m..(i + 1) * m], eta))
-                .sum::<f64>();
+        let mut v = 0.5 * self.stiff_r.quad(eta, eta);
         for (k, st) in self.fe_stators.iter().enumerate() {
             if self.closed[k] {
                 let nm = self.node_motion(y, &self.stator_sites[k]);
@@ -262,38 +275,5 @@ impl FeTransient {
             }
         }
         v
-    }
-}
-
-/// Solves A x = r in place (x into r) for the symmetric positive definite mass matrix A.
-fn solve_spd(a: &mut [f64], r: &mut [f64], n: usize) {
-    for j in 0..n {
-        let mut dj = a[j * n + j];
-        for k in 0..j {
-            dj -= a[j * n + k] * a[j * n + k];
-        }
-        let dj = dj.sqrt();
-        a[j * n + j] = dj;
-        for i in j + 1..n {
-            let mut s = a[i * n + j];
-            for k in 0..j {
-                s -= a[i * n + k] * a[j * n + k];
-            }
-            a[i * n + j] = s / dj;
-        }
-    }
-    for i in 0..n {
-        let mut s = r[i];
-        for k in 0..i {
-            s -= a[i * n + k] * r[k];
-        }
-        r[i] = s / a[i * n + i];
-    }
-    for i in (0..n).rev() {
-        let mut s = r[i];
-        for k in i + 1..n {
-            s -= a[k * n + i] * r[k];
-        }
-        r[i] = s / a[i * n + i];
     }
 }

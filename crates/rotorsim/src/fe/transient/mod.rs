@@ -11,15 +11,19 @@
 
 pub mod basis;
 mod equations;
+mod mass;
 mod model;
+mod operator;
 
 pub use basis::{Basis, BasisError, Reduction};
-pub use equations::Forces;
 
 use super::dof;
 use super::rotor::{FeRotor, RotorDescription};
 use crate::interface::{ProbeInfo, StatorInfo};
-use crate::model::{Drive, DrivePhase, Stator};
+use crate::model::{Drive, DrivePhase, LoadTorque, Stator};
+use mass::{MassScratch, MassSolver};
+use operator::Operator;
+use std::cell::RefCell;
 
 /// A stator at a node.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,8 +45,11 @@ pub struct TransientSpec {
     pub stators: Vec<FeStator>,
     /// Nodes whose motion is recorded (empty: every disk and stator node).
     pub probe_nodes: Vec<usize>,
-    /// The motor's drive (torque on theta). A prescribed rotation is not supported yet.
+    /// The motor's drive: a torque on theta, or theta(t) prescribed (the torque it takes is
+    /// reported as the motor torque).
     pub drive: Drive,
+    /// A load torque opposing the rotation, on theta with the motor.
+    pub load: Option<LoadTorque>,
     /// The reduction of the shaft's coordinates.
     pub reduction: Reduction,
     /// Runaway radius as a multiple of the clearance.
@@ -55,9 +62,9 @@ pub enum TransientError {
     /// The basis failed.
     #[error(transparent)]
     Basis(#[from] BasisError),
-    /// A drive the finite-element transient does not support.
-    #[error("drive.profile = \"prescribed-speed\" is not supported for finite-element rotors yet: use a torque drive (ramp, cycloid, ...)")]
-    PrescribedSpeed,
+    /// The mass matrix of the accelerations is not positive definite.
+    #[error("the mass matrix of the start-up equations is not positive definite (a DOF without inertia)")]
+    MassNotDefinite,
 }
 
 /// The physical DOFs (positions in q) of a node's lateral motion and torsion.
@@ -94,13 +101,19 @@ pub struct FeTransient {
     /// Phi^T M_q s: inertial coupling of theta with the torsional DOFs.
     pub(crate) coupling_r: Vec<f64>,
     /// Phi^T K_sym Phi of the constant stiffness.
-    pub(crate) stiff_r: Vec<f64>,
+    pub(crate) stiff_r: Operator,
     /// Phi^T K_skew Phi of the constant stiffness (bearing cross-coupling).
-    pub(crate) skew_r: Vec<f64>,
+    pub(crate) skew_r: Operator,
     /// Phi^T C Phi restricted to lateral (and tilt) DOFs, constant part.
-    pub(crate) damp_lat_r: Vec<f64>,
+    pub(crate) damp_lat_r: Operator,
     /// Phi^T C Phi restricted to torsional DOFs.
-    pub(crate) damp_tor_r: Vec<f64>,
+    pub(crate) damp_tor_r: Operator,
+    /// The solve with the mass matrix of the accelerations (theta'' and eta'', or eta''
+    /// alone under a prescribed rotation).
+    pub(crate) mass: MassSolver,
+    /// Per-call scratch vectors.
+    pub(crate) scratch: RefCell<Scratch>,
+    pub(crate) load: Option<LoadTorque>,
     /// Nonzeros of G: (i, j, G_ij), i and j indexing `gyro_dofs`.
     pub(crate) gyro: Vec<(usize, usize, f64)>,
     /// The q positions G touches, and for each the q position of its node's torsion.
@@ -120,6 +133,21 @@ pub struct FeTransient {
     pub(crate) poincare_section_rad: Option<f64>,
 }
 
+/// Scratch vectors of one right-hand side evaluation.
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    /// Generalized forces, then accelerations (m + 1).
+    pub(crate) r: Vec<f64>,
+    /// A product with a reduced matrix (m).
+    pub(crate) tmp: Vec<f64>,
+    /// Per unbalance (-u sin a, u cos a).
+    pub(crate) coef: Vec<(f64, f64)>,
+    pub(crate) gyro_v: Vec<f64>,
+    pub(crate) gyro_om: Vec<f64>,
+    pub(crate) gyro_f: Vec<f64>,
+    pub(crate) mass: MassScratch,
+}
+
 /// Total polar inertia of a rotor turning rigidly (motor included) (kg m^2): the J_rb of the
 /// inverse-dynamics drive.
 pub fn rigid_inertia_kg_m2(rotor: &FeRotor) -> f64 {
@@ -135,9 +163,6 @@ pub fn rigid_inertia_kg_m2(rotor: &FeRotor) -> f64 {
 impl FeTransient {
     /// Assembles the model.
     pub fn new(spec: TransientSpec) -> Result<Self, TransientError> {
-        if matches!(spec.drive, Drive::PrescribedSpeed { .. }) {
-            return Err(TransientError::PrescribedSpeed);
-        }
         let rotor = FeRotor::new(spec.rotor.clone());
         let n_fe = rotor.dofs();
         let speed_dep: Vec<&super::bearing::Bearing> = spec
@@ -219,7 +244,7 @@ impl FeTransient {
             iy: basis.q_index(dof::index(node, dof::Y)).unwrap_or(0),
             ipsi: basis.q_index(dof::index(node, dof::TORSION)),
         };
-        let gyro_dofs = touched
+        let gyro_dofs: Vec<(usize, Option<usize>)> = touched
             .iter()
             .map(|&i| (i, site(keep[i] / dof::DOFS_PER_NODE).ipsi))
             .collect();
@@ -229,7 +254,7 @@ impl FeTransient {
             .into_iter()
             .map(|(i, j, v)| (compact(i), compact(j), v))
             .collect();
-        let unbalances = spec
+        let unbalances: Vec<Unbalance> = spec
             .rotor
             .disks
             .iter()
@@ -281,13 +306,37 @@ impl FeTransient {
             })
             .collect();
         let drive_phase = spec.drive.phase_at(0.0);
+        let m = basis.m;
+        let mass_r = basis.project(&mq);
+        let coupling_r = basis.project_vector(&b);
+        let mass = mass_solver(
+            &basis,
+            &mass_r,
+            &coupling_r,
+            j_total,
+            &unbalances,
+            matches!(spec.drive, Drive::PrescribedSpeed { .. }),
+        )?;
+        let nt = gyro_dofs.len();
+        let scratch = RefCell::new(Scratch {
+            r: vec![0.0; m + 1],
+            tmp: vec![0.0; m],
+            coef: vec![(0.0, 0.0); unbalances.len()],
+            gyro_v: vec![0.0; nt],
+            gyro_om: vec![0.0; nt],
+            gyro_f: vec![0.0; nt],
+            mass: MassScratch::new(unbalances.len()),
+        });
         Ok(Self {
-            mass_r: basis.project(&mq),
-            coupling_r: basis.project_vector(&b),
-            stiff_r: basis.project(&ksym),
-            skew_r: basis.project(&kskew),
-            damp_lat_r: basis.project(&clat),
-            damp_tor_r: basis.project(&ctor),
+            mass_r,
+            coupling_r,
+            stiff_r: Operator::new(basis.project(&ksym), m),
+            skew_r: Operator::new(basis.project(&kskew), m),
+            damp_lat_r: Operator::new(basis.project(&clat), m),
+            damp_tor_r: Operator::new(basis.project(&ctor), m),
+            mass,
+            scratch,
+            load: spec.load,
             basis,
             j_total,
             gyro,
@@ -349,4 +398,55 @@ impl FeTransient {
             ..ode::Options::default()
         }
     }
+}
+
+/// The mass solve: B = [[J, b^T], [b, M_r]] with E_i = (1, p_i) when theta is free, B = M_r
+/// with E_i = p_i when it is prescribed; X_i, Y_i the rows of Phi at disk i's x and y.
+fn mass_solver(
+    basis: &Basis,
+    mass_r: &[f64],
+    coupling_r: &[f64],
+    j_total: f64,
+    unbalances: &[Unbalance],
+    prescribed: bool,
+) -> Result<MassSolver, TransientError> {
+    let m = basis.m;
+    let off = usize::from(!prescribed);
+    let n = m + off;
+    let mut b = vec![0.0; n * n];
+    if !prescribed {
+        b[0] = j_total;
+        for i in 0..m {
+            b[1 + i] = coupling_r[i];
+            b[(1 + i) * n] = coupling_r[i];
+        }
+    }
+    for i in 0..m {
+        for j in 0..m {
+            b[(off + i) * n + off + j] = mass_r[i * m + j];
+        }
+    }
+    let embed = |row: Option<&[f64]>, theta: f64| -> Vec<f64> {
+        let mut v = vec![0.0; n];
+        if !prescribed {
+            v[0] = theta;
+        }
+        if let Some(row) = row {
+            v[off..].copy_from_slice(row);
+        }
+        v
+    };
+    let e = unbalances
+        .iter()
+        .map(|u| embed(u.site.ipsi.map(|i| basis.row(i)), 1.0))
+        .collect();
+    let x = unbalances
+        .iter()
+        .map(|u| embed(Some(basis.row(u.site.ix)), 0.0))
+        .collect();
+    let y = unbalances
+        .iter()
+        .map(|u| embed(Some(basis.row(u.site.iy)), 0.0))
+        .collect();
+    MassSolver::new(&b, n, e, x, y).map_err(|_| TransientError::MassNotDefinite)
 }

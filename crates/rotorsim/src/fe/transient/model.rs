@@ -9,9 +9,10 @@ use crate::interface::{Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeSt
 use crate::units::rad_s_to_rpm;
 use ode::OdeSystem;
 
-/// Audit slots after the coordinates: motor work, bearing dissipation, torsional
-/// dissipation, bearing stiffness (cross-coupling) work, friction work.
-pub(crate) const AUDIT_LEN: usize = 5;
+/// Audit slots after the coordinates: the motor's and load's work less the rigid spin
+/// energy, bearing dissipation, torsional dissipation, bearing stiffness (cross-coupling)
+/// work, friction work, load work, the rigid spin energy gained integral J theta'' theta' dt.
+pub(crate) const AUDIT_LEN: usize = 7;
 
 impl FeTransient {
     fn audit_index(&self) -> usize {
@@ -24,7 +25,7 @@ impl OdeSystem for FeTransient {
         self.audit_index() + AUDIT_LEN
     }
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
-        self.evaluate(t, y, Some(d));
+        self.evaluate(t, y, d, None);
     }
     fn event_count(&self) -> usize {
         2 * self.fe_stators.len() + 2 * self.probe_sites.len() + 1
@@ -130,17 +131,36 @@ impl Model for FeTransient {
     fn enter_phase(&mut self, t_s: f64) {
         self.drive_phase = self.drive.phase_after(t_s);
     }
+    /// The energy of the motion relative to the rigid spin: T - 1/2 J theta'^2 + V (J). The
+    /// rigid spin's 1/2 J theta'^2 (3e5 J for jeffcott-fe at 10 000 rpm against a vibration
+    /// of 2e-3 J) is balanced apart, analytically, so that the audit's residual is not its
+    /// roundoff.
     fn mechanical_energy_j(&self, y: &[f64]) -> f64 {
         self.kinetic_energy_j(y).0 + self.strain_energy_j(y)
     }
     fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit {
-        let (kinetic, deflection_kinetic) = self.kinetic_energy_j(y);
+        let (kinetic_relative, deflection_kinetic) = self.kinetic_energy_j(y);
         let strain = self.strain_energy_j(y);
         let a = self.audit_index();
-        let (motor, bearing, torsional, cross, friction) =
-            (y[a], y[a + 1], y[a + 2], y[a + 3], y[a + 4]);
-        let residual =
-            kinetic + strain - initial_j - (motor - bearing - torsional + cross + friction);
+        let (motor_vib, bearing, torsional, cross, friction, load, rigid) = (
+            y[a],
+            y[a + 1],
+            y[a + 2],
+            y[a + 3],
+            y[a + 4],
+            y[a + 5],
+            y[a + 6],
+        );
+        let w = self.speed_rad_s(y);
+        let spin = 0.5 * self.j_total * w * w;
+        let kinetic = kinetic_relative + spin;
+        let residual = kinetic_relative + strain
+            - initial_j
+            - (motor_vib - bearing - torsional + cross + friction);
+        // Reported in full: the motor's work, and the initial energy with the rigid spin
+        // 1/2 J theta'^2 - integral J theta'' theta' dt it started with.
+        let motor = motor_vib + rigid - load;
+        let initial_full = initial_j + spin - rigid;
         let vibration_scale = [
             deflection_kinetic,
             strain,
@@ -152,7 +172,7 @@ impl Model for FeTransient {
         .into_iter()
         .fold(0.0, f64::max);
         EnergyAudit {
-            initial_j,
+            initial_j: initial_full,
             motor_work_j: motor,
             kinetic_j: kinetic,
             strain_j: strain,
@@ -161,7 +181,7 @@ impl Model for FeTransient {
             torsional_dissipated_j: torsional,
             cross_coupling_work_j: cross,
             friction_work_j: friction,
-            load_work_j: None,
+            load_work_j: self.load.map(|_| load),
             contact_dissipated_j: None,
             fluid_stiffness_work_j: None,
             external_potential_j: None,
@@ -192,18 +212,20 @@ impl Model for FeTransient {
         c
     }
     fn record(&self, t: f64, y: &[f64], row: &mut [f64]) {
-        let f = self.evaluate(t, y, None);
+        let mut d = vec![0.0; y.len()];
+        let mut contacts = vec![crate::model::ContactForce::default(); self.fe_stators.len()];
+        let motor = self.evaluate(t, y, &mut d, Some(&mut contacts));
         row[0] = t;
         row[1] = y[0];
         row[2] = rad_s_to_rpm(self.speed_rad_s(y));
-        row[3] = f.motor_torque_nm;
+        row[3] = motor;
         let mut k = 4;
         for s in &self.probe_sites {
             let nm = self.node_motion(y, s);
             row[k..k + 4].copy_from_slice(&[nm.x, nm.y, nm.x.hypot(nm.y), nm.psi]);
             k += 4;
         }
-        for (i, c) in f.contacts.iter().enumerate() {
+        for (i, c) in contacts.iter().enumerate() {
             row[k] = f64::from(u8::from(self.closed[i]));
             row[k + 1] = c.normal_n;
             row[k + 2] = c.friction_torque_nm;

@@ -1,0 +1,276 @@
+//! The solve with the state-dependent mass matrix, by a constant factorisation and a small
+//! Woodbury correction.
+//!
+//! The mass matrix of the accelerations x (theta'' and eta'' when theta is free, eta'' alone
+//! when theta is prescribed) is
+//!
+//!   A = B + sum_i (E_i D_i^T + D_i E_i^T),
+//!
+//! with B constant ([[J, b^T], [b, M_r]] or M_r; M_r = I in mass-normalised modal coordinates),
+//! E_i = (1, p_i) or p_i constant (p_i the row of Phi of disk i's torsion), and
+//! D_i = u_i (-sin a_i X_i + cos a_i Y_i) (X_i, Y_i the rows of Phi of disk i's x and y): a
+//! rank-2 change per unbalanced disk, of the size of u_i = m_u e. With U = [E_1..E_n, D_1..D_n]
+//! and W = [[0, I], [I, 0]] (its own inverse), A = B + U W U^T and by Woodbury
+//!
+//!   A^-1 r = z - B^-1 U S^-1 U^T z,  z = B^-1 r,  S = W + U^T B^-1 U (2n x 2n).
+//!
+//! B is factored once; B^-1 E_i, B^-1 X_i, B^-1 Y_i and every inner product U^T B^-1 U needs
+//! are computed once, so a call costs one triangular solve pair with B, 3n dot products and
+//! axpys, and a 2n x 2n elimination. S is well conditioned: its off-diagonal blocks are
+//! I + O(u), its D-D block O(u^2).
+
+/// The constant part and the precomputed products.
+#[derive(Debug, Clone)]
+pub(crate) struct MassSolver {
+    /// Dimension of x.
+    n: usize,
+    /// Lower Cholesky factor of B, row-major.
+    chol: Vec<f64>,
+    /// Per unbalanced disk: B^-1 E, B^-1 X, B^-1 Y (each `n` long), back to back.
+    z_e: Vec<f64>,
+    z_x: Vec<f64>,
+    z_y: Vec<f64>,
+    /// E_i, X_i, Y_i themselves (each `n` long, back to back).
+    e: Vec<f64>,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Gram entries, row-major n_u x n_u: E_i.B^-1 E_j, E_i.B^-1 X_j, E_i.B^-1 Y_j,
+    /// X_i.B^-1 X_j, X_i.B^-1 Y_j, Y_i.B^-1 Y_j.
+    g_ee: Vec<f64>,
+    g_ex: Vec<f64>,
+    g_ey: Vec<f64>,
+    g_xx: Vec<f64>,
+    g_xy: Vec<f64>,
+    g_yy: Vec<f64>,
+    /// Number of unbalanced disks.
+    n_u: usize,
+}
+
+/// Per-call scratch of [`MassSolver::solve`].
+#[derive(Debug, Clone, Default)]
+pub(crate) struct MassScratch {
+    s: Vec<f64>,
+    w: Vec<f64>,
+}
+
+impl MassScratch {
+    pub(crate) fn new(n_u: usize) -> Self {
+        Self {
+            s: vec![0.0; 4 * n_u * n_u],
+            w: vec![0.0; 2 * n_u],
+        }
+    }
+}
+
+/// Why the mass matrix could not be factored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct NotDefinite;
+
+impl MassSolver {
+    /// `b` the constant part (n x n, row-major, symmetric positive definite); `e`, `x`, `y`
+    /// the vectors E_i, X_i, Y_i of each unbalanced disk (each `n` long).
+    pub(crate) fn new(
+        b: &[f64],
+        n: usize,
+        e: Vec<Vec<f64>>,
+        x: Vec<Vec<f64>>,
+        y: Vec<Vec<f64>>,
+    ) -> Result<Self, NotDefinite> {
+        let chol = super::basis::cholesky(b, n).ok_or(NotDefinite)?;
+        let n_u = e.len();
+        let solve_each = |v: &[Vec<f64>]| -> Vec<f64> {
+            let mut out = Vec::with_capacity(n * n_u);
+            for vi in v {
+                let mut z = vi.clone();
+                cholesky_solve(&chol, n, &mut z);
+                out.extend_from_slice(&z);
+            }
+            out
+        };
+        let (z_e, z_x, z_y) = (solve_each(&e), solve_each(&x), solve_each(&y));
+        let flat = |v: Vec<Vec<f64>>| v.into_iter().flatten().collect::<Vec<f64>>();
+        let (e, x, y) = (flat(e), flat(x), flat(y));
+        let gram = |a: &[f64], z: &[f64]| -> Vec<f64> {
+            let mut g = vec![0.0; n_u * n_u];
+            for i in 0..n_u {
+                for j in 0..n_u {
+                    g[i * n_u + j] =
+                        super::equations::dot(&a[i * n..(i + 1) * n], &z[j * n..(j + 1) * n]);
+                }
+            }
+            g
+        };
+        Ok(Self {
+            g_ee: gram(&e, &z_e),
+            g_ex: gram(&e, &z_x),
+            g_ey: gram(&e, &z_y),
+            g_xx: gram(&x, &z_x),
+            g_xy: gram(&x, &z_y),
+            g_yy: gram(&y, &z_y),
+            n,
+            chol,
+            z_e,
+            z_x,
+            z_y,
+            e,
+            x,
+            y,
+            n_u,
+        })
+    }
+
+    /// Solves A x = r in place, `coef[i]` = (-u_i sin a_i, u_i cos a_i) the coefficients of
+    /// D_i on X_i and Y_i.
+    pub(crate) fn solve(&self, coef: &[(f64, f64)], r: &mut [f64], sc: &mut MassScratch) {
+        let (n, nu) = (self.n, self.n_u);
+        cholesky_solve(&self.chol, n, r);
+        if nu == 0 {
+            return;
+        }
+        let k = 2 * nu;
+        let (s, w) = (&mut sc.s, &mut sc.w);
+        for i in 0..nu {
+            let (a_i, b_i) = coef[i];
+            let seg = i * n..(i + 1) * n;
+            let ez = super::equations::dot(&self.e[seg.clone()], r);
+            let xz = super::equations::dot(&self.x[seg.clone()], r);
+            let yz = super::equations::dot(&self.y[seg], r);
+            w[i] = ez;
+            w[nu + i] = a_i * xz + b_i * yz;
+            for j in 0..nu {
+                let (a_j, b_j) = coef[j];
+                let ij = i * nu + j;
+                let ji = j * nu + i;
+                s[i * k + j] = self.g_ee[ij];
+                let ed = a_j * self.g_ex[ij] + b_j * self.g_ey[ij] + f64::from(u8::from(i == j));
+                s[i * k + nu + j] = ed;
+                s[(nu + j) * k + i] = ed;
+                s[(nu + i) * k + nu + j] = a_i * a_j * self.g_xx[ij]
+                    + a_i * b_j * self.g_xy[ij]
+                    + b_i * a_j * self.g_xy[ji]
+                    + b_i * b_j * self.g_yy[ij];
+            }
+        }
+        gauss_solve(s, w, k);
+        for i in 0..nu {
+            let (a_i, b_i) = coef[i];
+            let (ye, yd) = (w[i], w[nu + i]);
+            let seg = i * n..(i + 1) * n;
+            let (ze, zx, zy) = (
+                &self.z_e[seg.clone()],
+                &self.z_x[seg.clone()],
+                &self.z_y[seg],
+            );
+            for (((ri, e), x), y) in r.iter_mut().zip(ze).zip(zx).zip(zy) {
+                *ri -= ye * e + yd * (a_i * x + b_i * y);
+            }
+        }
+    }
+}
+
+/// Solves L L^T x = r in place for the row-major lower factor L.
+fn cholesky_solve(l: &[f64], n: usize, r: &mut [f64]) {
+    for i in 0..n {
+        let row = &l[i * n..i * n + i];
+        let s = r[i] - super::equations::dot(row, &r[..i]);
+        r[i] = s / l[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let mut s = r[i];
+        for k in i + 1..n {
+            s -= l[k * n + i] * r[k];
+        }
+        r[i] = s / l[i * n + i];
+    }
+}
+
+/// Gaussian elimination with partial pivoting on the k x k row-major `a`, `b` overwritten
+/// with the solution.
+fn gauss_solve(a: &mut [f64], b: &mut [f64], k: usize) {
+    for c in 0..k {
+        let p = (c..k)
+            .max_by(|&i, &j| a[i * k + c].abs().total_cmp(&a[j * k + c].abs()))
+            .unwrap_or(c);
+        if p != c {
+            for j in 0..k {
+                a.swap(c * k + j, p * k + j);
+            }
+            b.swap(c, p);
+        }
+        let d = a[c * k + c];
+        for i in c + 1..k {
+            let f = a[i * k + c] / d;
+            if f != 0.0 {
+                for j in c..k {
+                    a[i * k + j] -= f * a[c * k + j];
+                }
+                b[i] -= f * b[c];
+            }
+        }
+    }
+    for c in (0..k).rev() {
+        let mut s = b[c];
+        for j in c + 1..k {
+            s -= a[c * k + j] * b[j];
+        }
+        b[c] = s / a[c * k + c];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Woodbury solve against a dense solve of the assembled matrix.
+    #[test]
+    fn woodbury_solve_matches_the_assembled_matrix() {
+        let n = 6;
+        let mut b = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                b[i * n + j] = if i == j {
+                    3.0 + i as f64
+                } else {
+                    0.3 / (1.0 + (i + j) as f64)
+                };
+            }
+        }
+        let vecs =
+            |seed: f64| -> Vec<f64> { (0..n).map(|k| (seed * (k as f64 + 1.0)).sin()).collect() };
+        let (e, x, y) = (
+            vec![vecs(0.7), vecs(1.9)],
+            vec![vecs(2.3), vecs(0.4)],
+            vec![vecs(3.1), vecs(1.3)],
+        );
+        let coef = [(-0.2_f64, 0.5_f64), (0.35, -0.1)];
+        let mut a = b.clone();
+        for i in 0..2 {
+            let d: Vec<f64> = (0..n)
+                .map(|k| coef[i].0 * x[i][k] + coef[i].1 * y[i][k])
+                .collect();
+            for p in 0..n {
+                for q in 0..n {
+                    a[p * n + q] += e[i][p] * d[q] + d[p] * e[i][q];
+                }
+            }
+        }
+        let solver = MassSolver::new(&b, n, e, x, y).expect("definite");
+        let r: Vec<f64> = (0..n).map(|k| 1.0 + k as f64).collect();
+        let mut xw = r.clone();
+        solver.solve(&coef, &mut xw, &mut MassScratch::new(2));
+        let mut aa = a.clone();
+        let mut xd = r.clone();
+        gauss_solve(&mut aa, &mut xd, n);
+        for k in 0..n {
+            assert!(
+                (xw[k] - xd[k]).abs() < 1e-12 * xd[k].abs().max(1.0),
+                "{xw:?} {xd:?}"
+            );
+        }
+        // And A x = r.
+        for p in 0..n {
+            let ax: f64 = (0..n).map(|q| a[p * n + q] * xw[q]).sum();
+            assert!((ax - r[p]).abs() < 1e-12 * r[p].abs());
+        }
+    }
+}
