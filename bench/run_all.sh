@@ -13,3 +13,8 @@ bench/.venv/bin/python bench/scipy_jeffcott.py 5
 bench/.venv/bin/python bench/scipy_paper.py 3
 [ -x bench/.venv-ross/bin/python ] || bench/setup_ross_venv.sh
 bench/.venv-ross/bin/python bench/ross_jeffcott.py 1.0
+# The finite-element run-up against ROSS's time response (exits 1 while a check fails: the
+# 100x target is not met yet, see BENCHMARKS.md), and Dask's overhead per sweep point.
+bench/fe_transient_vs_ross.sh || echo "fe_transient_vs_ross: a check did not hold (see the report above)"
+[ -x crates/rotorsim-py/.venv-ci/bin/python ] || bash crates/rotorsim-py/ci.sh
+crates/rotorsim-py/.venv-ci/bin/python bench/sweep_dask_overhead.py --repeats 5

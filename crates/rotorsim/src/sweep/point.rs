@@ -98,10 +98,11 @@ values = ["a", "b"]
 
     #[test]
     fn a_point_read_back_from_its_toml_is_the_same_point() {
-        let sweep = Sweep::from_text(SWEEP, Path::new("s.toml")).unwrap();
+        let sweep = Sweep::from_text(SWEEP, Path::new("s.toml")).expect("a valid sweep");
         for i in 0..sweep.len() {
             let point = sweep.point(i);
-            let back = Point::from_toml(&point.to_toml().unwrap()).unwrap();
+            let text = point.to_toml().expect("a point writes as TOML");
+            let back = Point::from_toml(&text).expect("and reads back");
             assert_eq!(back, point, "run {i}");
             assert_eq!(back.values, sweep.values(i));
             assert_eq!(back.max_wall_s, Some(30.0));
@@ -110,7 +111,7 @@ values = ["a", "b"]
 
     #[test]
     fn a_point_that_is_no_point_is_refused_with_the_field() {
-        let e = Point::from_toml("run_id = 1\nsource = \"x\"\n").unwrap_err();
+        let e = Point::from_toml("run_id = 1\nsource = \"x\"\n").expect_err("no point");
         assert!(e.to_string().contains("missing field"), "{e}");
     }
 }
