@@ -113,9 +113,12 @@ impl FeTransient {
         // f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) v_j, which does no work.
         if !self.gyro.is_empty() {
             let (v, om, f) = (&mut sc.gyro_v, &mut sc.gyro_om, &mut sc.gyro_f);
-            for (c, &(i, ip)) in self.gyro_dofs.iter().enumerate() {
+            for (pd, &ip) in sc.gyro_psid.iter_mut().zip(&self.gyro_psi) {
+                *pd = dot(self.basis.row(ip), etad);
+            }
+            for (c, &(i, slot)) in self.gyro_dofs.iter().enumerate() {
                 v[c] = dot(self.basis.row(i), etad);
-                om[c] = w + ip.map_or(0.0, |p| dot(self.basis.row(p), etad));
+                om[c] = w + slot.map_or(0.0, |k| sc.gyro_psid[k]);
                 f[c] = 0.0;
             }
             for &(ci, cj, g) in &self.gyro {

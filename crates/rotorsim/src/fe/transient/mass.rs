@@ -26,6 +26,9 @@ pub(crate) struct MassSolver {
     n: usize,
     /// Lower Cholesky factor of B, row-major.
     chol: Vec<f64>,
+    /// When B is the arrowhead [[J, b^T], [b, I]] (theta free, mass-normalised modes): b and
+    /// the Schur complement J - b.b, for an O(n) solve.
+    arrow: Option<(Vec<f64>, f64)>,
     /// Per unbalanced disk: B^-1 E, B^-1 X, B^-1 Y (each `n` long), back to back.
     z_e: Vec<f64>,
     z_x: Vec<f64>,
@@ -77,12 +80,21 @@ impl MassSolver {
         y: Vec<Vec<f64>>,
     ) -> Result<Self, NotDefinite> {
         let chol = super::basis::cholesky(b, n).ok_or(NotDefinite)?;
+        let identity_block = n > 1
+            && (1..n).all(|i| {
+                (1..n).all(|j| (b[i * n + j] - f64::from(u8::from(i == j))).abs() < 1e-12)
+            });
+        let arrow = identity_block.then(|| {
+            let c: Vec<f64> = b[1..n].to_vec();
+            let schur = b[0] - super::equations::dot(&c, &c);
+            (c, schur)
+        });
         let n_u = e.len();
         let solve_each = |v: &[Vec<f64>]| -> Vec<f64> {
             let mut out = Vec::with_capacity(n * n_u);
             for vi in v {
                 let mut z = vi.clone();
-                cholesky_solve(&chol, n, &mut z);
+                base_solve(&chol, arrow.as_ref(), n, &mut z);
                 out.extend_from_slice(&z);
             }
             out
@@ -109,6 +121,7 @@ impl MassSolver {
             g_yy: gram(&y, &z_y),
             n,
             chol,
+            arrow,
             z_e,
             z_x,
             z_y,
@@ -123,7 +136,7 @@ impl MassSolver {
     /// D_i on X_i and Y_i.
     pub(crate) fn solve(&self, coef: &[(f64, f64)], r: &mut [f64], sc: &mut MassScratch) {
         let (n, nu) = (self.n, self.n_u);
-        cholesky_solve(&self.chol, n, r);
+        base_solve(&self.chol, self.arrow.as_ref(), n, r);
         if nu == 0 {
             return;
         }
@@ -165,6 +178,21 @@ impl MassSolver {
                 *ri -= ye * e + yd * (a_i * x + b_i * y);
             }
         }
+    }
+}
+
+/// Solves B x = r in place: by the arrowhead's closed form x0 = (r0 - b.r_q) / (J - b.b),
+/// x_q = r_q - b x0 when B is one, else by its Cholesky factor.
+fn base_solve(l: &[f64], arrow: Option<&(Vec<f64>, f64)>, n: usize, r: &mut [f64]) {
+    match arrow {
+        Some((b, schur)) => {
+            let x0 = (r[0] - super::equations::dot(b, &r[1..])) / schur;
+            r[0] = x0;
+            for (ri, bi) in r[1..].iter_mut().zip(b) {
+                *ri -= bi * x0;
+            }
+        }
+        None => cholesky_solve(l, n, r),
     }
 }
 
@@ -224,10 +252,24 @@ mod tests {
     /// The Woodbury solve against a dense solve of the assembled matrix.
     #[test]
     fn woodbury_solve_matches_the_assembled_matrix() {
+        for arrowhead in [false, true] {
+            check_woodbury(arrowhead);
+        }
+    }
+
+    fn check_woodbury(arrowhead: bool) {
         let n = 6;
         let mut b = vec![0.0; n * n];
         for i in 0..n {
             for j in 0..n {
+                if arrowhead {
+                    b[i * n + j] = match (i, j) {
+                        (0, 0) => 4.0,
+                        (0, k) | (k, 0) => 0.2 * k as f64,
+                        _ => f64::from(u8::from(i == j)),
+                    };
+                    continue;
+                }
                 b[i * n + j] = if i == j {
                     3.0 + i as f64
                 } else {
@@ -255,6 +297,7 @@ mod tests {
             }
         }
         let solver = MassSolver::new(&b, n, e, x, y).expect("definite");
+        assert_eq!(solver.arrow.is_some(), arrowhead);
         let r: Vec<f64> = (0..n).map(|k| 1.0 + k as f64).collect();
         let mut xw = r.clone();
         solver.solve(&coef, &mut xw, &mut MassScratch::new(2));

@@ -116,8 +116,10 @@ pub struct FeTransient {
     pub(crate) load: Option<LoadTorque>,
     /// Nonzeros of G: (i, j, G_ij), i and j indexing `gyro_dofs`.
     pub(crate) gyro: Vec<(usize, usize, f64)>,
-    /// The q positions G touches, and for each the q position of its node's torsion.
+    /// The q positions G touches, and for each the slot in `gyro_psi` of its node's torsion.
     pub(crate) gyro_dofs: Vec<(usize, Option<usize>)>,
+    /// The torsional q positions of the nodes G touches.
+    pub(crate) gyro_psi: Vec<usize>,
     pub(crate) unbalances: Vec<Unbalance>,
     pub(crate) speed_bearings: Vec<SpeedBearing>,
     pub(crate) stator_sites: Vec<Site>,
@@ -145,6 +147,7 @@ pub(crate) struct Scratch {
     pub(crate) gyro_v: Vec<f64>,
     pub(crate) gyro_om: Vec<f64>,
     pub(crate) gyro_f: Vec<f64>,
+    pub(crate) gyro_psid: Vec<f64>,
     pub(crate) mass: MassScratch,
 }
 
@@ -244,9 +247,20 @@ impl FeTransient {
             iy: basis.q_index(dof::index(node, dof::Y)).unwrap_or(0),
             ipsi: basis.q_index(dof::index(node, dof::TORSION)),
         };
+        // Each touched DOF with the slot of its node's torsion in `gyro_psi` (the distinct
+        // torsional q positions, whose rates are computed once per call).
+        let mut gyro_psi: Vec<usize> = Vec::new();
         let gyro_dofs: Vec<(usize, Option<usize>)> = touched
             .iter()
-            .map(|&i| (i, site(keep[i] / dof::DOFS_PER_NODE).ipsi))
+            .map(|&i| {
+                let slot = site(keep[i] / dof::DOFS_PER_NODE).ipsi.map(|ip| {
+                    gyro_psi.iter().position(|&p| p == ip).unwrap_or_else(|| {
+                        gyro_psi.push(ip);
+                        gyro_psi.len() - 1
+                    })
+                });
+                (i, slot)
+            })
             .collect();
         // Entries of G by their place in `touched`.
         let compact = |i: usize| touched.binary_search(&i).unwrap_or(0);
@@ -325,12 +339,13 @@ impl FeTransient {
             gyro_v: vec![0.0; nt],
             gyro_om: vec![0.0; nt],
             gyro_f: vec![0.0; nt],
+            gyro_psid: vec![0.0; gyro_psi.len()],
             mass: MassScratch::new(unbalances.len()),
         });
         Ok(Self {
             mass_r,
             coupling_r,
-            stiff_r: Operator::new(basis.project(&ksym), m),
+            stiff_r: Operator::new(clean_off_diagonal(basis.project(&ksym), m), m),
             skew_r: Operator::new(basis.project(&kskew), m),
             damp_lat_r: Operator::new(basis.project(&clat), m),
             damp_tor_r: Operator::new(basis.project(&ctor), m),
@@ -341,6 +356,7 @@ impl FeTransient {
             j_total,
             gyro,
             gyro_dofs,
+            gyro_psi,
             unbalances,
             speed_bearings,
             stator_sites,
@@ -449,4 +465,21 @@ fn mass_solver(
         .map(|u| embed(Some(basis.row(u.site.iy)), 0.0))
         .collect();
     MassSolver::new(&b, n, e, x, y).map_err(|_| TransientError::MassNotDefinite)
+}
+
+/// Zeroes the off-diagonal entries below 1e-12 sqrt(a_ii a_jj): the roundoff of a projection
+/// that is diagonal by construction (the stiffness in its own modes), so that products with it
+/// take its diagonal alone.
+fn clean_off_diagonal(mut a: Vec<f64>, n: usize) -> Vec<f64> {
+    for i in 0..n {
+        for j in 0..n {
+            if i != j {
+                let scale = (a[i * n + i] * a[j * n + j]).abs().sqrt();
+                if a[i * n + j].abs() < 1e-12 * scale {
+                    a[i * n + j] = 0.0;
+                }
+            }
+        }
+    }
+    a
 }
