@@ -12,14 +12,15 @@ bin=${1:-target/release/rotorsim}
 repeats=${2:-3}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-for n in 6 12 24 48; do
+for n in ${MESHES:-6 12 24 48}; do
   a=$((n / 3)); b=$((2 * n / 3))
   for kind in norub rub; do
     src=examples/rotors/two-disk.toml
     [ "$kind" = rub ] && src=examples/rotors/two-disk-rub.toml
+    # Through markers, so that a renumbered node is not renumbered again.
     sed -e "s/^elements = 12/elements = $n/" \
-        -e "s/^node = 4\$/node = $a/" -e "s/^node = 8\$/node = $b/" \
-        -e "s/^node = 12\$/node = $n/" "$src" > "$dir/case-$n-$kind.toml"
+        -e "s/^node = 4\$/node = @a/" -e "s/^node = 8\$/node = @b/" -e "s/^node = 12\$/node = @n/" \
+        -e "s/@a/$a/; s/@b/$b/; s/@n/$n/" "$src" > "$dir/case-$n-$kind.toml"
     walls=()
     for r in $(seq "$repeats"); do
       /usr/bin/time -f %U -o "$dir/cpu" "$bin" run "$dir/case-$n-$kind.toml" -q --force -o "$dir/out-$n-$kind" > /dev/null
