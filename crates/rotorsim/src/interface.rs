@@ -84,8 +84,9 @@ pub struct StatorInfo {
     pub stiffness_n_per_m: f64,
 }
 
-/// Energy audit at the stop time (J). The balance: kinetic + strain - initial energy =
-/// motor work + load work - dissipated + cross-coupling work + friction work + residual.
+/// Energy audit at the stop time (J). The balance: kinetic + strain (+ external potential
+/// + a moving stator's energy) - initial energy = motor work + load work - dissipated +
+/// cross-coupling work + friction work (+ fluid stiffness work) + residual.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct EnergyAudit {
     /// Mechanical energy when the audit began (J): at t = 0, or where counting began.
@@ -120,6 +121,11 @@ pub struct EnergyAudit {
     /// with the kinetic and strain energy.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub external_potential_j: Option<f64>,
+    /// A moving stator's kinetic and strain energy and the energy its support damping
+    /// dissipated, if the stator moves; its energy enters the balance with the kinetic and
+    /// strain energy, its dissipation is part of `dissipated_j`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub moving_stator: Option<StatorEnergy>,
     /// What the balance leaves over: a measure of integration error.
     pub residual_j: f64,
     /// The vibration energy scale the residual is to be judged against (J): the largest of
@@ -127,6 +133,17 @@ pub struct EnergyAudit {
     /// worked term. The rigid-body spin energy is left out: it is many orders larger and
     /// would hide the vibration terms.
     pub vibration_scale_j: f64,
+}
+
+/// A moving stator's share of the energy audit (J).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StatorEnergy {
+    /// Kinetic energy 0.5 m_s (x_s'^2 + y_s'^2).
+    pub kinetic_j: f64,
+    /// Strain energy of its support, 0.5 (k_sx x_s^2 + k_sy y_s^2).
+    pub strain_j: f64,
+    /// Energy dissipated by its support damping, the integral of c_sx x_s'^2 + c_sy y_s'^2.
+    pub dissipated_j: f64,
 }
 
 impl EnergyAudit {
@@ -140,6 +157,7 @@ impl EnergyAudit {
             self.friction_work_j,
             self.contact_dissipated_j.unwrap_or(0.0),
             self.fluid_stiffness_work_j.unwrap_or(0.0),
+            self.moving_stator.map_or(0.0, |s| s.dissipated_j),
         ]
         .into_iter()
         .map(f64::abs)

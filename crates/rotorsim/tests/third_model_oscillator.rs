@@ -137,6 +137,7 @@ impl Model for Oscillator {
             contact_dissipated_j: None,
             fluid_stiffness_work_j: None,
             external_potential_j: None,
+            moving_stator: None,
             residual_j: kinetic + strain - initial_j,
             vibration_scale_j: initial_j,
         }

@@ -148,6 +148,15 @@ pub fn run_steady(
     }
     let file = steady_case(base, opts);
     let case = Case::from_file(&file, "steady run")?;
+    let moving_stator = case.eom.params.stator_support.is_some();
+    if moving_stator && opts.lyapunov {
+        return Err(CaseError::Invalid {
+            file: "steady run".into(),
+            field: "--lyapunov".into(),
+            value: "true".into(),
+            allowed: "is not available with a moving stator (stator.mass_kg) yet".into(),
+        });
+    }
     let f_rot = opts.speed_rpm / 60.0;
     let t0 = opts.discard_revs / f_rot;
     let mut sink = After {
@@ -160,7 +169,12 @@ pub fn run_steady(
         // Continue the vibration; the rotation restarts at angle 0, speed as prescribed.
         y[state::THETA] = 0.0;
         y[state::THETA_DOT] = crate::units::rpm_to_rad_s(opts.speed_rpm);
-        for v in &mut y[state::MOTOR_WORK..] {
+        let audit = if moving_stator {
+            crate::model::stator_state::AUDIT
+        } else {
+            state::MOTOR_WORK
+        };
+        for v in &mut y[audit..] {
             *v = 0.0;
         }
     }

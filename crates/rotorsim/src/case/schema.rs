@@ -172,6 +172,28 @@ pub struct StatorSection {
     /// Centre of the stator ring relative to the bearing axis (x, y) (m); default centred.
     #[serde(skip_serializing_if = "is_default")]
     pub centre_offset_m: [f64; 2],
+    /// A moving stator's mass m_s (kg), > 0: the stator becomes a 2-DOF mass on a spring and
+    /// damper (docs/contacts.md); default none, the paper's rigid, fixed stator.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mass_kg: Option<f64>,
+    /// A moving stator's support stiffness, both directions (N/m), > 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub support_stiffness_n_per_m: Option<f64>,
+    /// Its support stiffness along x (N/m), instead of the isotropic value.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub support_stiffness_x_n_per_m: Option<f64>,
+    /// Its support stiffness along y (N/m), instead of the isotropic value.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub support_stiffness_y_n_per_m: Option<f64>,
+    /// A moving stator's support damping, both directions (N s/m), >= 0; default 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub support_damping_n_s_per_m: Option<f64>,
+    /// Its support damping along x (N s/m), instead of the isotropic value.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub support_damping_x_n_s_per_m: Option<f64>,
+    /// Its support damping along y (N s/m), instead of the isotropic value.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub support_damping_y_n_s_per_m: Option<f64>,
 }
 
 /// The contact damping model.
@@ -213,6 +235,13 @@ impl Default for StatorSection {
             sliding_velocity_scale_m_s: 1e-3,
             contact_damping: ContactDampingTable::default(),
             centre_offset_m: [0.0, 0.0],
+            mass_kg: None,
+            support_stiffness_n_per_m: None,
+            support_stiffness_x_n_per_m: None,
+            support_stiffness_y_n_per_m: None,
+            support_damping_n_s_per_m: None,
+            support_damping_x_n_s_per_m: None,
+            support_damping_y_n_s_per_m: None,
         }
     }
 }

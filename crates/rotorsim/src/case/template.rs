@@ -43,6 +43,15 @@ contact_damping = { model = "none" } # the paper's elastic F_N = k_s delta, delt
                                      # { model = "hunt-crossley", damping_s_per_m = chi }:
                                      # F_N = k_s delta (1 + chi delta') (docs/contacts.md)
 centre_offset_m = [0.0, 0.0]         # stator centre (x, y) off the bearing axis, |offset| < Delta
+# mass_kg = 20.0                     # a moving stator: mass m_s on a support spring and damper,
+                                     # the contact on the rotor-minus-stator displacement
+                                     # (docs/contacts.md); omitted: the paper's fixed stator
+# support_stiffness_n_per_m = 2e6    # k_sx = k_sy (N/m, > 0), or the pair below
+# support_stiffness_x_n_per_m = 2e6  # k_sx
+# support_stiffness_y_n_per_m = 3e6  # k_sy
+# support_damping_n_s_per_m = 100.0  # c_sx = c_sy (N s/m, >= 0; default 0), or the pair below
+# support_damping_x_n_s_per_m = 100.0
+# support_damping_y_n_s_per_m = 100.0
 
 [bearing]
 cross_coupling = false               # false, true (Tam et al.: lambda 0.125, m_f 4.6 kg)

@@ -449,6 +449,10 @@ impl Case {
             supports,
             gravity_m_s2,
             side_load_n,
+            stator_support: match &cf.stator {
+                Some(s) => super::validate_options::stator_support(&c, s)?,
+                None => None,
+            },
         };
         let drive = Self::drive(&c, cf, params.rigid_inertia_kg_m2())?;
         let load = Self::load(&c, cf)?;

@@ -3,9 +3,11 @@
 //! defaults to the paper's choice, which maps to `None` so that its arithmetic is untouched.
 
 use super::error::CaseError;
-use super::schema::{CaseFile, ContactDampingModel, ContactDampingTable, InitialOrbitName};
+use super::schema::{
+    CaseFile, ContactDampingModel, ContactDampingTable, InitialOrbitName, StatorSection,
+};
 use super::validate::Check;
-use crate::model::{ContactDamping, Supports};
+use crate::model::{ContactDamping, StatorSupport, Supports};
 
 /// `stator.contact_damping`: the model and the one coefficient it reads.
 pub(super) fn contact_damping(
@@ -181,4 +183,90 @@ pub(super) fn fluid_inertia(c: &Check<'_>, cf: &CaseFile) -> Result<bool, CaseEr
         );
     }
     Ok(on)
+}
+
+/// A moving stator (`stator.mass_kg` and its support): `None` without a mass, and then no
+/// support field may be written. The stiffness is the isotropic field or the x/y pair, not
+/// both; the damping likewise, default 0.
+pub(super) fn stator_support(
+    c: &Check<'_>,
+    s: &StatorSection,
+) -> Result<Option<StatorSupport>, CaseError> {
+    let fields = [
+        (
+            "stator.support_stiffness_n_per_m",
+            s.support_stiffness_n_per_m,
+        ),
+        (
+            "stator.support_stiffness_x_n_per_m",
+            s.support_stiffness_x_n_per_m,
+        ),
+        (
+            "stator.support_stiffness_y_n_per_m",
+            s.support_stiffness_y_n_per_m,
+        ),
+        (
+            "stator.support_damping_n_s_per_m",
+            s.support_damping_n_s_per_m,
+        ),
+        (
+            "stator.support_damping_x_n_s_per_m",
+            s.support_damping_x_n_s_per_m,
+        ),
+        (
+            "stator.support_damping_y_n_s_per_m",
+            s.support_damping_y_n_s_per_m,
+        ),
+    ];
+    let Some(mass) = s.mass_kg else {
+        if let Some((field, Some(v))) = fields.iter().find(|(_, v)| v.is_some()) {
+            return c.fail(
+                field,
+                v,
+                "belongs to a moving stator: set stator.mass_kg (kg, > 0) too, or remove it for the fixed stator",
+            );
+        }
+        return Ok(None);
+    };
+    let mass_kg = c.positive("stator.mass_kg", mass, "kg")?;
+    // One direction: its named field, else the isotropic one, else `default`.
+    let axis = |both: (&str, Option<f64>),
+                named: (&str, Option<f64>),
+                default: Option<f64>,
+                unit: &str,
+                positive: bool|
+     -> Result<f64, CaseError> {
+        if let (Some(v), Some(_)) = (named.1, both.1) {
+            return c.fail(
+                named.0,
+                v,
+                &format!(
+                    "give either {} (both directions) or the x/y pair, not both",
+                    both.0
+                ),
+            );
+        }
+        match named.1.or(both.1).or(default) {
+            Some(v) if positive => c.positive(named.0, v, unit),
+            Some(v) => c.non_negative(named.0, v, unit),
+            None => c.fail(
+                both.0,
+                "missing",
+                &format!("a moving stator needs its support stiffness ({unit}, > 0): this field, or both the _x_ and _y_ fields"),
+            ),
+        }
+    };
+    let k_both = fields[0];
+    let c_both = fields[3];
+    let kx = axis(k_both, fields[1], None, "N/m", true)?;
+    let ky = axis(k_both, fields[2], None, "N/m", true)?;
+    let cx = axis(c_both, fields[4], Some(0.0), "N s/m", false)?;
+    let cy = axis(c_both, fields[5], Some(0.0), "N s/m", false)?;
+    Ok(Some(StatorSupport {
+        mass_kg,
+        stiffness_x_n_per_m: kx,
+        stiffness_y_n_per_m: ky,
+        damping_x_n_s_per_m: cx,
+        damping_y_n_s_per_m: cy,
+    }))
 }

@@ -9,6 +9,7 @@
 mod bearing;
 mod drive;
 mod equations;
+mod moving_stator;
 mod parameters;
 mod rotor_model;
 mod rub;
@@ -21,6 +22,7 @@ pub use drive::{
     SpeedProfile, TableKind,
 };
 pub use equations::{Dof, EquationsOfMotion, Formulation, GeneralizedForces};
+pub use moving_stator::{stator_state, MovingStatorSystem, StatorSupport};
 pub(crate) use parameters::{lateral_damping, reduced_inertia, torsional_damping};
 pub use parameters::{ContactDamping, ModelKind, RotorParameters, Stator, Supports};
 pub use rotor_model::PAPER_PSI_LIMIT_RAD;

@@ -106,6 +106,10 @@ pub struct RotorParameters {
     pub gravity_m_s2: Option<f64>,
     /// A constant force (F_x, F_y) on the disk centre (N); `None`: none.
     pub side_load_n: Option<[f64; 2]>,
+    /// The stator's mass, spring and damper if it moves; `None`: the paper's fixed stator.
+    /// [`super::RotorSystem`] does not read it: a moving stator runs as
+    /// [`super::MovingStatorSystem`], which wraps it.
+    pub stator_support: Option<super::StatorSupport>,
 }
 
 impl RotorParameters {

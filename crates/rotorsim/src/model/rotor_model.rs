@@ -199,6 +199,7 @@ impl Model for RotorSystem {
             contact_dissipated_j: contact,
             fluid_stiffness_work_j: fluid,
             external_potential_j: potential,
+            moving_stator: None,
             residual_j: residual,
             vibration_scale_j: vibration_scale,
         }

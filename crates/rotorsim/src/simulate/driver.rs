@@ -8,7 +8,7 @@ use super::record::{ContactRecord, RecordSink, Whirl};
 use super::summary::Summary;
 use crate::case::Case;
 use crate::interface::{EventRole, Model};
-use crate::model::RotorSystem;
+use crate::model::{MovingStatorSystem, RotorSystem};
 use crate::units::rad_s_to_rpm;
 use ode::{Direction, Integrator, StepOutcome, UniformGrid};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -121,7 +121,30 @@ pub fn run(
     control: RunControl<'_>,
 ) -> std::io::Result<RunResult> {
     let mut model = RotorSystem::new(case.eom.clone(), case.stop.runaway_clearance_multiple);
+    if case.eom.params.stator_support.is_some() {
+        return run_moving_stator(model, case, sink, control);
+    }
     run_model(&mut model, &RunSettings::of_case(case), sink, control)
+}
+
+/// Runs the 4-DOF `case` whose stator moves: the rotor wrapped in a [`MovingStatorSystem`].
+fn run_moving_stator(
+    rotor: RotorSystem,
+    case: &Case,
+    sink: &mut dyn RecordSink,
+    control: RunControl<'_>,
+) -> std::io::Result<RunResult> {
+    let mut settings = RunSettings::of_case(case);
+    let Some(mut model) = MovingStatorSystem::new(rotor) else {
+        return run_model(
+            &mut RotorSystem::new(case.eom.clone(), case.stop.runaway_clearance_multiple),
+            &settings,
+            sink,
+            control,
+        );
+    };
+    settings.options = model.ode_options(&settings.options);
+    run_model(&mut model, &settings, sink, control)
 }
 
 /// Runs `model` as `settings` say, handing rows and contacts to `sink` as they happen.

@@ -165,6 +165,7 @@ impl Model for FeTransient {
             contact_dissipated_j: None,
             fluid_stiffness_work_j: None,
             external_potential_j: None,
+            moving_stator: None,
             residual_j: residual,
             vibration_scale_j: vibration_scale,
         }
