@@ -68,8 +68,17 @@ impl FeRun {
                             )?,
                         },
                     },
-                    contact_damping: crate::model::ContactDamping::None,
-                    centre_offset_m: None,
+                    contact_damping: super::validate_options::contact_damping(
+                        &c,
+                        &format!("stator[{i}]"),
+                        &s.contact_damping,
+                    )?,
+                    centre_offset_m: super::validate_options::centre_offset(
+                        &c,
+                        &format!("stator[{i}]"),
+                        s.centre_offset_m,
+                        s.clearance_m,
+                    )?,
                 },
             });
         }

@@ -69,6 +69,13 @@ pub struct FeStatorEntry {
     /// Width v_eps of the sliding law (m/s); default 1e-3.
     #[serde(default = "default_sliding_scale")]
     pub sliding_velocity_scale_m_s: f64,
+    /// Dissipation in the normal force, as the 4-DOF `stator.contact_damping`; default none.
+    #[serde(default, skip_serializing_if = "super::schema::is_default")]
+    pub contact_damping: super::schema::ContactDampingTable,
+    /// Centre of the stator ring off the bearing axis (x, y) (m), |offset| < clearance;
+    /// default centred.
+    #[serde(default, skip_serializing_if = "super::schema::is_default")]
+    pub centre_offset_m: [f64; 2],
 }
 
 fn default_clearance() -> f64 {

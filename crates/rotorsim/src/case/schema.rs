@@ -407,7 +407,7 @@ pub struct DriveSection {
     pub load: Option<LoadSection>,
 }
 
-fn is_default<T: Default + PartialEq>(v: &T) -> bool {
+pub(super) fn is_default<T: Default + PartialEq>(v: &T) -> bool {
     *v == T::default()
 }
 

@@ -381,9 +381,14 @@ impl Case {
                     false,
                     false,
                 )?,
-                contact_damping: super::validate_options::contact_damping(&c, &s.contact_damping)?,
+                contact_damping: super::validate_options::contact_damping(
+                    &c,
+                    "stator",
+                    &s.contact_damping,
+                )?,
                 centre_offset_m: super::validate_options::centre_offset(
                     &c,
+                    "stator",
                     s.centre_offset_m,
                     s.clearance_m,
                 )?,

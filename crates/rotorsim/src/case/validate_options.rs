@@ -9,12 +9,14 @@ use super::schema::{
 use super::validate::Check;
 use crate::model::{ContactDamping, StatorSupport, Supports};
 
-/// `stator.contact_damping`: the model and the one coefficient it reads.
+/// `<stator>.contact_damping` (`stator` names the table: `stator`, `stator[0]`): the model
+/// and the one coefficient it reads.
 pub(super) fn contact_damping(
     c: &Check<'_>,
+    stator: &str,
     t: &ContactDampingTable,
 ) -> Result<ContactDamping, CaseError> {
-    let field = "stator.contact_damping";
+    let field = &format!("{stator}.contact_damping");
     let needs = |name: &str, v: Option<f64>, unit: &str, model: &str| match v {
         Some(v) => c.positive(&format!("{field}.{name}"), v, unit),
         None => c.fail(
@@ -62,21 +64,23 @@ pub(super) fn contact_damping(
     })
 }
 
-/// `stator.centre_offset_m`: finite, and smaller than the clearance (else the rotor at rest
-/// would already press into the stator). `None` for a centred stator.
+/// `<stator>.centre_offset_m`: finite, and smaller than the clearance (else the rotor at
+/// rest would already press into the stator). `None` for a centred stator.
 pub(super) fn centre_offset(
     c: &Check<'_>,
+    stator: &str,
     offset: [f64; 2],
     clearance_m: f64,
 ) -> Result<Option<[f64; 2]>, CaseError> {
-    let x = c.finite("stator.centre_offset_m[0]", offset[0], "m")?;
-    let y = c.finite("stator.centre_offset_m[1]", offset[1], "m")?;
+    let field = format!("{stator}.centre_offset_m");
+    let x = c.finite(&format!("{field}[0]"), offset[0], "m")?;
+    let y = c.finite(&format!("{field}[1]"), offset[1], "m")?;
     if x == 0.0 && y == 0.0 {
         return Ok(None);
     }
     if x.hypot(y) >= clearance_m {
         return c.fail(
-            "stator.centre_offset_m",
+            &field,
             format!("[{x}, {y}]"),
             &format!(
                 "its length {} m must stay below the clearance {clearance_m} m (the centred rotor would start in contact)",

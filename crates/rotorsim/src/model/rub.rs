@@ -57,6 +57,45 @@ impl ContactKinematics {
     }
 }
 
+impl Stator {
+    /// The kinematics of a rotor section at (x, y), moving at (x', y') and spinning at `spin`,
+    /// relative to this stator's centre (its offset, if any), with R = hypot(x, y).
+    #[inline]
+    pub fn relative_kinematics(
+        &self,
+        [x, y]: [f64; 2],
+        [x_dot, y_dot]: [f64; 2],
+        spin_rad_s: f64,
+    ) -> ContactKinematics {
+        let (x, y) = match self.centre_offset_m {
+            Some([x0, y0]) => (x - x0, y - y0),
+            None => (x, y),
+        };
+        ContactKinematics {
+            x,
+            y,
+            r: x.hypot(y),
+            x_dot,
+            y_dot,
+            spin_rad_s,
+        }
+    }
+
+    /// The contact's switching function at kinematics `k`: the penetration delta = R - Delta,
+    /// or for a Kelvin-Voigt contact delta + min(0, (c / k_s) delta'), which falls through
+    /// zero where the force does (docs/contacts.md).
+    #[inline]
+    pub fn contact_switching(&self, k: &ContactKinematics) -> f64 {
+        let delta = k.r - self.clearance_m;
+        match self.contact_damping {
+            ContactDamping::KelvinVoigt { damping_n_s_per_m } => {
+                delta + (damping_n_s_per_m / self.stiffness_n_per_m * k.radius_rate_m_s()).min(0.0)
+            }
+            _ => delta,
+        }
+    }
+}
+
 /// Contact forces on the disk centre and the friction torque on the disk.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ContactForce {

@@ -2,7 +2,7 @@
 //! coordinates, solved for the accelerations with the state-dependent mass matrix.
 
 use super::{FeTransient, Site};
-use crate::model::{ContactForce, ContactKinematics, DriveInput};
+use crate::model::{ContactForce, DriveInput};
 
 /// The physical quantities of one evaluation, for the records.
 #[derive(Debug, Clone, Default)]
@@ -79,6 +79,7 @@ impl FeTransient {
         let mut p_bearing = 0.0;
         let mut p_cross = 0.0;
         let mut p_friction = 0.0;
+        let mut p_contact = 0.0;
         if want {
             a[0] = self.j_total;
             for i in 0..m {
@@ -181,19 +182,10 @@ impl FeTransient {
                 continue;
             }
             let site = &self.stator_sites[k];
-            let nm = self.node_motion(y, site);
-            let rr = nm.x.hypot(nm.y);
-            if rr <= 0.0 {
+            let kin = self.stator_kinematics(y, k);
+            if kin.r <= 0.0 {
                 continue;
             }
-            let kin = ContactKinematics {
-                x: nm.x,
-                y: nm.y,
-                r: rr,
-                x_dot: nm.xd,
-                y_dot: nm.yd,
-                spin_rad_s: w + nm.psid,
-            };
             let cf = ContactForce::closed(&st.stator, st.contact_radius_m, &kin);
             if want {
                 add(&mut r, site.ix, cf.fx_n);
@@ -203,6 +195,7 @@ impl FeTransient {
                     add(&mut r, ip, cf.friction_torque_nm);
                 }
                 p_friction += cf.friction_power_w(&kin);
+                p_contact += cf.damping_dissipation_w();
             }
             contacts[k] = cf;
         }
@@ -222,6 +215,9 @@ impl FeTransient {
             d[au + 2] = quad(&self.damp_tor_r, etad, etad);
             d[au + 3] = -quad(&self.skew_r, etad, eta) + p_cross;
             d[au + 4] = p_friction;
+            if let Some(i) = self.contact_dissipation_index() {
+                d[i] = p_contact;
+            }
         }
         Forces {
             motor_torque_nm: motor,
@@ -257,8 +253,7 @@ impl FeTransient {
                 .sum::<f64>();
         for (k, st) in self.fe_stators.iter().enumerate() {
             if self.closed[k] {
-                let nm = self.node_motion(y, &self.stator_sites[k]);
-                v += ContactForce::strain_energy_j(&st.stator, nm.x.hypot(nm.y));
+                v += ContactForce::strain_energy_j(&st.stator, self.stator_kinematics(y, k).r);
             }
         }
         v

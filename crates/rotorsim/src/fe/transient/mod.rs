@@ -10,6 +10,7 @@
 //! DOFs (see [`basis`]).
 
 pub mod basis;
+mod contact;
 mod equations;
 mod model;
 
@@ -329,7 +330,7 @@ impl FeTransient {
     /// 1e-6 J for the audit.
     pub fn ode_options(&self, rtol: f64) -> ode::Options {
         let m = self.basis.m;
-        let mut atol = vec![1e-6; 2 * (m + 1) + model::AUDIT_LEN];
+        let mut atol = vec![1e-6; ode::OdeSystem::dimension(self)];
         atol[0] = 1.0;
         atol[m + 1] = 1.0;
         for j in 0..m {

@@ -21,7 +21,7 @@ impl FeTransient {
 
 impl OdeSystem for FeTransient {
     fn dimension(&self) -> usize {
-        self.audit_index() + AUDIT_LEN
+        self.audit_index() + AUDIT_LEN + usize::from(self.contact_dissipation_index().is_some())
     }
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
         self.evaluate(t, y, Some(d));
@@ -33,10 +33,9 @@ impl OdeSystem for FeTransient {
         let ns = self.fe_stators.len();
         let np = self.probe_sites.len();
         for (k, st) in self.fe_stators.iter().enumerate() {
-            let nm = self.node_motion(y, &self.stator_sites[k]);
-            let r = nm.x.hypot(nm.y);
-            g[k] = r - st.stator.clearance_m;
-            g[ns + k] = r - self.runaway_clearance_multiple * st.stator.clearance_m;
+            let kin = self.stator_kinematics(y, k);
+            g[k] = st.stator.contact_switching(&kin);
+            g[ns + k] = kin.r - self.runaway_clearance_multiple * st.stator.clearance_m;
         }
         for (p, s) in self.probe_sites.iter().enumerate() {
             let nm = self.node_motion(y, s);
@@ -90,17 +89,30 @@ impl Model for FeTransient {
     }
     fn set_contacts_from_state(&mut self, y: &[f64]) {
         for k in 0..self.fe_stators.len() {
-            let nm = self.node_motion(y, &self.stator_sites[k]);
-            self.closed[k] = nm.x.hypot(nm.y) >= self.fe_stators[k].stator.clearance_m;
+            self.closed[k] = self.stator_switching(y, k) >= 0.0;
         }
+    }
+    /// A Kelvin-Voigt release at F_N = 0 leaves 0.5 k_s delta^2 in the contact spring: booked
+    /// as contact dissipation, as in the 4-DOF model.
+    fn contact_switched(&mut self, stator: usize, y: &mut [f64]) {
+        if let (Some(i), false) = (self.contact_dissipation_index(), self.closed[stator]) {
+            let st = &self.fe_stators[stator].stator;
+            let r = self.stator_kinematics(y, stator).r;
+            if r > st.clearance_m {
+                y[i] += crate::model::ContactForce::strain_energy_j(st, r);
+            }
+        }
+    }
+    fn penetration_m(&self, y: &[f64], stator: usize) -> f64 {
+        self.stator_kinematics(y, stator).r - self.fe_stators[stator].stator.clearance_m
     }
     fn normal_force_n(&self, y: &[f64], stator: usize) -> f64 {
         if !self.closed[stator] {
             return 0.0;
         }
-        let st = &self.fe_stators[stator].stator;
-        let nm = self.node_motion(y, &self.stator_sites[stator]);
-        st.stiffness_n_per_m * (nm.x.hypot(nm.y) - st.clearance_m)
+        let st = &self.fe_stators[stator];
+        let kin = self.stator_kinematics(y, stator);
+        crate::model::ContactForce::closed(&st.stator, st.contact_radius_m, &kin).normal_n
     }
     fn event_role(&self, index: usize) -> EventRole {
         let ns = self.fe_stators.len();
@@ -139,8 +151,10 @@ impl Model for FeTransient {
         let a = self.audit_index();
         let (motor, bearing, torsional, cross, friction) =
             (y[a], y[a + 1], y[a + 2], y[a + 3], y[a + 4]);
-        let residual =
-            kinetic + strain - initial_j - (motor - bearing - torsional + cross + friction);
+        let contact = self.contact_dissipation_index().map(|i| y[i]);
+        let residual = kinetic + strain
+            - initial_j
+            - (motor - bearing - torsional + cross + friction - contact.unwrap_or(0.0));
         let vibration_scale = [
             deflection_kinetic,
             strain,
@@ -148,6 +162,7 @@ impl Model for FeTransient {
             torsional,
             cross.abs(),
             friction.abs(),
+            contact.unwrap_or(0.0),
         ]
         .into_iter()
         .fold(0.0, f64::max);
@@ -156,13 +171,13 @@ impl Model for FeTransient {
             motor_work_j: motor,
             kinetic_j: kinetic,
             strain_j: strain,
-            dissipated_j: bearing + torsional,
+            dissipated_j: bearing + torsional + contact.unwrap_or(0.0),
             bearing_dissipated_j: bearing,
             torsional_dissipated_j: torsional,
             cross_coupling_work_j: cross,
             friction_work_j: friction,
             load_work_j: None,
-            contact_dissipated_j: None,
+            contact_dissipated_j: contact,
             fluid_stiffness_work_j: None,
             external_potential_j: None,
             moving_stator: None,

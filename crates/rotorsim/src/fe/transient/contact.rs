@@ -1,0 +1,38 @@
+//! The finite-element stators' contact, written with the 4-DOF model's contact law
+//! ([`crate::model::ContactForce`], [`crate::model::Stator`]): the node's motion relative to
+//! an off-centre stator, the Kelvin-Voigt switching function, and where the contact damping's
+//! dissipation is integrated (a slot after the five audit slots, only when some stator has
+//! contact damping, so that a run without keeps its layout).
+
+use super::model::AUDIT_LEN;
+use super::FeTransient;
+use crate::model::{ContactDamping, ContactKinematics};
+
+impl FeTransient {
+    /// The kinematics at stator `k`'s node relative to the stator's centre.
+    #[inline]
+    pub(crate) fn stator_kinematics(&self, y: &[f64], k: usize) -> ContactKinematics {
+        let nm = self.node_motion(y, &self.stator_sites[k]);
+        let w = y[self.basis.m + 1];
+        self.fe_stators[k]
+            .stator
+            .relative_kinematics([nm.x, nm.y], [nm.xd, nm.yd], w + nm.psid)
+    }
+
+    /// Stator `k`'s switching function: its penetration, or the Kelvin-Voigt force's zero.
+    #[inline]
+    pub(crate) fn stator_switching(&self, y: &[f64], k: usize) -> f64 {
+        self.fe_stators[k]
+            .stator
+            .contact_switching(&self.stator_kinematics(y, k))
+    }
+
+    /// Index of the contact damping's dissipation integral, if any stator has damping.
+    #[inline]
+    pub(crate) fn contact_dissipation_index(&self) -> Option<usize> {
+        self.fe_stators
+            .iter()
+            .any(|s| s.stator.contact_damping != ContactDamping::None)
+            .then_some(2 * self.basis.m + 2 + AUDIT_LEN)
+    }
+}
