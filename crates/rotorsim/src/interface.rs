@@ -84,9 +84,10 @@ pub struct StatorInfo {
     pub stiffness_n_per_m: f64,
 }
 
-/// Energy audit at the stop time (J). The balance: kinetic + strain (+ external potential
-/// + a moving stator's energy) - initial energy = motor work + load work - dissipated +
-/// cross-coupling work + friction work (+ fluid stiffness work) + residual.
+/// Energy audit at the stop time (J). The balance: kinetic + strain (with the external
+/// potential and a moving stator's energy, if any) - initial energy = motor work +
+/// load work - dissipated + cross-coupling work + friction work (+ fluid stiffness work) +
+/// residual.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct EnergyAudit {
     /// Mechanical energy when the audit began (J): at t = 0, or where counting began.

@@ -101,7 +101,7 @@ fn pressed_rotor_and_stator_oscillate_at_the_two_mass_frequencies() {
         let y0 = state_with(&case, x_eq + amp, xs_eq + amp * v2);
         let (res, sink) = run_from(&case, y0);
         let closed = sink.column("in_contact").expect("flag");
-        assert!(closed.iter().all(|&c| c == 1.0), "never released");
+        assert!(closed.iter().all(|&c| c > 0.5), "never released");
         let t = sink.column("t_s").expect("t");
         let x: Vec<f64> = sink
             .column("x_m")

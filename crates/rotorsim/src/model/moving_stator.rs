@@ -1,6 +1,6 @@
-//! A moving stator: the stator ring as a 2-DOF mass on a spring and a damper, m_s s'' + C_s s'
-//! + K_s s = -F_c, s = (x_s, y_s) its centre's displacement and F_c the contact force on the
-//! rotor, which now acts on the rotor's displacement relative to the stator (docs/contacts.md).
+//! A moving stator: the stator ring as a 2-DOF mass on a spring and a damper,
+//! m_s s'' + C_s s' + K_s s = -F_c, s = (x_s, y_s) its centre's displacement and F_c the
+//! contact force on the rotor, which now acts on the rotor's displacement relative to the stator (docs/contacts.md).
 //!
 //! [`MovingStatorSystem`] wraps the fixed-stator [`RotorSystem`] rather than editing it: the
 //! inner system runs with its contact open (the paper's eq (10)-(21) without rub, unchanged),
