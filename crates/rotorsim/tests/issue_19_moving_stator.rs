@@ -162,7 +162,6 @@ fn energy_audit_closes_with_the_stators_energy() {
         assert!(s.contact_count > 5, "{} contacts", s.contact_count);
         let e = &s.energy;
         let stator = e.moving_stator.expect("stator audited");
-        eprintln!("{damped_contact}: {e:?}, contacts {}", s.contact_count);
         assert!(
             e.residual_j.abs() < 1e-7 * e.vibration_scale_j,
             "residual {} J, scale {} J",
