@@ -381,9 +381,14 @@ impl Case {
                     false,
                     false,
                 )?,
-                contact_damping: super::validate_options::contact_damping(&c, &s.contact_damping)?,
+                contact_damping: super::validate_options::contact_damping(
+                    &c,
+                    "stator",
+                    &s.contact_damping,
+                )?,
                 centre_offset_m: super::validate_options::centre_offset(
                     &c,
+                    "stator",
                     s.centre_offset_m,
                     s.clearance_m,
                 )?,
@@ -449,6 +454,10 @@ impl Case {
             supports,
             gravity_m_s2,
             side_load_n,
+            stator_support: match &cf.stator {
+                Some(s) => super::validate_options::stator_support(&c, s)?,
+                None => None,
+            },
         };
         let drive = Self::drive(&c, cf, params.rigid_inertia_kg_m2())?;
         let load = Self::load(&c, cf)?;

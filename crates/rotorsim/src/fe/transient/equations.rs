@@ -2,7 +2,7 @@
 //! coordinates, solved for the accelerations with the state-dependent mass matrix.
 
 use super::{FeTransient, Site};
-use crate::model::{ContactForce, ContactKinematics, Drive, DriveInput};
+use crate::model::{ContactForce, Drive, DriveInput};
 
 #[inline]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -149,21 +149,13 @@ impl FeTransient {
         // Rub at each closed stator: normal and friction force at the node, friction torque
         // on the node's absolute angle theta + psi (the theta row and the psi row).
         let mut p_friction = 0.0;
+        let mut p_contact = 0.0;
         for (k, st) in self.fe_stators.iter().enumerate() {
             let mut cf = ContactForce::default();
             let site = &self.stator_sites[k];
             if self.closed[k] {
-                let nm = self.node_motion(y, site);
-                let rr = nm.x.hypot(nm.y);
-                if rr > 0.0 {
-                    let kin = ContactKinematics {
-                        x: nm.x,
-                        y: nm.y,
-                        r: rr,
-                        x_dot: nm.xd,
-                        y_dot: nm.yd,
-                        spin_rad_s: w + nm.psid,
-                    };
+                let kin = self.stator_kinematics(y, k);
+                if kin.r > 0.0 {
                     cf = ContactForce::closed(&st.stator, st.contact_radius_m, &kin);
                     self.add(r, site.ix, cf.fx_n);
                     self.add(r, site.iy, cf.fy_n);
@@ -172,6 +164,7 @@ impl FeTransient {
                         self.add(r, ip, cf.friction_torque_nm);
                     }
                     p_friction += cf.friction_power_w(&kin);
+                    p_contact += cf.damping_dissipation_w();
                 }
             }
             if let Some(c) = contacts.as_deref_mut() {
@@ -226,6 +219,9 @@ impl FeTransient {
         d[au + 4] = p_friction;
         d[au + 5] = -load * w;
         d[au + 6] = rigid;
+        if let Some(i) = self.contact_dissipation_index() {
+            d[i] = p_contact;
+        }
         motor
     }
 
@@ -273,8 +269,7 @@ impl FeTransient {
         let mut v = 0.5 * self.stiff_r.quad(eta, eta);
         for (k, st) in self.fe_stators.iter().enumerate() {
             if self.closed[k] {
-                let nm = self.node_motion(y, &self.stator_sites[k]);
-                v += ContactForce::strain_energy_j(&st.stator, nm.x.hypot(nm.y));
+                v += ContactForce::strain_energy_j(&st.stator, self.stator_kinematics(y, k).r);
             }
         }
         v
