@@ -40,6 +40,14 @@ pub(crate) struct CampbellArgs {
     /// Modes to track (the lowest at 0 rpm).
     #[arg(long, default_value_t = 8)]
     pub(crate) modes: usize,
+    /// Solve every mode densely at each speed (default: densely up to 100 DOFs, otherwise
+    /// the lowest 2 x --modes modes by shift-invert Arnoldi, full order).
+    #[arg(long, conflicts_with = "modal_basis")]
+    pub(crate) all_modes: bool,
+    /// Reduce the rotor to its N lowest undamped modes at rest first (faster, approximate;
+    /// docs/linear-speed.md gives its accuracy).
+    #[arg(long, value_name = "N")]
+    pub(crate) modal_basis: Option<i64>,
 }
 
 #[derive(clap::Args)]
@@ -148,6 +156,17 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     };
     let mut opts = linear::CampbellOptions::up_to(rpm_to_rad_s(args.to_rpm), args.steps as usize);
     opts.modes = args.modes.max(1);
+    let dofs = loaded.rotor().dofs();
+    match args.modal_basis {
+        Some(n) if n < 1 || n as usize > dofs => {
+            return bad(format!(
+                "--modal-basis = {n}: must be 1 to the rotor's {dofs} DOFs (modes of the basis)"
+            ))
+        }
+        Some(n) => opts.spectrum = linear::Spectrum::ModalBasis(n as usize),
+        None if args.all_modes => opts.spectrum = linear::Spectrum::All,
+        None => {}
+    }
     let t0 = std::time::Instant::now();
     let res = linear::campbell(loaded.rotor(), &opts)?;
     let wall = t0.elapsed().as_secs_f64();
@@ -172,6 +191,18 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
         loaded.rotor().dofs(),
         args.to_rpm,
         args.steps
+    );
+    println!(
+        "modes     {}",
+        match res.spectrum {
+            linear::Spectrum::Lowest(n) => format!(
+                "the lowest {n} at each speed (shift-invert Arnoldi, full order); threshold over them"
+            ),
+            linear::Spectrum::ModalBasis(n) => format!(
+                "all of the model reduced to its {n} lowest undamped modes at rest"
+            ),
+            _ => "all, dense".into(),
+        }
     );
     for c in &res.critical_speeds {
         println!(

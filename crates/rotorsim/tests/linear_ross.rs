@@ -4,7 +4,7 @@
 
 use rotorsim::case::{load_any_case_file, AnyCaseFile, FeCase};
 use rotorsim::fe::{FeRotor, ModeKind};
-use rotorsim::linear::{self, CampbellOptions};
+use rotorsim::linear::{self, CampbellOptions, Spectrum};
 use rotorsim::units::rpm_to_rad_s;
 use serde_json::Value;
 use std::path::PathBuf;
@@ -31,6 +31,13 @@ fn num(v: &Value) -> f64 {
 }
 
 fn campbell_against_ross(stem: &str) {
+    // The dense solve of every mode, and the lowest modes by shift-invert Arnoldi.
+    for spectrum in [Spectrum::All, Spectrum::Lowest(20)] {
+        campbell_against_ross_with(stem, spectrum);
+    }
+}
+
+fn campbell_against_ross_with(stem: &str, spectrum: Spectrum) {
     let refs = reference();
     let r = &refs["rotors"][stem];
     let rotor = FeRotor::new(description(r["file"].as_str().expect("file")));
@@ -39,6 +46,7 @@ fn campbell_against_ross(stem: &str) {
     let opts = CampbellOptions {
         speeds_rad_s: speeds,
         modes: 14,
+        spectrum,
         ..CampbellOptions::up_to(1.0, 1)
     };
     let res = linear::campbell(&rotor, &opts).expect("campbell");
@@ -72,7 +80,7 @@ fn campbell_against_ross(stem: &str) {
         }
     }
     eprintln!(
-        "{stem}: Campbell damped frequencies, worst relative difference from ROSS {worst:.2e}"
+        "{stem} ({spectrum:?}): Campbell damped frequencies, worst relative difference from ROSS {worst:.2e}"
     );
 }
 

@@ -2,8 +2,9 @@
 //! speed to speed by eigenvector similarity (MAC), the crossings with the 1X and 2X lines
 //! (critical speeds) and the onset of instability.
 
-use super::roots::brent;
-use super::system::{mac, modes_at, LinearMode, LinearRotor, SpeedError};
+use super::roots::{brent_from, Interpolant};
+use super::spectrum::{Spectrum, SpeedModes, SpeedSolver};
+use super::system::{describe_with_mass, mac, LinearMode, LinearRotor, SpeedError};
 use crate::fe::{ModeKind, Whirl};
 use crate::units::rad_s_to_rpm;
 use serde::Serialize;
@@ -19,6 +20,8 @@ pub struct CampbellOptions {
     pub harmonics: Vec<u32>,
     /// Relative tolerance of the located critical speeds and onset (default 1e-10).
     pub speed_rtol: f64,
+    /// The modes computed at each speed (default [`Spectrum::Auto`]).
+    pub spectrum: Spectrum,
 }
 
 impl CampbellOptions {
@@ -32,6 +35,7 @@ impl CampbellOptions {
             modes: 8,
             harmonics: vec![1, 2],
             speed_rtol: 1e-10,
+            spectrum: Spectrum::Auto,
         }
     }
 }
@@ -104,6 +108,12 @@ pub struct Campbell {
     pub onset_of_instability_rpm: Option<f64>,
     /// Whether the rotor is already unstable at the first speed.
     pub unstable_at_first_speed: bool,
+    /// The modes computed at each speed, over which the least stable real part and the onset
+    /// are taken ([`Spectrum::Auto`] resolved).
+    pub spectrum: Spectrum,
+    /// Eigen-solves of [`Spectrum::Lowest`] that did not converge and were done densely
+    /// instead (the setup's first solve, with a provisional shift, included).
+    pub dense_fallbacks: usize,
 }
 
 /// A real part within this fraction of the highest |lambda| at the first speed counts as
@@ -132,11 +142,11 @@ fn point(speed: f64, m: &LinearMode, mac: f64) -> CampbellPoint {
 
 /// Assigns to each reference vector the candidate of highest MAC, greedily by descending
 /// MAC; returns (candidate index, MAC) per reference.
-fn assign(refs: &[Vec<faer::c64>], cands: &[LinearMode]) -> Vec<(usize, f64)> {
+fn assign(refs: &[Vec<faer::c64>], cands: &[(faer::c64, Vec<faer::c64>)]) -> Vec<(usize, f64)> {
     let mut all: Vec<(f64, usize, usize)> = Vec::with_capacity(refs.len() * cands.len());
     for (r, v) in refs.iter().enumerate() {
         for (c, m) in cands.iter().enumerate() {
-            all.push((mac(v, &m.vector), r, c));
+            all.push((mac(v, &m.1), r, c));
         }
     }
     all.sort_by(|a, b| b.0.total_cmp(&a.0));
@@ -151,46 +161,107 @@ fn assign(refs: &[Vec<faer::c64>], cands: &[LinearMode]) -> Vec<(usize, f64)> {
     out
 }
 
-/// The tracked modes at `to` and the largest Re lambda there, following `refs` (the vectors at `from`), halving the step
-/// where a MAC falls below [`MAC_REFINE`].
+/// The tracked modes at `to` and the largest Re lambda there, following `refs` (the vectors
+/// at `from`), halving the step where a MAC falls below [`MAC_REFINE`].
 fn advance<R: LinearRotor + ?Sized>(
-    rotor: &R,
+    solver: &SpeedSolver<'_, R>,
     refs: &[Vec<faer::c64>],
     from: f64,
     to: f64,
     depth: u32,
 ) -> Result<(Vec<(LinearMode, f64)>, f64), SpeedError> {
-    let cands = modes_at(rotor, to)?;
-    let least = cands
-        .iter()
-        .map(|m| m.eigenvalue.re)
-        .fold(f64::NEG_INFINITY, f64::max);
+    let SpeedModes {
+        pairs: cands,
+        least_stable: least,
+    } = solver.solve(to)?;
     let a = assign(refs, &cands);
     let doubtful = a.iter().any(|&(c, v)| c == usize::MAX || v < MAC_REFINE);
     if doubtful && depth < MAX_DEPTH {
         let mid = 0.5 * (from + to);
-        let half = advance(rotor, refs, from, mid, depth + 1)?.0;
+        let half = advance(solver, refs, from, mid, depth + 1)?.0;
         let mid_refs: Vec<_> = half.iter().map(|(m, _)| m.vector.clone()).collect();
-        return advance(rotor, &mid_refs, mid, to, depth + 1);
+        return advance(solver, &mid_refs, mid, to, depth + 1);
     }
+    let describe = |c: usize| {
+        let (l, q) = &cands[c];
+        describe_with_mass(solver.rotor(), solver.mass(), *l, q.clone())
+    };
     let tracked = a
         .into_iter()
-        .map(|(c, v)| match cands.get(c) {
-            Some(m) => (m.clone(), v),
+        .map(|(c, v)| match c < cands.len() {
+            true => (describe(c), v),
             // More tracks than modes: repeat the best remaining guess (cannot happen when the
             // number of tracks is at most the number of modes).
-            None => (cands[0].clone(), 0.0),
+            false => (describe(0), 0.0),
         })
         .collect();
     Ok((tracked, least))
 }
 
-/// The largest Re lambda of the non-rigid modes at `omega` (1/s).
-fn least_stable<R: LinearRotor + ?Sized>(rotor: &R, omega: f64) -> Result<f64, SpeedError> {
-    Ok(modes_at(rotor, omega)?
+/// A sign change of track `track`'s damped frequency minus `harmonic` times the speed
+/// between speeds `index` and `index + 1`, with the track's vector at `index`.
+struct Bracket {
+    track: usize,
+    harmonic: u32,
+    index: usize,
+    vector: Vec<faer::c64>,
+}
+
+/// The speed in (speeds[i], speeds[i + 1]) where g, sampled on `speeds` as `g`, crosses zero,
+/// estimated by the cubic through the samples i - 1 ..= i + 2 (as many as exist).
+fn interpolated_root(speeds: &[f64], g: &[f64], i: usize) -> f64 {
+    let lo = i.saturating_sub(1);
+    let hi = (i + 2).min(speeds.len() - 1);
+    let p = Interpolant::new(&speeds[lo..=hi], &g[lo..=hi]);
+    p.root_between(speeds[i], speeds[i + 1])
+}
+
+/// Locates the crossing of `b` by root finding on exact evaluations, started from the
+/// interpolated estimate; returns the crossing with the mode there.
+fn refine_crossing<R: LinearRotor + ?Sized>(
+    solver: &SpeedSolver<'_, R>,
+    tracks: &[CampbellTrack],
+    speeds: &[f64],
+    b: &Bracket,
+    rtol: f64,
+) -> Result<Option<CriticalSpeed>, SpeedError> {
+    let h = f64::from(b.harmonic);
+    let g: Vec<f64> = tracks[b.track]
+        .points
         .iter()
-        .map(|m| m.eigenvalue.re)
-        .fold(f64::NEG_INFINITY, f64::max))
+        .map(|p| p.damped_frequency_rad_s - h * p.speed_rad_s)
+        .collect();
+    let (a, z) = (speeds[b.index], speeds[b.index + 1]);
+    let guess = interpolated_root(speeds, &g, b.index);
+    let one = [b.vector.clone()];
+    let mut last: Option<(f64, LinearMode)> = None;
+    let root = brent_from(
+        |s| {
+            let found = advance(solver, &one, a, s, MAX_DEPTH)?.0;
+            let m = found[0].0.clone();
+            let v = m.damped_frequency_rad_s - h * s;
+            last = Some((s, m));
+            Ok(v)
+        },
+        (a, g[b.index]),
+        (z, g[b.index + 1]),
+        guess,
+        rtol * z,
+    )?;
+    let Some(s) = root else { return Ok(None) };
+    let mode = match last {
+        Some((at, m)) if at.to_bits() == s.to_bits() => m,
+        _ => advance(solver, &one, a, s, MAX_DEPTH)?.0[0].0.clone(),
+    };
+    Ok(Some(CriticalSpeed {
+        track: b.track,
+        harmonic: b.harmonic,
+        speed_rad_s: s,
+        speed_rpm: rad_s_to_rpm(s),
+        whirl: mode.whirl,
+        kind: mode.kind,
+        log_decrement: mode.log_decrement,
+    }))
 }
 
 /// The Campbell diagram of `rotor` over `opts.speeds_rad_s`.
@@ -199,9 +270,17 @@ pub fn campbell<R: LinearRotor + ?Sized>(
     opts: &CampbellOptions,
 ) -> Result<Campbell, SpeedError> {
     let speeds = &opts.speeds_rad_s;
-    let first_all = modes_at(rotor, speeds.first().copied().unwrap_or(0.0))?;
-    let n = opts.modes.min(first_all.len());
-    let mut current: Vec<LinearMode> = first_all.iter().take(n).cloned().collect();
+    let first_speed = speeds.first().copied().unwrap_or(0.0);
+    let spectrum = opts.spectrum.resolve(rotor.dofs(), opts.modes);
+    let solver = SpeedSolver::new(rotor, spectrum, first_speed)?;
+    let first = solver.solve(first_speed)?;
+    let n = opts.modes.min(first.pairs.len());
+    let mut current: Vec<LinearMode> = first
+        .pairs
+        .iter()
+        .take(n)
+        .map(|(l, q)| describe_with_mass(rotor, solver.mass(), *l, q.clone()))
+        .collect();
     let mut tracks: Vec<CampbellTrack> = current
         .iter()
         .enumerate()
@@ -210,21 +289,14 @@ pub fn campbell<R: LinearRotor + ?Sized>(
             points: vec![point(speeds[0], m, 1.0)],
         })
         .collect();
-    let neutral = NEUTRAL_RELATIVE
-        * first_all
-            .iter()
-            .map(|m| m.natural_frequency_rad_s)
-            .fold(0.0, f64::max);
-    let mut least = vec![first_all
-        .iter()
-        .map(|m| m.eigenvalue.re)
-        .fold(f64::NEG_INFINITY, f64::max)];
-    let mut critical = Vec::new();
+    let neutral = NEUTRAL_RELATIVE * first.pairs.iter().map(|m| m.0.norm()).fold(0.0, f64::max);
+    let mut least = vec![first.least_stable];
+    let mut brackets = Vec::new();
     let mut onset = None;
-    for w in speeds.windows(2) {
+    for (i, w) in speeds.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
         let refs: Vec<_> = current.iter().map(|m| m.vector.clone()).collect();
-        let (next, lb) = advance(rotor, &refs, a, b, 0)?;
+        let (next, lb) = advance(&solver, &refs, a, b, 0)?;
         for (k, (m, v)) in next.iter().enumerate() {
             tracks[k].points.push(point(b, m, *v));
             for &h in &opts.harmonics {
@@ -234,42 +306,34 @@ pub fn campbell<R: LinearRotor + ?Sized>(
                     m.damped_frequency_rad_s - h_f * b,
                 );
                 if ga > 0.0 && gb <= 0.0 || ga < 0.0 && gb >= 0.0 {
-                    let one = [current[k].vector.clone()];
-                    let root = brent(
-                        |s| {
-                            let found = advance(rotor, &one, a, s, MAX_DEPTH)?.0;
-                            Ok(found[0].0.damped_frequency_rad_s - h_f * s)
-                        },
-                        a,
-                        b,
-                        opts.speed_rtol * b,
-                    )?;
-                    if let Some(s) = root {
-                        let at = advance(rotor, &one, a, s, MAX_DEPTH)?.0;
-                        critical.push(CriticalSpeed {
-                            track: k,
-                            harmonic: h,
-                            speed_rad_s: s,
-                            speed_rpm: rad_s_to_rpm(s),
-                            whirl: at[0].0.whirl,
-                            kind: at[0].0.kind,
-                            log_decrement: at[0].0.log_decrement,
-                        });
-                    }
+                    brackets.push(Bracket {
+                        track: k,
+                        harmonic: h,
+                        index: i,
+                        vector: current[k].vector.clone(),
+                    });
                 }
             }
         }
         let la = *least.last().unwrap_or(&lb);
         if onset.is_none() && la <= neutral && lb > neutral {
-            onset = brent(
-                |s| Ok(least_stable(rotor, s)? - neutral),
-                a,
-                b,
+            let guess = a + (b - a) * (neutral - la) / (lb - la);
+            onset = brent_from(
+                |s| Ok(solver.solve(s)?.least_stable - neutral),
+                (a, la - neutral),
+                (b, lb - neutral),
+                guess,
                 opts.speed_rtol * b,
             )?;
         }
         least.push(lb);
         current = next.into_iter().map(|(m, _)| m).collect();
+    }
+    let mut critical = Vec::new();
+    for b in &brackets {
+        if let Some(c) = refine_crossing(&solver, &tracks, speeds, b, opts.speed_rtol)? {
+            critical.push(c);
+        }
     }
     critical.sort_by(|x, y| x.speed_rad_s.total_cmp(&y.speed_rad_s));
     Ok(Campbell {
@@ -280,5 +344,7 @@ pub fn campbell<R: LinearRotor + ?Sized>(
         least_stable_real_part: least,
         onset_of_instability_rad_s: onset,
         onset_of_instability_rpm: onset.map(rad_s_to_rpm),
+        spectrum,
+        dense_fallbacks: solver.dense_fallbacks(),
     })
 }

@@ -13,10 +13,12 @@
 //! Everything here is a function of the assembled matrices, kept apart from the transient
 //! driver.
 
+mod arnoldi;
 mod campbell;
 mod critical_map;
 mod paper;
 mod roots;
+mod spectrum;
 mod system;
 mod unbalance;
 
@@ -26,5 +28,6 @@ pub use campbell::{
 pub use critical_map::{critical_speed_map, CriticalSpeedMap, MapOptions};
 pub use paper::PaperLinear;
 pub use roots::brent;
+pub use spectrum::{Spectrum, AUTO_DENSE_DOFS};
 pub use system::{describe_mode, mac, LinearMode, LinearRotor, SpeedError};
 pub use unbalance::{unbalance_response, Peak, ProbeResponse, UnbalanceOptions, UnbalanceResponse};

@@ -129,46 +129,10 @@ pub fn mac(a: &[c64], b: &[c64]) -> f64 {
 /// Eigenvalues closer than this, relative to their size, are one degenerate pair.
 const DEGENERATE_RELATIVE: f64 = 1e-7;
 
-/// The non-rigid damped modes of `rotor` at `omega_rad_s`, sorted by natural frequency, with
-/// each degenerate pair (an axisymmetric rotor's x and y modes) split into its forward and
-/// backward whirl so that the tracking starts from a definite basis.
-pub fn modes_at<R: LinearRotor + ?Sized>(
-    rotor: &R,
-    omega_rad_s: f64,
-) -> Result<Vec<LinearMode>, SpeedError> {
-    let mut d = rotor.damping(omega_rad_s);
-    let g = rotor.gyroscopic();
-    let n = rotor.dofs();
-    for i in 0..n {
-        for j in 0..n {
-            d[(i, j)] += omega_rad_s * g[(i, j)];
-        }
-    }
-    let pairs = fe::eigenpairs(&rotor.mass(), &d, &rotor.stiffness(omega_rad_s)).map_err(|_| {
-        SpeedError {
-            speed_rad_s: omega_rad_s,
-        }
-    })?;
-    let highest = pairs.iter().map(|p| p.0.norm()).fold(0.0, f64::max);
-    let rigid = fe::modes::RIGID_BODY_RAD_S.max(fe::modes::RIGID_BODY_RELATIVE * highest);
-    let mut kept: Vec<(c64, Vec<c64>)> =
-        pairs.into_iter().filter(|p| p.0.norm() >= rigid).collect();
-    kept.sort_by(|a, b| {
-        a.0.norm()
-            .total_cmp(&b.0.norm())
-            .then(a.0.im.total_cmp(&b.0.im))
-    });
-    split_degenerate(rotor, &mut kept);
-    Ok(kept
-        .into_iter()
-        .map(|(l, q)| describe_mode(rotor, l, q))
-        .collect())
-}
-
 /// Replaces each degenerate pair (q1, q2) by its forward and backward parts P_f q, P_b q
 /// (the pair's subspace is closed under them for an axisymmetric rotor); left alone when the
 /// split does not give two independent whirls.
-fn split_degenerate<R: LinearRotor + ?Sized>(rotor: &R, modes: &mut [(c64, Vec<c64>)]) {
+pub(crate) fn split_degenerate<R: LinearRotor + ?Sized>(rotor: &R, modes: &mut [(c64, Vec<c64>)]) {
     let pairs = rotor.whirl_pairs();
     let project = |q: &[c64], forward: bool| -> Vec<c64> {
         let mut out = q.to_vec();
@@ -220,12 +184,22 @@ fn split_degenerate<R: LinearRotor + ?Sized>(rotor: &R, modes: &mut [(c64, Vec<c
 
 /// Frequencies, damping, whirl and kind of the mode (lambda, q).
 pub fn describe_mode<R: LinearRotor + ?Sized>(rotor: &R, lambda: c64, q: Vec<c64>) -> LinearMode {
+    describe_with_mass(rotor, &rotor.mass(), lambda, q)
+}
+
+/// [`describe_mode`] with the rotor's mass matrix `mass` given (not rebuilt per mode).
+pub(crate) fn describe_with_mass<R: LinearRotor + ?Sized>(
+    rotor: &R,
+    mass: &Mat<f64>,
+    lambda: c64,
+    q: Vec<c64>,
+) -> LinearMode {
     let fe::modes::ModalProperties {
         natural_frequency_rad_s: wn,
         damping_ratio: zeta,
         log_decrement,
         kind,
-    } = fe::modes::modal_properties(&rotor.mass(), |i| rotor.is_torsional(i), lambda, &q);
+    } = fe::modes::modal_properties(mass, |i| rotor.is_torsional(i), lambda, &q);
     let whirl = match kind {
         ModeKind::Torsional => Whirl::None,
         ModeKind::Lateral => whirl_of(&q, &rotor.stations()),
