@@ -2,6 +2,7 @@
 //! report that sets rotorsim's numbers beside the paper's.
 
 mod claims;
+mod linear;
 mod plots;
 mod report;
 mod runs;
@@ -223,6 +224,7 @@ pub fn run_paper(opts: &PaperOptions) -> Result<PaperSummary, PaperError> {
         out,
     )?;
     let blocks = report::build(&runs, &friction_runs, &drive, &per_case, opts);
+    linear::write_json(&runs, out)?;
     let markdown = out.join("report.md");
     let html = out.join("report.html");
     let write = |p: &Path, text: &str| {

@@ -199,6 +199,9 @@ pub(crate) fn build(
         "No parameter was tuned to approach the paper's numbers.".into(),
     ));
 
+    // The linearised cases: critical speeds and stability thresholds (`linear.json` too).
+    b.extend(super::linear::section(runs));
+
     b.push(Block::Heading(2, "The paper's qualitative claims".into()));
     let rows = claims::qualitative(runs)
         .into_iter()
