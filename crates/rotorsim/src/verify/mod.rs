@@ -11,6 +11,7 @@ pub use energy::{audited_terms_against_quadrature, free_rotor_energy};
 pub use friction::sliding_law_converges;
 pub use linear::{cross_coupled_growth_rates, cross_coupled_onset_rad_s, eigenfrequencies};
 mod fe;
+mod fe_transient;
 
 use crate::case::{paper_case, Case, CaseFile, DriveProfile, ModelName, PAPER_CASES};
 use crate::simulate::{self, ContactRecord, MemorySink, RecordSink, RunControl, Summary};
@@ -265,6 +266,7 @@ pub fn all_checks() -> Vec<CheckRow> {
     rows.push(determinism());
     rows.extend(fe::jeffcott_fe());
     rows.extend(fe::against_ross());
+    rows.extend(fe_transient::rows());
     rows
 }
 
