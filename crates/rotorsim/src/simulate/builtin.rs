@@ -1,25 +1,8 @@
 //! Built-in cases by name, including the `-scaled` variants, whose clearance comes from a run
 //! of their no-rub case (the same rule `rotorsim paper` applies).
 
-use super::{run, RunControl};
+use super::{run, NullSink, RunControl};
 use crate::case::{self, Case, CaseError, CaseFile, StatorSection};
-use crate::interface::{Column, StatorInfo};
-use crate::simulate::{ContactRecord, RecordSink};
-
-/// Keeps nothing: the no-rub run's summary is all the variant needs.
-struct Discard;
-
-impl RecordSink for Discard {
-    fn begin(&mut self, _: &[Column], _: &[StatorInfo]) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn row(&mut self, _: &[f64]) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn contact(&mut self, _: &ContactRecord) -> std::io::Result<()> {
-        Ok(())
-    }
-}
 
 /// The built-in case `name` (see [`case::builtin_cases`]), or `Ok(None)` when there is none.
 /// A `-scaled` variant runs its no-rub case first (seconds) and sets the stator clearance to the
@@ -36,7 +19,7 @@ pub fn builtin_case(name: &str) -> Result<Option<CaseFile>, CaseError> {
         return Ok(None);
     };
     let no_rub = Case::from_file(&no_rub, &format!("built-in case {}", v.no_rub))?;
-    let summary = run(&no_rub, &mut Discard, RunControl::default())
+    let summary = run(&no_rub, &mut NullSink, RunControl::default())
         .map_err(|e| CaseError::Invalid {
             file: format!("built-in case {name}"),
             field: "stator.clearance_m".into(),

@@ -15,5 +15,5 @@ pub use driver::{
     run, run_model, DenseRecord, PoincarePoint, Progress, RunControl, RunResult, RunSettings,
 };
 pub use outcome::Outcome;
-pub use record::{write_csv_row, ContactRecord, MemorySink, RecordSink, Sample, Whirl};
+pub use record::{write_csv_row, ContactRecord, MemorySink, NullSink, RecordSink, Sample, Whirl};
 pub use summary::{ProbeSummary, SolverReport, Summary};

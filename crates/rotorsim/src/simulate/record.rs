@@ -292,3 +292,25 @@ mod tests {
         assert_eq!(Whirl::of(1.0, 0.0, 0.0, -1.0, 100.0), Whirl::Backward);
     }
 }
+
+/// Keeps nothing and asks for no rows: for a run whose summary is all the caller needs (a
+/// sweep's row, the no-rub run behind a `-scaled` case). Without rows the integrator forms its
+/// dense output only in steps where an event may lie; the summary is the same to the bit
+/// (tests/summary_without_rows.rs).
+#[derive(Debug, Default, Clone, Copy)]
+pub struct NullSink;
+
+impl RecordSink for NullSink {
+    fn begin(&mut self, _: &[Column], _: &[StatorInfo]) -> std::io::Result<()> {
+        Ok(())
+    }
+    fn row(&mut self, _: &[f64]) -> std::io::Result<()> {
+        Ok(())
+    }
+    fn contact(&mut self, _: &ContactRecord) -> std::io::Result<()> {
+        Ok(())
+    }
+    fn wants_rows(&self) -> bool {
+        false
+    }
+}

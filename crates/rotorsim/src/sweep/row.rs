@@ -4,8 +4,7 @@ use super::expand::Sweep;
 use super::point::Point;
 use super::table::{Cell, ColumnSpec, ColumnType};
 use crate::case::Case;
-use crate::interface::{Column, StatorInfo};
-use crate::simulate::{self, ContactRecord, RecordSink, RunControl, Summary};
+use crate::simulate::{self, NullSink, RunControl, Summary};
 use std::sync::atomic::AtomicBool;
 
 /// The summary's scalars in the table, after `run_id`, the varied values, `outcome` and
@@ -138,24 +137,6 @@ fn cells_of(values: Vec<toml::Value>) -> Vec<Cell> {
             other => Cell::Text(other.to_string()),
         })
         .collect()
-}
-
-/// A sink that keeps nothing: the summary is all a sweep row needs.
-struct NullSink;
-
-impl RecordSink for NullSink {
-    fn begin(&mut self, _: &[Column], _: &[StatorInfo]) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn row(&mut self, _: &[f64]) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn contact(&mut self, _: &ContactRecord) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn wants_rows(&self) -> bool {
-        false
-    }
 }
 
 /// What became of one point.
