@@ -256,6 +256,21 @@ impl Integrator {
         self.n_events > 0 && self.screen_events(sys)
     }
 
+    /// The event search's sample times in the step (t, t1], shared by the screening and the
+    /// search so that both look at the same points: t, t + delta, m - 1 interior points,
+    /// t1 - delta and t1, with delta = 1e-3 of a sample spacing.
+    fn fill_sample_times(&mut self, t1: f64, m: usize) {
+        let span = t1 - self.t;
+        let delta = 1e-3 * span / m as f64;
+        self.sample_t.clear();
+        self.sample_t.push(self.t);
+        self.sample_t.push(self.t + delta);
+        for j in 1..m {
+            self.sample_t.push(self.t + span * j as f64 / m as f64);
+        }
+        self.sample_t.push(t1 - delta);
+        self.sample_t.push(t1);
+    }
     /// The screening of [`Integrator::set_next_output_time`]: samples every switching function
     /// at the times [`Integrator::scan_events`] uses, on the screening interpolant (DOP853: the
     /// quintic Hermite through the last two steps' end values and slopes), and says whether the
@@ -286,15 +301,7 @@ impl Integrator {
             self.screen_which = which;
             return true;
         }
-        let delta = 1e-3 * span / m as f64;
-        self.sample_t.clear();
-        self.sample_t.push(self.t);
-        self.sample_t.push(self.t + delta);
-        for j in 1..m {
-            self.sample_t.push(self.t + span * j as f64 / m as f64);
-        }
-        self.sample_t.push(t1 - delta);
-        self.sample_t.push(t1);
+        self.fill_sample_times(t1, m);
         let count = self.sample_t.len();
         self.sample_g.resize(count * ne, 0.0);
         self.sample_g[..ne].copy_from_slice(&self.g);
@@ -378,16 +385,7 @@ impl Integrator {
             return None;
         }
         let tol = (self.opts.event_time_tol * step.abs()).max(4.0 * f64::EPSILON * t1.abs());
-        let delta = 1e-3 * span / m as f64;
-        // Sample times: t, t + delta, interior points, t1 - delta, t1.
-        self.sample_t.clear();
-        self.sample_t.push(self.t);
-        self.sample_t.push(self.t + delta);
-        for j in 1..m {
-            self.sample_t.push(self.t + span * j as f64 / m as f64);
-        }
-        self.sample_t.push(t1 - delta);
-        self.sample_t.push(t1);
+        self.fill_sample_times(t1, m);
         let count = self.sample_t.len();
         self.sample_g.resize(count * ne, 0.0);
         self.sample_g[..ne].copy_from_slice(&self.g);
