@@ -1,0 +1,223 @@
+//! Per-step overhead on a state of 100 components (issue 21): a damped chain of 50 masses
+//! (1 kg each, springs of 1e4 N/m between neighbours and to the walls at both ends, a damper of
+//! 0.5 N s/m from each mass to the ground), the first mass forced by 1 N sin(50 rad/s t), from
+//! rest, 10 s. Natural frequencies 6.2 to 200 rad/s. No output but the final state (no grid,
+//! no events), so what is timed is the stepping: the same right-hand side in every solver,
+//! the same rtol and atol (atol = rtol * 1e-5 m and m/s).
+//!
+//! The right-hand side is timed alone (median of 7 x 200 000 calls); the overhead per step is
+//! (median solve time - rhs calls * rhs time) / accepted steps, and per stage it is that over
+//! the rhs calls per accepted step (DOP853 takes 12 calls a step, Tsit45 6: per stage is the
+//! fairer per-unit comparison of the arithmetic, per step of the cost at equal step counts).
+
+use crate::common::median;
+use differential_equations::prelude::*;
+use diffsol::{NalgebraMat, NalgebraVec, OdeBuilder, OdeSolverMethod, OdeSolverStopReason, Vector};
+use std::cell::Cell;
+use std::hint::black_box;
+use std::time::Instant;
+
+const MASSES: usize = 50;
+const N: usize = 2 * MASSES;
+const END: f64 = 10.0;
+const MASS_KG: f64 = 1.0;
+const K_N_PER_M: f64 = 1e4;
+const C_N_S_PER_M: f64 = 0.5;
+const FORCE_N: f64 = 1.0;
+const FORCE_RAD_S: f64 = 50.0;
+
+/// The chain's right-hand side: y = (x_0..x_49, v_0..v_49). `calls` counts evaluations (the
+/// same cheap counter in every solver).
+struct Chain {
+    calls: Cell<u64>,
+}
+
+impl Chain {
+    fn new() -> Self {
+        Self {
+            calls: Cell::new(0),
+        }
+    }
+
+    fn eval(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        self.calls.set(self.calls.get() + 1);
+        let (x, v) = y.split_at(MASSES);
+        let (dx, dv) = d.split_at_mut(MASSES);
+        dx.copy_from_slice(v);
+        for i in 0..MASSES {
+            let left = if i == 0 { 0.0 } else { x[i - 1] };
+            let right = if i + 1 == MASSES { 0.0 } else { x[i + 1] };
+            let spring = K_N_PER_M * (left - 2.0 * x[i] + right);
+            dv[i] = (spring - C_N_S_PER_M * v[i]) / MASS_KG;
+        }
+        dv[0] += FORCE_N * (FORCE_RAD_S * t).sin() / MASS_KG;
+    }
+}
+
+impl ode::OdeSystem for Chain {
+    fn dimension(&self) -> usize {
+        N
+    }
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        self.eval(t, y, d)
+    }
+}
+
+impl ODE<f64, [f64; N]> for Chain {
+    fn diff(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
+        self.eval(t, y, dydt)
+    }
+}
+
+/// Final state, rhs calls, accepted steps, rejected steps.
+struct ChainRun {
+    y: Vec<f64>,
+    rhs_calls: u64,
+    steps: u64,
+    rejected: u64,
+}
+
+fn atol_for(rtol: f64) -> f64 {
+    rtol * 1e-5
+}
+
+fn run_ode(rtol: f64) -> ChainRun {
+    let sys = Chain::new();
+    let opts = ode::Options {
+        rtol,
+        atol: ode::AbsTol::Scalar(atol_for(rtol)),
+        ..ode::Options::default()
+    };
+    let mut integ =
+        ode::Integrator::new(&sys, ode::Method::Dop853, opts, 0.0, &[0.0; N]).expect("start");
+    // No dense output is asked for before the end.
+    integ.set_next_output_time(END);
+    while !matches!(
+        integ.step(&sys, END).expect("step"),
+        ode::StepOutcome::Stopped { .. }
+    ) {}
+    let s = integ.stats();
+    ChainRun {
+        y: integ.y().to_vec(),
+        rhs_calls: sys.calls.get(),
+        steps: s.accepted,
+        rejected: s.rejected,
+    }
+}
+
+fn run_de(rtol: f64) -> ChainRun {
+    let sys = Chain::new();
+    let sol = IVP::ode(&sys, 0.0, END, [0.0; N])
+        .method(
+            ExplicitRungeKutta::dop853()
+                .rtol(rtol)
+                .atol(atol_for(rtol))
+                .max_steps(100_000_000),
+        )
+        .t_eval([END])
+        .solve()
+        .expect("differential-equations solve");
+    ChainRun {
+        y: sol.y[sol.y.len() - 1].to_vec(),
+        rhs_calls: sys.calls.get(),
+        steps: sol.steps.accepted as u64,
+        rejected: sol.steps.rejected as u64,
+    }
+}
+
+fn run_diffsol(rtol: f64) -> ChainRun {
+    let sys = Chain::new();
+    let problem = OdeBuilder::<NalgebraMat<f64>>::new()
+        .rtol(rtol)
+        .atol([atol_for(rtol); N])
+        .rhs(|x, _p, t, d| sys.eval(t, x, d))
+        .init(|_p, _t, y| y.fill(0.0), N)
+        .build()
+        .expect("diffsol problem");
+    let mut solver = problem.tsit45().expect("diffsol tsit45");
+    solver.config_mut().maximum_number_timesteps = 100_000_000;
+    solver.set_stop_time(END).expect("stop time");
+    while !matches!(
+        solver.step().expect("diffsol step"),
+        OdeSolverStopReason::TstopReached
+    ) {}
+    let y: &NalgebraVec<f64> = solver.state().y;
+    let stats = solver.get_statistics();
+    ChainRun {
+        y: (0..N).map(|i| y.get_index(i)).collect(),
+        rhs_calls: sys.calls.get(),
+        steps: stats.number_of_steps as u64,
+        rejected: stats.number_of_error_test_failures as u64,
+    }
+}
+
+/// Median seconds per right-hand-side call on a state of the run's size.
+fn rhs_seconds() -> f64 {
+    let sys = Chain::new();
+    let y: Vec<f64> = (0..N).map(|i| 1e-4 * (i as f64 * 0.37).sin()).collect();
+    let mut d = vec![0.0; N];
+    let calls = 200_000;
+    let mut per = Vec::new();
+    for _ in 0..7 {
+        let s = Instant::now();
+        for k in 0..calls {
+            sys.eval(black_box(k as f64 * 1e-6), black_box(&y), black_box(&mut d));
+        }
+        per.push(s.elapsed().as_secs_f64() / calls as f64);
+    }
+    median(per)
+}
+
+/// Prints the per-step overhead table, `repeats` interleaved repeats per tolerance.
+pub fn main(repeats: usize) {
+    let reference = run_ode(1e-13);
+    let scale = reference.y.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let t_rhs = rhs_seconds();
+    println!(
+        "chain of {MASSES} masses ({N} states), 10 s: rhs {:.1} ns per call (median of 7 x 200 000)",
+        t_rhs * 1e9
+    );
+    println!("solver, rtol, median time ms, accepted steps, rejected, rhs calls, time per step us, overhead per step us, overhead per rhs call ns, final-state error / max |y|");
+    for rtol in [1e-6, 1e-8, 1e-10] {
+        let (mut t_ode, mut t_de, mut t_ds) = (Vec::new(), Vec::new(), Vec::new());
+        let mut last = None;
+        for _ in 0..repeats {
+            let s = Instant::now();
+            let a = run_ode(rtol);
+            t_ode.push(s.elapsed().as_secs_f64());
+            let s = Instant::now();
+            let b = run_de(rtol);
+            t_de.push(s.elapsed().as_secs_f64());
+            let s = Instant::now();
+            let c = run_diffsol(rtol);
+            t_ds.push(s.elapsed().as_secs_f64());
+            last = Some((a, b, c));
+        }
+        let Some((a, b, c)) = last else { return };
+        for (name, t, r) in [
+            ("ode DOP853", t_ode, a),
+            ("differential-equations DOP853", t_de, b),
+            ("diffsol Tsit45", t_ds, c),
+        ] {
+            let total = median(t);
+            let overhead = total - r.rhs_calls as f64 * t_rhs;
+            let err = r
+                .y
+                .iter()
+                .zip(&reference.y)
+                .map(|(p, q)| (p - q).abs())
+                .fold(0.0, f64::max)
+                / scale;
+            println!(
+                "{name}, {rtol:e}, {:.2}, {}, {}, {}, {:.2}, {:.2}, {:.1}, {err:.1e}",
+                total * 1e3,
+                r.steps,
+                r.rejected,
+                r.rhs_calls,
+                total / r.steps as f64 * 1e6,
+                overhead / r.steps as f64 * 1e6,
+                overhead / r.rhs_calls as f64 * 1e9,
+            );
+        }
+    }
+}
