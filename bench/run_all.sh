@@ -6,6 +6,8 @@ cd "$(dirname "$0")/.."
 cargo build --release
 cargo bench -p ode --bench jeffcott_rub
 cargo bench -p rotorsim --bench rotor
+# ode DOP853 against the Rust peers: the Jeffcott rub, the 100-state chain, fig8.
+cargo run --release -p ode-peers -- all 9 out/ode-peers
 for i in 1 2 3 4 5; do /usr/bin/time -f "paper: %e s wall, %M KB" ./target/release/rotorsim paper -o /tmp/rotorsim-paper-bench; done
 for j in 1 2; do rm -rf /tmp/sweep-bench-$j; /usr/bin/time -f "sweep -j $j: %e s wall, %U s user" ./target/release/rotorsim sweep examples/sweeps/bench-1000.toml -o /tmp/sweep-bench-$j -j $j -q; done
 [ -x bench/.venv/bin/python ] || bench/setup_venv.sh

@@ -6,16 +6,15 @@
 //! the same rtol and atol (atol = rtol * 1e-5 m and m/s).
 //!
 //! The right-hand side is timed alone (median of 7 x 200 000 calls); the overhead per step is
-//! (median solve time - rhs calls * rhs time) / accepted steps, and per stage it is that over
+//! (median solve CPU time - rhs calls * rhs CPU time) / accepted steps, and per stage it is that over
 //! the rhs calls per accepted step (DOP853 takes 12 calls a step, Tsit45 6: per stage is the
 //! fairer per-unit comparison of the arithmetic, per step of the cost at equal step counts).
 
-use crate::common::median;
+use crate::common::{median, medians, Stopwatch};
 use differential_equations::prelude::*;
 use diffsol::{NalgebraMat, NalgebraVec, OdeBuilder, OdeSolverMethod, OdeSolverStopReason, Vector};
 use std::cell::Cell;
 use std::hint::black_box;
-use std::time::Instant;
 
 const MASSES: usize = 50;
 const N: usize = 2 * MASSES;
@@ -159,11 +158,11 @@ fn rhs_seconds() -> f64 {
     let calls = 200_000;
     let mut per = Vec::new();
     for _ in 0..7 {
-        let s = Instant::now();
+        let s = Stopwatch::start();
         for k in 0..calls {
             sys.eval(black_box(k as f64 * 1e-6), black_box(&y), black_box(&mut d));
         }
-        per.push(s.elapsed().as_secs_f64() / calls as f64);
+        per.push(s.read().0 / calls as f64);
     }
     median(per)
 }
@@ -174,23 +173,23 @@ pub fn main(repeats: usize) {
     let scale = reference.y.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let t_rhs = rhs_seconds();
     println!(
-        "chain of {MASSES} masses ({N} states), 10 s: rhs {:.1} ns per call (median of 7 x 200 000)",
+        "chain of {MASSES} masses ({N} states), 10 s: rhs {:.1} ns CPU per call (median of 7 x 200 000)",
         t_rhs * 1e9
     );
-    println!("solver, rtol, median time ms, accepted steps, rejected, rhs calls, time per step us, overhead per step us, overhead per rhs call ns, final-state error / max |y|");
+    println!("solver, rtol, median CPU ms, median wall ms, accepted steps, rejected, rhs calls, time per step us, overhead per step us, overhead per rhs call ns, final-state error / max |y|");
     for rtol in [1e-6, 1e-8, 1e-10] {
         let (mut t_ode, mut t_de, mut t_ds) = (Vec::new(), Vec::new(), Vec::new());
         let mut last = None;
         for _ in 0..repeats {
-            let s = Instant::now();
+            let s = Stopwatch::start();
             let a = run_ode(rtol);
-            t_ode.push(s.elapsed().as_secs_f64());
-            let s = Instant::now();
+            t_ode.push(s.read());
+            let s = Stopwatch::start();
             let b = run_de(rtol);
-            t_de.push(s.elapsed().as_secs_f64());
-            let s = Instant::now();
+            t_de.push(s.read());
+            let s = Stopwatch::start();
             let c = run_diffsol(rtol);
-            t_ds.push(s.elapsed().as_secs_f64());
+            t_ds.push(s.read());
             last = Some((a, b, c));
         }
         let Some((a, b, c)) = last else { return };
@@ -199,18 +198,18 @@ pub fn main(repeats: usize) {
             ("differential-equations DOP853", t_de, b),
             ("diffsol Tsit45", t_ds, c),
         ] {
-            let total = median(t);
+            let (total, wall) = medians(&t);
             let overhead = total - r.rhs_calls as f64 * t_rhs;
-            let err = r
-                .y
-                .iter()
-                .zip(&reference.y)
-                .map(|(p, q)| (p - q).abs())
-                .fold(0.0, f64::max)
-                / scale;
+            let err =
+                r.y.iter()
+                    .zip(&reference.y)
+                    .map(|(p, q)| (p - q).abs())
+                    .fold(0.0, f64::max)
+                    / scale;
             println!(
-                "{name}, {rtol:e}, {:.2}, {}, {}, {}, {:.2}, {:.2}, {:.1}, {err:.1e}",
+                "{name}, {rtol:e}, {:.2}, {:.2}, {}, {}, {}, {:.2}, {:.2}, {:.1}, {err:.1e}",
                 total * 1e3,
+                wall * 1e3,
                 r.steps,
                 r.rejected,
                 r.rhs_calls,

@@ -1,6 +1,41 @@
 //! What the work-precision runs share: medians, the grid error, the CSV and the SVG diagram.
 
 use std::path::Path;
+use std::time::Instant;
+
+/// Wall-clock and CPU time of the calling thread since `start`. On the shared, loaded machine
+/// the thread's CPU time is the steadier measure (it leaves out the time the thread waits for a
+/// core), so the diagrams use it; the wall times are printed beside.
+pub struct Stopwatch {
+    wall: Instant,
+    cpu: cpu_time::ThreadTime,
+}
+
+impl Stopwatch {
+    /// Starts both clocks.
+    pub fn start() -> Self {
+        Self {
+            wall: Instant::now(),
+            cpu: cpu_time::ThreadTime::now(),
+        }
+    }
+
+    /// (CPU s, wall s) since the start.
+    pub fn read(&self) -> (f64, f64) {
+        (
+            self.cpu.elapsed().as_secs_f64(),
+            self.wall.elapsed().as_secs_f64(),
+        )
+    }
+}
+
+/// Medians of the CPU and wall times of repeated runs, (CPU s, wall s).
+pub fn medians(t: &[(f64, f64)]) -> (f64, f64) {
+    (
+        median(t.iter().map(|p| p.0).collect()),
+        median(t.iter().map(|p| p.1).collect()),
+    )
+}
 
 /// The 1 ms output grid on which every solver's dense output is sampled.
 pub const DT_OUT: f64 = 1e-3;
@@ -18,8 +53,10 @@ pub struct Row {
     pub solver: &'static str,
     /// Relative tolerance asked for.
     pub rtol: f64,
-    /// Median wall time of the solve, ms.
+    /// Median CPU time of the solve (this thread), ms.
     pub ms: f64,
+    /// Median wall time of the solve, ms.
+    pub wall_ms: f64,
     /// Largest |R - R_ref| on the grid over the reference R_max.
     pub err: f64,
 }
@@ -47,9 +84,12 @@ pub fn write(path: &Path, rows: &[Row], problem: &str) {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).expect("output folder");
     }
-    let mut csv = String::from("solver,rtol,median_time_ms,max_rel_error_r\n");
+    let mut csv = String::from("solver,rtol,median_cpu_ms,median_wall_ms,max_rel_error_r\n");
     for r in rows {
-        csv.push_str(&format!("{},{:e},{},{:e}\n", r.solver, r.rtol, r.ms, r.err));
+        csv.push_str(&format!(
+            "{},{:e},{},{},{:e}\n",
+            r.solver, r.rtol, r.ms, r.wall_ms, r.err
+        ));
     }
     std::fs::write(path, csv).expect("write csv");
     std::fs::write(path.with_extension("svg"), svg(rows, problem)).expect("write svg");
@@ -63,7 +103,7 @@ pub fn write(path: &Path, rows: &[Row], problem: &str) {
 /// A log-log work-precision diagram (error against time), one polyline per solver;
 /// `problem` names the run on the time axis.
 pub fn svg(rows: &[Row], problem: &str) -> String {
-    let (w, h, m) = (640.0, 420.0, 60.0);
+    let (w, h, m) = (720.0, 420.0, 60.0);
     let lx = |v: f64| v.log10();
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     for &Row { ms, err, .. } in rows {
@@ -100,7 +140,7 @@ pub fn svg(rows: &[Row], problem: &str) -> String {
         );
     }
     s += &format!(
-        "<text x='{}' y='{}' text-anchor='middle'>median solver time ({problem})</text>\n",
+        "<text x='{}' y='{}' text-anchor='middle'>median solver CPU time ({problem})</text>\n",
         w / 2.0,
         h - 12.0
     );
@@ -129,7 +169,7 @@ pub fn svg(rows: &[Row], problem: &str) -> String {
         }
         s += &format!(
             "<text x='{}' y='{}' fill='{c}'>{name}</text>\n",
-            w - m - 200.0,
+            w - m - 280.0,
             m + 16.0 + 16.0 * i as f64
         );
     }

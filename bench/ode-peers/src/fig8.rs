@@ -5,14 +5,13 @@
 //! rtol 1e-13. Every solver gets the same per-component atol (rotorsim's, scaled with rtol) and
 //! the same right-hand side; no switching functions (the peers would not use them).
 
+use crate::common::{grid, max_err, medians, write, Row, Stopwatch, DT_OUT};
 use differential_equations::prelude::*;
 use diffsol::matrix::DenseMatrix;
 use diffsol::{NalgebraMat, OdeBuilder, OdeSolverMethod};
 use rotorsim::case::{paper_case, Case};
 use rotorsim::model::{state, RotorSystem};
-use crate::common::{grid, max_err, median, write, Row, DT_OUT};
 use std::path::Path;
-use std::time::Instant;
 
 const N: usize = state::LEN;
 const END: f64 = 20.0;
@@ -123,22 +122,22 @@ pub fn main(repeats: usize, csv_path: &Path) {
     let (reference, _) = run_ode(&sys, &y0, 1e-13, &atol_for(1e-13));
     let r_max = reference.iter().copied().fold(0.0, f64::max);
     let mut rows = Vec::new();
-    println!("solver, rtol, median time ms, max |R - R_ref| / R_max, rhs calls");
+    println!("solver, rtol, median CPU ms, median wall ms, max |R - R_ref| / R_max, rhs calls");
     for rtol in [1e-7, 1e-8, 1e-9, 1e-10, 1e-11] {
         let atol = atol_for(rtol);
         // One repeat of each solver in turn, so that load changes hit all three alike.
         let (mut t_ode, mut t_de, mut t_ds) = (Vec::new(), Vec::new(), Vec::new());
         let mut last = (Vec::new(), 0, Vec::new(), 0, Vec::new());
         for _ in 0..repeats {
-            let s = Instant::now();
+            let s = Stopwatch::start();
             let (a, ca) = run_ode(&sys, &y0, rtol, &atol);
-            t_ode.push(s.elapsed().as_secs_f64());
-            let s = Instant::now();
+            t_ode.push(s.read());
+            let s = Stopwatch::start();
             let (b, cb) = run_de(&sys, &y0, rtol, &atol);
-            t_de.push(s.elapsed().as_secs_f64());
-            let s = Instant::now();
+            t_de.push(s.read());
+            let s = Stopwatch::start();
             let c = run_diffsol(&sys, &y0, rtol, &atol, &times);
-            t_ds.push(s.elapsed().as_secs_f64());
+            t_ds.push(s.read());
             last = (a, ca, b, cb, c);
         }
         let (a, ca, b, cb, c) = last;
@@ -147,12 +146,14 @@ pub fn main(repeats: usize, csv_path: &Path) {
             ("differential-equations DOP853", t_de, b, cb.to_string()),
             ("diffsol Tsit45", t_ds, c, "-".to_string()),
         ] {
-            let (ms, err) = (median(t) * 1e3, max_err(&r, &reference, r_max));
-            println!("{name}, {rtol:e}, {ms:.2}, {err:.2e}, {calls}");
+            let ((cpu, wall), err) = (medians(&t), max_err(&r, &reference, r_max));
+            let (ms, wall_ms) = (cpu * 1e3, wall * 1e3);
+            println!("{name}, {rtol:e}, {ms:.2}, {wall_ms:.2}, {err:.2e}, {calls}");
             rows.push(Row {
                 solver: name,
                 rtol,
                 ms,
+                wall_ms,
                 err,
             });
         }

@@ -22,13 +22,12 @@
 //! DOP853 at rtol 1e-13. atol = rtol * 1e-6 (m and m/s) for all, as the crate's benchmark
 //! (rtol 1e-8, atol 1e-14).
 
-use crate::common::{grid, max_err, median, write, Row, DT_OUT};
+use crate::common::{grid, max_err, medians, write, Row, Stopwatch, DT_OUT};
 use crate::jeffcott::{run, Jeffcott};
 use differential_equations::prelude::*;
 use diffsol::{NalgebraMat, NalgebraVec, OdeBuilder, OdeSolverMethod, OdeSolverStopReason, Vector};
 use std::cell::Cell;
 use std::path::Path;
-use std::time::Instant;
 
 const END: f64 = 2.0;
 /// The step limit with which `differential-equations` finds all 14 contacts at every rtol from
@@ -254,7 +253,7 @@ pub fn main(repeats: usize, csv_path: &Path) {
         max_err(&check.radius, &reference.radius, r_max),
         onset_gap(&check.onsets, &reference.onsets),
     );
-    println!("solver, rtol, median time ms, max |R - R_ref| / R_max, rhs calls, steps, contacts, max |onset - ode onset| s, max |onset - ref onset| s");
+    println!("solver, rtol, median CPU ms, median wall ms, max |R - R_ref| / R_max, rhs calls, steps, contacts, max |onset - ode onset| s, max |onset - ref onset| s");
     let mut rows = Vec::new();
     for rtol in [1e-6, 1e-7, 1e-8, 1e-9, 1e-10] {
         let solvers: [(&'static str, &dyn Fn() -> RubRun); 4] = [
@@ -267,13 +266,13 @@ pub fn main(repeats: usize, csv_path: &Path) {
             }),
             ("diffsol Tsit45", &|| run_diffsol(rtol, &times)),
         ];
-        let mut t: Vec<Vec<f64>> = vec![Vec::new(); solvers.len()];
+        let mut t: Vec<Vec<(f64, f64)>> = vec![Vec::new(); solvers.len()];
         let mut last: Vec<Option<RubRun>> = (0..solvers.len()).map(|_| None).collect();
         for _ in 0..repeats {
             for (i, (_, solve)) in solvers.iter().enumerate() {
-                let s = Instant::now();
+                let s = Stopwatch::start();
                 let r = solve();
-                t[i].push(s.elapsed().as_secs_f64());
+                t[i].push(s.read());
                 last[i] = Some(r);
             }
         }
@@ -281,9 +280,10 @@ pub fn main(repeats: usize, csv_path: &Path) {
         for ((name, _), (t, r)) in solvers.iter().zip(t.into_iter().zip(last)) {
             let Some(r) = r else { return };
             let name = *name;
-            let (ms, err) = (median(t) * 1e3, max_err(&r.radius, &reference.radius, r_max));
+            let ((cpu, wall), err) = (medians(&t), max_err(&r.radius, &reference.radius, r_max));
+            let (ms, wall_ms) = (cpu * 1e3, wall * 1e3);
             println!(
-                "{name}, {rtol:e}, {ms:.3}, {err:.2e}, {}, {}, {}, {:.1e}, {:.1e}",
+                "{name}, {rtol:e}, {ms:.3}, {wall_ms:.3}, {err:.2e}, {}, {}, {}, {:.1e}, {:.1e}",
                 r.rhs_calls,
                 r.steps,
                 r.onsets.len(),
@@ -294,6 +294,7 @@ pub fn main(repeats: usize, csv_path: &Path) {
                 solver: name,
                 rtol,
                 ms,
+                wall_ms,
                 err,
             });
         }
