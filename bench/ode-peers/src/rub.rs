@@ -16,7 +16,10 @@
 //! - diffsol Tsit45: its root function (any sign change at step ends, located by its Illinois
 //!   search on the interpolant); at `RootFound` the bench moves the state back to the root
 //!   (`state_mut_back`), switches the force law and replaces the stored derivative by the new
-//!   law's right-hand side (the first stage of the next step), and steps on.
+//!   law's right-hand side (the first stage of the next step), and steps on. (At the clearance
+//!   both laws give the same derivative, as the contact force starts from zero, so this and
+//!   the cut of grid points past an event matter to rounding only here; they keep the loops
+//!   right for force laws that jump.)
 //!
 //! Error: the largest |R - R_ref| on the grid over the reference R_max, the reference `ode`
 //! DOP853 at rtol 1e-13. atol = rtol * 1e-6 (m and m/s) for all, as the crate's benchmark
