@@ -12,7 +12,7 @@
 //!   compares g at the step ends only and locates the root by Brent-Dekker on its dense output.
 //!   The bench then starts a new solve at the event's time and state with the other force law.
 //!   As it misses contacts that begin and end between two step ends, it runs twice: without a
-//!   step limit and with the largest limit of 1, 0.5, 0.3 ms that finds all 14 (1 ms).
+//!   step limit and with the largest limit of 2, 1.5, 1, 0.5, 0.3 ms that finds all 14 (1 ms).
 //! - diffsol Tsit45: its root function (any sign change at step ends, located by its Illinois
 //!   search on the interpolant); at `RootFound` the bench moves the state back to the root
 //!   (`state_mut_back`), switches the force law and replaces the stored derivative by the new
@@ -34,7 +34,7 @@ use std::path::Path;
 
 const END: f64 = 2.0;
 /// The step limit with which `differential-equations` finds all 14 contacts at every rtol from
-/// 1e-6 to 1e-10 (without one it finds 5 to 12).
+/// 1e-6 to 1e-10 (without one it finds 5 to 12; with 1.5 ms, 13 at rtol 1e-9).
 const DE_H_MAX: f64 = 1e-3;
 
 /// What one solve gives: R on the grid, the contact onset times, rhs calls, accepted steps.
