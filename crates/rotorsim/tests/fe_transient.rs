@@ -59,6 +59,7 @@ fn paper_stator(clearance_m: f64) -> FeStator {
             contact_damping: rotorsim::model::ContactDamping::None,
             centre_offset_m: None,
         },
+        support: None,
     }
 }
 
@@ -222,6 +223,7 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
             contact_damping: rotorsim::model::ContactDamping::None,
             centre_offset_m: None,
         },
+        support: None,
     };
     let run = |reduction: Reduction| {
         let rotor = two_disk_6_elements();

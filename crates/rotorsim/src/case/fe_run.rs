@@ -80,6 +80,19 @@ impl FeRun {
                         s.clearance_m,
                     )?,
                 },
+                support: super::validate_options::support_of(
+                    &c,
+                    &format!("stator[{i}]"),
+                    &super::validate_options::SupportFields {
+                        mass_kg: s.mass_kg,
+                        stiffness: s.support_stiffness_n_per_m,
+                        stiffness_x: s.support_stiffness_x_n_per_m,
+                        stiffness_y: s.support_stiffness_y_n_per_m,
+                        damping: s.support_damping_n_s_per_m,
+                        damping_x: s.support_damping_x_n_s_per_m,
+                        damping_y: s.support_damping_y_n_s_per_m,
+                    },
+                )?,
             });
         }
         let mut probe_nodes = Vec::new();

@@ -76,6 +76,29 @@ pub struct FeStatorEntry {
     /// default centred.
     #[serde(default, skip_serializing_if = "super::schema::is_default")]
     pub centre_offset_m: [f64; 2],
+    /// A moving stator's ring mass m_s (kg), > 0, as the 4-DOF `stator.mass_kg`: the ring
+    /// on a spring and damper, the contact on the node's motion relative to it
+    /// (docs/contacts.md); default none, a fixed stator.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_kg: Option<f64>,
+    /// Its support stiffness, both directions (N/m), > 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support_stiffness_n_per_m: Option<f64>,
+    /// Its support stiffness along x (N/m), instead of the isotropic value.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support_stiffness_x_n_per_m: Option<f64>,
+    /// Its support stiffness along y (N/m), instead of the isotropic value.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support_stiffness_y_n_per_m: Option<f64>,
+    /// Its support damping, both directions (N s/m), >= 0; default 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support_damping_n_s_per_m: Option<f64>,
+    /// Its support damping along x (N s/m), instead of the isotropic value.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support_damping_x_n_s_per_m: Option<f64>,
+    /// Its support damping along y (N s/m), instead of the isotropic value.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support_damping_y_n_s_per_m: Option<f64>,
 }
 
 fn default_clearance() -> f64 {

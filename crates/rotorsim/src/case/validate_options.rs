@@ -189,6 +189,17 @@ pub(super) fn fluid_inertia(c: &Check<'_>, cf: &CaseFile) -> Result<bool, CaseEr
     Ok(on)
 }
 
+/// The written fields of a moving stator's support, as in a `[stator]` or `[[stator]]` table.
+pub(super) struct SupportFields {
+    pub(super) mass_kg: Option<f64>,
+    pub(super) stiffness: Option<f64>,
+    pub(super) stiffness_x: Option<f64>,
+    pub(super) stiffness_y: Option<f64>,
+    pub(super) damping: Option<f64>,
+    pub(super) damping_x: Option<f64>,
+    pub(super) damping_y: Option<f64>,
+}
+
 /// A moving stator (`stator.mass_kg` and its support): `None` without a mass, and then no
 /// support field may be written. The stiffness is the isotropic field or the x/y pair, not
 /// both; the damping likewise, default 0.
@@ -196,53 +207,58 @@ pub(super) fn stator_support(
     c: &Check<'_>,
     s: &StatorSection,
 ) -> Result<Option<StatorSupport>, CaseError> {
+    support_of(
+        c,
+        "stator",
+        &SupportFields {
+            mass_kg: s.mass_kg,
+            stiffness: s.support_stiffness_n_per_m,
+            stiffness_x: s.support_stiffness_x_n_per_m,
+            stiffness_y: s.support_stiffness_y_n_per_m,
+            damping: s.support_damping_n_s_per_m,
+            damping_x: s.support_damping_x_n_s_per_m,
+            damping_y: s.support_damping_y_n_s_per_m,
+        },
+    )
+}
+
+/// The support of the stator table `stator` (`stator`, `stator[0]`), checked as
+/// [`stator_support`] says; errors name `<stator>.<field>`.
+pub(super) fn support_of(
+    c: &Check<'_>,
+    stator: &str,
+    s: &SupportFields,
+) -> Result<Option<StatorSupport>, CaseError> {
+    let name = |field: &str| format!("{stator}.{field}");
     let fields = [
-        (
-            "stator.support_stiffness_n_per_m",
-            s.support_stiffness_n_per_m,
-        ),
-        (
-            "stator.support_stiffness_x_n_per_m",
-            s.support_stiffness_x_n_per_m,
-        ),
-        (
-            "stator.support_stiffness_y_n_per_m",
-            s.support_stiffness_y_n_per_m,
-        ),
-        (
-            "stator.support_damping_n_s_per_m",
-            s.support_damping_n_s_per_m,
-        ),
-        (
-            "stator.support_damping_x_n_s_per_m",
-            s.support_damping_x_n_s_per_m,
-        ),
-        (
-            "stator.support_damping_y_n_s_per_m",
-            s.support_damping_y_n_s_per_m,
-        ),
+        (name("support_stiffness_n_per_m"), s.stiffness),
+        (name("support_stiffness_x_n_per_m"), s.stiffness_x),
+        (name("support_stiffness_y_n_per_m"), s.stiffness_y),
+        (name("support_damping_n_s_per_m"), s.damping),
+        (name("support_damping_x_n_s_per_m"), s.damping_x),
+        (name("support_damping_y_n_s_per_m"), s.damping_y),
     ];
     let Some(mass) = s.mass_kg else {
         if let Some((field, Some(v))) = fields.iter().find(|(_, v)| v.is_some()) {
             return c.fail(
                 field,
                 v,
-                "belongs to a moving stator: set stator.mass_kg (kg, > 0) too, or remove it for the fixed stator",
+                &format!("belongs to a moving stator: set {} (kg, > 0) too, or remove it for the fixed stator", name("mass_kg")),
             );
         }
         return Ok(None);
     };
-    let mass_kg = c.positive("stator.mass_kg", mass, "kg")?;
+    let mass_kg = c.positive(&name("mass_kg"), mass, "kg")?;
     // One direction: its named field, else the isotropic one, else `default`.
-    let axis = |both: (&str, Option<f64>),
-                named: (&str, Option<f64>),
+    let axis = |both: &(String, Option<f64>),
+                named: &(String, Option<f64>),
                 default: Option<f64>,
                 unit: &str,
                 positive: bool|
      -> Result<f64, CaseError> {
         if let (Some(v), Some(_)) = (named.1, both.1) {
             return c.fail(
-                named.0,
+                &named.0,
                 v,
                 &format!(
                     "give either {} (both directions) or the x/y pair, not both",
@@ -251,21 +267,20 @@ pub(super) fn stator_support(
             );
         }
         match named.1.or(both.1).or(default) {
-            Some(v) if positive => c.positive(named.0, v, unit),
-            Some(v) => c.non_negative(named.0, v, unit),
+            Some(v) if positive => c.positive(&named.0, v, unit),
+            Some(v) => c.non_negative(&named.0, v, unit),
             None => c.fail(
-                both.0,
+                &both.0,
                 "missing",
                 &format!("a moving stator needs its support stiffness ({unit}, > 0): this field, or both the _x_ and _y_ fields"),
             ),
         }
     };
-    let k_both = fields[0];
-    let c_both = fields[3];
-    let kx = axis(k_both, fields[1], None, "N/m", true)?;
-    let ky = axis(k_both, fields[2], None, "N/m", true)?;
-    let cx = axis(c_both, fields[4], Some(0.0), "N s/m", false)?;
-    let cy = axis(c_both, fields[5], Some(0.0), "N s/m", false)?;
+    let (k_both, c_both) = (&fields[0], &fields[3]);
+    let kx = axis(k_both, &fields[1], None, "N/m", true)?;
+    let ky = axis(k_both, &fields[2], None, "N/m", true)?;
+    let cx = axis(c_both, &fields[4], Some(0.0), "N s/m", false)?;
+    let cy = axis(c_both, &fields[5], Some(0.0), "N s/m", false)?;
     Ok(Some(StatorSupport {
         mass_kg,
         stiffness_x_n_per_m: kx,

@@ -9,14 +9,21 @@ use super::FeTransient;
 use crate::model::{ContactDamping, ContactKinematics};
 
 impl FeTransient {
-    /// The kinematics at stator `k`'s node relative to the stator's centre.
+    /// The kinematics at stator `k`'s node relative to the stator's centre (its offset, and
+    /// for a moving stator its ring's displacement).
     #[inline]
     pub(crate) fn stator_kinematics(&self, y: &[f64], k: usize) -> ContactKinematics {
         let nm = self.node_motion(y, &self.stator_sites[k]);
         let w = y[self.basis.m + 1];
-        self.fe_stators[k]
-            .stator
-            .relative_kinematics([nm.x, nm.y], [nm.xd, nm.yd], w + nm.psid)
+        let st = &self.fe_stators[k].stator;
+        match self.ring_motion(y, k) {
+            None => st.relative_kinematics([nm.x, nm.y], [nm.xd, nm.yd], w + nm.psid),
+            Some(s) => st.relative_kinematics(
+                [nm.x - s.x, nm.y - s.y],
+                [nm.xd - s.xd, nm.yd - s.yd],
+                w + nm.psid,
+            ),
+        }
     }
 
     /// Stator `k`'s switching function: its penetration, or the Kelvin-Voigt force's zero.
@@ -33,6 +40,6 @@ impl FeTransient {
         self.fe_stators
             .iter()
             .any(|s| s.stator.contact_damping != ContactDamping::None)
-            .then_some(2 * self.basis.m + 2 + AUDIT_LEN)
+            .then_some(self.audit_index() + AUDIT_LEN)
     }
 }

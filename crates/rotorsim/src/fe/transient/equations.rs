@@ -150,6 +150,7 @@ impl FeTransient {
         // on the node's absolute angle theta + psi (the theta row and the psi row).
         let mut p_friction = 0.0;
         let mut p_contact = 0.0;
+        let mut p_ring = 0.0;
         for (k, st) in self.fe_stators.iter().enumerate() {
             let mut cf = ContactForce::default();
             let site = &self.stator_sites[k];
@@ -167,6 +168,8 @@ impl FeTransient {
                     p_contact += cf.damping_dissipation_w();
                 }
             }
+            // A moving stator's ring takes -F_c (moving_stator.rs).
+            p_ring += self.ring_rates(y, k, &cf, d);
             if let Some(c) = contacts.as_deref_mut() {
                 c[k] = cf;
             }
@@ -207,7 +210,7 @@ impl FeTransient {
         d[1..=m].copy_from_slice(etad);
         d[m + 1] = theta_dd;
         d[m + 2..2 * m + 2].copy_from_slice(&r[1..]);
-        let au = 2 * m + 2;
+        let au = self.audit_index();
         // The motor's and the load's work less the rigid spin's kinetic energy J theta''
         // theta' (booked apart in the last slot), so that every term of the balance is of
         // the vibration's size and the residual is not lost in the roundoff of 1/2 J theta'^2.
@@ -221,6 +224,9 @@ impl FeTransient {
         d[au + 6] = rigid;
         if let Some(i) = self.contact_dissipation_index() {
             d[i] = p_contact;
+        }
+        if let Some(i) = self.ring_dissipation_index() {
+            d[i] = p_ring;
         }
         motor
     }

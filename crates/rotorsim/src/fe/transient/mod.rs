@@ -7,13 +7,15 @@
 //!
 //! State: [theta, eta (m), theta', eta' (m), motor work, bearing dissipation, torsional
 //! dissipation, bearing (cross-coupling) work, friction work], with q = Phi eta the physical
-//! DOFs (see [`basis`]).
+//! DOFs (see [`basis`]); a moving stator's ring adds its four coordinates before the audit
+//! slots and the support dampers one last slot (`moving_stator.rs`).
 
 pub mod basis;
 mod contact;
 mod equations;
 mod mass;
 mod model;
+mod moving_stator;
 mod operator;
 
 pub use basis::{Basis, BasisError, Reduction};
@@ -21,7 +23,7 @@ pub use basis::{Basis, BasisError, Reduction};
 use super::dof;
 use super::rotor::{FeRotor, RotorDescription};
 use crate::interface::{ProbeInfo, StatorInfo};
-use crate::model::{Drive, DrivePhase, LoadTorque, Stator};
+use crate::model::{Drive, DrivePhase, LoadTorque, Stator, StatorSupport};
 use mass::{MassScratch, MassSolver};
 use operator::Operator;
 use std::cell::RefCell;
@@ -35,6 +37,8 @@ pub struct FeStator {
     pub contact_radius_m: f64,
     /// Clearance, stiffness, friction coefficient and law.
     pub stator: Stator,
+    /// The ring's mass and support for a moving stator (docs/contacts.md); `None`: fixed.
+    pub support: Option<StatorSupport>,
 }
 
 /// What the transient model is built from.
@@ -124,6 +128,8 @@ pub struct FeTransient {
     pub(crate) unbalances: Vec<Unbalance>,
     pub(crate) speed_bearings: Vec<SpeedBearing>,
     pub(crate) stator_sites: Vec<Site>,
+    /// Per stator, the state index of its ring's x_s if it moves (`moving_stator.rs`).
+    pub(crate) ring_slots: Vec<Option<usize>>,
     pub(crate) fe_stators: Vec<FeStator>,
     pub(crate) probe_sites: Vec<Site>,
     pub(crate) drive: Drive,
@@ -361,6 +367,7 @@ impl FeTransient {
             unbalances,
             speed_bearings,
             stator_sites,
+            ring_slots: moving_stator::ring_slots(&spec.stators, 2 * m + 2),
             closed: vec![false; spec.stators.len()],
             fe_stators: spec.stators,
             probe_sites,
@@ -406,6 +413,7 @@ impl FeTransient {
             atol[1 + j] = 1e-6 / biggest;
             atol[m + 2 + j] = 1e-6 / biggest * self.basis.frequencies_rad_s[j].max(1.0);
         }
+        self.ring_tolerances(&mut atol);
         for a in &mut atol {
             *a *= rtol;
         }

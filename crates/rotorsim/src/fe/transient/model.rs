@@ -2,7 +2,8 @@
 //!
 //! Switching functions, in order: per stator the penetration R - Delta at its node, per
 //! stator the runaway R - (multiple) Delta, per probe R R' (exact maxima), per probe psi'
-//! (torsional extrema), and the Poincare section sin(theta - theta_section).
+//! (torsional extrema), the Poincare section sin(theta - theta_section), and per moving
+//! stator the rate of the node's radius about the ring (`moving_stator.rs`).
 
 use super::FeTransient;
 use crate::interface::{Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeState, StatorInfo};
@@ -15,20 +16,24 @@ use ode::OdeSystem;
 pub(crate) const AUDIT_LEN: usize = 7;
 
 impl FeTransient {
-    fn audit_index(&self) -> usize {
-        2 * self.basis.m + 2
+    /// The first audit slot: after theta, eta, theta', eta' and the moving stators' rings.
+    pub(crate) fn audit_index(&self) -> usize {
+        2 * self.basis.m + 2 + self.ring_coordinates()
     }
 }
 
 impl OdeSystem for FeTransient {
     fn dimension(&self) -> usize {
-        self.audit_index() + AUDIT_LEN + usize::from(self.contact_dissipation_index().is_some())
+        self.audit_index()
+            + AUDIT_LEN
+            + usize::from(self.contact_dissipation_index().is_some())
+            + usize::from(self.ring_dissipation_index().is_some())
     }
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
         self.evaluate(t, y, d, None);
     }
     fn event_count(&self) -> usize {
-        2 * self.fe_stators.len() + 2 * self.probe_sites.len() + 1
+        2 * self.fe_stators.len() + 2 * self.probe_sites.len() + 1 + self.ring_count()
     }
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
         let ns = self.fe_stators.len();
@@ -44,6 +49,9 @@ impl OdeSystem for FeTransient {
             g[2 * ns + np + p] = nm.psid;
         }
         g[2 * ns + 2 * np] = self.poincare_section_rad.map_or(-1.0, |s| (y[0] - s).sin());
+        if self.ring_count() > 0 {
+            self.ring_switching(y, &mut g[2 * ns + 2 * np + 1..]);
+        }
     }
     fn coupled_dimension(&self) -> usize {
         self.audit_index()
@@ -128,6 +136,11 @@ impl Model for FeTransient {
             }
         } else if index < 2 * ns + 2 * np {
             EventRole::TorsionRate
+        } else if index > 2 * ns + 2 * np {
+            // A moving stator's relative radius rate: its deepest penetration.
+            EventRole::RadiusRate {
+                probe: self.stators[self.ring_stator(index - 2 * ns - 2 * np - 1)].probe,
+            }
         } else if self.poincare_section_rad.is_some() {
             EventRole::Section
         } else {
@@ -148,7 +161,11 @@ impl Model for FeTransient {
     /// of 2e-3 J) is balanced apart, analytically, so that the audit's residual is not its
     /// roundoff.
     fn mechanical_energy_j(&self, y: &[f64]) -> f64 {
-        self.kinetic_energy_j(y).0 + self.strain_energy_j(y)
+        let rotor = self.kinetic_energy_j(y).0 + self.strain_energy_j(y);
+        match self.ring_energy(y) {
+            Some(s) => rotor + s.kinetic_j + s.strain_j,
+            None => rotor,
+        }
     }
     fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit {
         let (kinetic_relative, deflection_kinetic) = self.kinetic_energy_j(y);
@@ -167,14 +184,14 @@ impl Model for FeTransient {
         let spin = 0.5 * self.j_total * w * w;
         let kinetic = kinetic_relative + spin;
         let contact = self.contact_dissipation_index().map(|i| y[i]);
-        let residual = kinetic_relative + strain
+        let mut residual = kinetic_relative + strain
             - initial_j
             - (motor_vib - bearing - torsional + cross + friction - contact.unwrap_or(0.0));
         // Reported in full: the motor's work, and the initial energy with the rigid spin
         // 1/2 J theta'^2 - integral J theta'' theta' dt it started with.
         let motor = motor_vib + rigid - load;
         let initial_full = initial_j + spin - rigid;
-        let vibration_scale = [
+        let mut vibration_scale = [
             deflection_kinetic,
             strain,
             bearing,
@@ -185,12 +202,24 @@ impl Model for FeTransient {
         ]
         .into_iter()
         .fold(0.0, f64::max);
+        let mut dissipated = bearing + torsional + contact.unwrap_or(0.0);
+        // Moving stators: their rings' kinetic and support strain energy on the energy's
+        // side, their dampers' dissipation on the losses' (the contact's joint power on node
+        // and ring is already the relative one in the slots above).
+        let rings = self.ring_energy(y);
+        if let Some(s) = rings {
+            residual += s.kinetic_j + s.strain_j + s.dissipated_j;
+            dissipated += s.dissipated_j;
+            vibration_scale = [vibration_scale, s.kinetic_j, s.strain_j, s.dissipated_j]
+                .into_iter()
+                .fold(0.0, f64::max);
+        }
         EnergyAudit {
             initial_j: initial_full,
             motor_work_j: motor,
             kinetic_j: kinetic,
             strain_j: strain,
-            dissipated_j: bearing + torsional + contact.unwrap_or(0.0),
+            dissipated_j: dissipated,
             bearing_dissipated_j: bearing,
             torsional_dissipated_j: torsional,
             cross_coupling_work_j: cross,
@@ -199,7 +228,7 @@ impl Model for FeTransient {
             contact_dissipated_j: contact,
             fluid_stiffness_work_j: None,
             external_potential_j: None,
-            moving_stator: None,
+            moving_stator: rings,
             residual_j: residual,
             vibration_scale_j: vibration_scale,
         }
@@ -224,6 +253,12 @@ impl Model for FeTransient {
             c.push(Column::real(format!("normal_force_{l}_n")));
             c.push(Column::real(format!("friction_torque_{l}_nm")));
         }
+        for (s, slot) in self.stators.iter().zip(&self.ring_slots) {
+            if slot.is_some() {
+                c.push(Column::real(format!("stator_x_{}_m", s.label)));
+                c.push(Column::real(format!("stator_y_{}_m", s.label)));
+            }
+        }
         c
     }
     fn record(&self, t: f64, y: &[f64], row: &mut [f64]) {
@@ -245,6 +280,11 @@ impl Model for FeTransient {
             row[k + 1] = c.normal_n;
             row[k + 2] = c.friction_torque_nm;
             k += 3;
+        }
+        for i in self.ring_slots.iter().flatten() {
+            row[k] = y[*i];
+            row[k + 1] = y[*i + 1];
+            k += 2;
         }
     }
     fn observe(&mut self, _t: f64, y: &[f64]) {
