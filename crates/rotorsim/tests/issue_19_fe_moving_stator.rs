@@ -342,3 +342,80 @@ fn fe_moving_stator_matches_the_4dof_moving_stator() {
         e.vibration_scale_j
     );
 }
+
+/// The ring's fields are checked as the 4-DOF `[stator]`'s, each error naming
+/// `stator[i].<field>`, the value and what is allowed.
+#[test]
+fn fe_ring_fields_are_refused_with_the_field_named() {
+    type Edit = fn(&mut rotorsim::case::FeStatorEntry);
+    let cases: [(Edit, &str); 5] = [
+        (
+            |s| s.support_stiffness_n_per_m = Some(1e6),
+            "`stator[0].support_stiffness_n_per_m` = 1000000: belongs to a moving stator: set stator[0].mass_kg",
+        ),
+        (
+            |s| s.mass_kg = Some(5.0),
+            "`stator[0].support_stiffness_n_per_m` = missing",
+        ),
+        (
+            |s| {
+                s.mass_kg = Some(-1.0);
+                s.support_stiffness_n_per_m = Some(1e6);
+            },
+            "`stator[0].mass_kg` = -1",
+        ),
+        (
+            |s| {
+                s.mass_kg = Some(5.0);
+                s.support_stiffness_n_per_m = Some(1e6);
+                s.support_stiffness_x_n_per_m = Some(2e6);
+            },
+            "`stator[0].support_stiffness_x_n_per_m` = 2000000: give either stator[0].support_stiffness_n_per_m",
+        ),
+        (
+            |s| {
+                s.mass_kg = Some(5.0);
+                s.support_stiffness_n_per_m = Some(1e6);
+                s.support_damping_y_n_s_per_m = Some(f64::NAN);
+            },
+            "`stator[0].support_damping_y_n_s_per_m` = NaN",
+        ),
+    ];
+    for (edit, expected) in cases {
+        let mut f = fe_file();
+        edit(&mut f.stator[0]);
+        let case = FeCase::from_file(&f, "t").expect("rotor valid");
+        let e = FeRun::from_case(&case).expect_err(expected).to_string();
+        assert!(e.contains(expected), "{e}\nexpected: {expected}");
+    }
+}
+
+/// A fixed stator adds no state, no switching function and no column; a moving one its
+/// ring's four coordinates before the audit, the damper's dissipation slot, the relative
+/// r r' function and the ring's two columns.
+#[test]
+fn the_ring_adds_state_only_when_the_stator_moves() {
+    let build = |moving: bool| {
+        let mut f = fe_file();
+        if moving {
+            f.stator[0].mass_kg = Some(5.0);
+            f.stator[0].support_stiffness_n_per_m = Some(1e7);
+        }
+        let case = FeCase::from_file(&f, "t").expect("valid");
+        FeRun::from_case(&case)
+            .expect("transient")
+            .model()
+            .expect("model")
+    };
+    let (fixed, moving) = (build(false), build(true));
+    let m = fixed.coordinates();
+    use ode::OdeSystem;
+    assert_eq!(fixed.dimension(), 2 * m + 2 + 7);
+    assert_eq!(fixed.audit_start(), 2 * m + 2);
+    assert_eq!(fixed.stator_state_index(0), None);
+    assert_eq!(moving.dimension(), fixed.dimension() + 5);
+    assert_eq!(moving.audit_start(), 2 * m + 6);
+    assert_eq!(moving.stator_state_index(0), Some(2 * m + 2));
+    assert_eq!(moving.event_count(), fixed.event_count() + 1);
+    assert_eq!(moving.columns().len(), fixed.columns().len() + 2);
+}

@@ -52,6 +52,8 @@ centre_offset_m = [0.0, 0.0]         # stator centre (x, y) off the bearing axis
 # support_damping_n_s_per_m = 100.0  # c_sx = c_sy (N s/m, >= 0; default 0), or the pair below
 # support_damping_x_n_s_per_m = 100.0
 # support_damping_y_n_s_per_m = 100.0
+                                     # (a finite-element case's [[stator]] takes the same
+                                     # fields, docs/fe_transient.md)
 
 [bearing]
 cross_coupling = false               # false, true (Tam et al.: lambda 0.125, m_f 4.6 kg)
