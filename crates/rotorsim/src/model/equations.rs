@@ -182,7 +182,7 @@ impl EquationsOfMotion {
         (b, k_xy)
     }
 
-    #[inline]
+    #[inline(always)]
     fn force_vector_with(
         &self,
         q: &[f64; 4],

@@ -146,10 +146,14 @@ pub(crate) struct Watch {
     pub(crate) psi_max_rad: f64,
 }
 
-/// Splits a state vector into q and q'.
-#[inline]
+/// Splits a state vector into q and q' (one length check; inlined, as the right-hand side
+/// calls it twice per evaluation).
+#[inline(always)]
 pub(crate) fn coordinates(y: &[f64]) -> ([f64; 4], [f64; 4]) {
-    ([y[0], y[1], y[2], y[3]], [y[4], y[5], y[6], y[7]])
+    let [a, b, c, d, e, f, g, h, ..] = *y else {
+        panic!("a rotor state has at least 8 components, got {}", y.len());
+    };
+    ([a, b, c, d], [e, f, g, h])
 }
 
 impl RotorSystem {

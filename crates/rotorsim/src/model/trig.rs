@@ -24,13 +24,29 @@ const C4: f64 = -2.7557314351390663e-07;
 const C5: f64 = 2.087572321298175e-09;
 const C6: f64 = -1.1359647557788195e-11;
 
+/// `v.round()` (nearest integer, ties away from zero) for |v| < 2^51 without the library call
+/// (the baseline x86-64 target has no rounding instruction): adding and subtracting 1.5 * 2^52
+/// rounds to the nearest integer with ties to even, exactly; the ties themselves, where the
+/// two rules differ, go to the library.
+#[inline(always)]
+fn round_half_away(v: f64) -> f64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let r = (v + SHIFT) - SHIFT;
+    // r - v is exact, and never more than 0.5 away: at 0.5 it is a tie.
+    if (r - v).abs() >= 0.5 {
+        v.round()
+    } else {
+        r
+    }
+}
+
 /// (sin x, cos x).
 #[inline]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= 1.6e6 {
         return x.sin_cos();
     }
-    let k = (x * std::f64::consts::FRAC_2_PI).round();
+    let k = round_half_away(x * std::f64::consts::FRAC_2_PI);
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_2T;
     let z = r * r;
     let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
@@ -45,6 +61,20 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
+    /// The shift rounding agrees with `f64::round` everywhere the sine uses it, the ties and
+    /// the negative side included (a mutant returning the ties-to-even value fails at 2.5).
+    #[test]
+    fn shift_rounding_is_the_standard_rounding() {
+        let mut v: Vec<f64> = vec![0.5, 1.5, 2.5, -0.5, -2.5, 1e6 + 0.5, 0.49999999999999994];
+        v.extend((0..20_000).map(|i| (i as f64 - 10_000.0) * 0.3183098861837907));
+        for x in v {
+            let got = super::round_half_away(x);
+            // Equal, or both zero (the shift gives +0 where the library gives -0).
+            let same = got.to_bits() == x.round().to_bits() || got.abs() + x.round().abs() < 0.5;
+            assert!(same, "{x}: {got} against {}", x.round());
+        }
+    }
+
     #[test]
     fn agrees_with_the_standard_library_to_a_few_ulp() {
         let mut state = 0x1234_5678_9abc_def1u64;
