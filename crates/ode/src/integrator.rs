@@ -48,6 +48,11 @@ pub struct Integrator {
     /// Sample times and switching values of the step being scanned (reused buffers).
     sample_t: Vec<f64>,
     sample_g: Vec<f64>,
+    /// The states at the interior sample times, one block of `n` per sample (only the
+    /// components the switching functions read are written).
+    sample_y: Vec<f64>,
+    /// The screening's coarse interpolant at the same samples.
+    sample_y_coarse: Vec<f64>,
     /// Whether the current step still has unscanned time after `t`.
     window_open: bool,
     y_tmp: Vec<f64>,
@@ -58,7 +63,6 @@ pub struct Integrator {
     /// coarse interpolant over the samples.
     screen_margin: Vec<f64>,
     screen_which: Vec<usize>,
-    y_coarse: Vec<f64>,
     /// The gap at each sample, then the bound by which each sample may move.
     screen_gap: Vec<f64>,
 }
@@ -104,12 +108,13 @@ impl Integrator {
             g_trial: vec![0.0; m],
             sample_t: Vec::with_capacity(opts_samples + 3),
             sample_g: Vec::with_capacity((opts_samples + 3) * m),
+            sample_y: Vec::with_capacity((opts_samples + 1) * n),
+            sample_y_coarse: Vec::with_capacity((opts_samples + 1) * n),
             window_open: false,
             y_tmp: vec![0.0; n],
             next_output: f64::NEG_INFINITY,
             screen_margin: vec![0.0; m],
             screen_which: Vec::with_capacity(n),
-            y_coarse: vec![0.0; n],
             screen_gap: Vec::with_capacity((opts_samples + 3) * m),
         };
         me.method.reset(sys, t0, y0, &me.opts, &mut me.stats);
@@ -308,22 +313,35 @@ impl Integrator {
         self.screen_margin.iter_mut().for_each(|v| *v = 0.0);
         self.screen_gap.clear();
         self.screen_gap.resize(count * ne, 0.0);
+        // Both interpolants at every interior sample in one pass, then the functions.
+        let n = self.y.len();
+        let interior = count - 2;
+        self.sample_y.resize(interior * n, 0.0);
+        self.sample_y_coarse.resize(interior * n, 0.0);
+        self.method.screen_interpolate_samples(
+            &self.sample_t[1..count - 1],
+            &which,
+            &mut self.sample_y,
+            &mut self.sample_y_coarse,
+        );
         for k in 1..count {
             let tk = self.sample_t[k];
             let gk = &mut self.sample_g[k * ne..(k + 1) * ne];
             if k == count - 1 {
                 sys.switching(tk, self.method.state(), gk);
             } else {
-                self.method
-                    .screen_interpolate(tk, &which, &mut self.y_tmp, &mut self.y_coarse);
-                sys.switching(tk, &self.y_tmp, gk);
-                sys.switching(tk, &self.y_coarse, &mut self.g_trial);
+                let block = (k - 1) * n..k * n;
+                sys.switching(tk, &self.sample_y[block.clone()], gk);
+                sys.switching(tk, &self.sample_y_coarse[block], &mut self.g_trial);
+                let gaps = &mut self.screen_gap[k * ne..(k + 1) * ne];
+                let coarse = &self.g_trial[..ne];
+                let margin = &mut self.screen_margin[..ne];
                 for i in 0..ne {
                     // A NaN gap forms the dense output.
-                    let gap = (gk[i] - self.g_trial[i]).abs();
+                    let gap = (gk[i] - coarse[i]).abs();
                     let gap = if gap.is_nan() { f64::INFINITY } else { gap };
-                    self.screen_gap[k * ne + i] = gap;
-                    self.screen_margin[i] = self.screen_margin[i].max(gap);
+                    gaps[i] = gap;
+                    margin[i] = margin[i].max(gap);
                 }
             }
         }
@@ -331,23 +349,27 @@ impl Integrator {
         // Both interpolants, and the dense output, match the values and slopes at the step's
         // ends, so their differences vanish there like W(s) = s^2 (1 - s)^2: the bound at a
         // sample is the larger of its own gap and the largest gap scaled by 16 W(s).
+        let margin = &self.screen_margin[..ne];
         for k in 1..count - 1 {
             let s_k = (self.sample_t[k] - self.t) / span;
             let shape = 16.0 * (s_k * (1.0 - s_k)).powi(2);
-            for i in 0..ne {
-                let gap = &mut self.screen_gap[k * ne + i];
-                *gap = SCREEN_SAFETY * gap.max(shape * self.screen_margin[i]);
+            let gaps = &mut self.screen_gap[k * ne..(k + 1) * ne];
+            for (gap, &m) in gaps.iter_mut().zip(margin) {
+                *gap = SCREEN_SAFETY * gap.max(shape * m);
             }
         }
+        let (gs, bounds) = (&self.sample_g[..count * ne], &self.screen_gap[..count * ne]);
         for i in 0..ne {
             let hidden = sys.search_hidden_crossings(i);
-            let g = |k: usize| self.sample_g[k * ne + i];
+            let g = |k: usize| gs[k * ne + i];
             // The exact samples (start, end) count as they are; the others may move by their
             // bound.
-            let moves = |k: usize| self.screen_gap[k * ne + i];
-            if (0..count).all(|k| g(k) == 0.0 && moves(k) == 0.0) {
-                // Zero throughout (a frozen degree of freedom's rate): the search finds no
-                // sign change in it, and none of its samples is nearer zero than another.
+            let moves = |k: usize| bounds[k * ne + i];
+            let g0 = g(0).to_bits();
+            if (0..count).all(|k| g(k).to_bits() == g0 && moves(k) == 0.0) {
+                // One value throughout (a frozen degree of freedom's rate, or a function that
+                // is a constant without a stator): the search finds no sign change in it, and
+                // none of its samples is nearer zero than another.
                 continue;
             }
             for k in 0..count {
@@ -389,17 +411,31 @@ impl Integrator {
         let count = self.sample_t.len();
         self.sample_g.resize(count * ne, 0.0);
         self.sample_g[..ne].copy_from_slice(&self.g);
+        // The interior samples' states in one pass over the interpolant (each component's
+        // coefficients read once), then the switching functions sample by sample.
+        let n = self.y.len();
+        let interior = count - 2;
+        self.sample_y.resize(interior * n, 0.0);
+        match sys.switching_reads() {
+            Some(which) => self.method.interpolate_samples(
+                &self.sample_t[1..count - 1],
+                which,
+                &mut self.sample_y,
+            ),
+            None => {
+                for (k, &tk) in self.sample_t[1..count - 1].iter().enumerate() {
+                    self.method
+                        .interpolate(tk, &mut self.sample_y[k * n..(k + 1) * n]);
+                }
+            }
+        }
         for k in 1..count {
             let tk = self.sample_t[k];
             let gk = &mut self.sample_g[k * ne..(k + 1) * ne];
             if k == count - 1 {
                 sys.switching(tk, self.method.state(), gk);
             } else {
-                match sys.switching_reads() {
-                    Some(which) => self.method.interpolate_some(tk, which, &mut self.y_tmp),
-                    None => self.method.interpolate(tk, &mut self.y_tmp),
-                }
-                sys.switching(tk, &self.y_tmp, gk);
+                sys.switching(tk, &self.sample_y[(k - 1) * n..k * n], gk);
             }
         }
         let mut best: Option<Event> = None;
@@ -434,14 +470,44 @@ impl Integrator {
         tol: f64,
         not_after: Option<f64>,
     ) -> Option<Event> {
+        // The samples are lent out while the refinement borrows the integrator (it reads
+        // neither).
+        let ts = std::mem::take(&mut self.sample_t);
+        let gs = std::mem::take(&mut self.sample_g);
+        let found = self.first_root_among(sys, i, tol, not_after, &ts, &gs);
+        self.sample_t = ts;
+        self.sample_g = gs;
+        found
+    }
+
+    /// [`Integrator::first_root`] on the sample times `ts` and values `gs`.
+    fn first_root_among<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        i: usize,
+        tol: f64,
+        not_after: Option<f64>,
+        ts: &[f64],
+        gs: &[f64],
+    ) -> Option<Event> {
         let ne = self.n_events;
-        let count = self.sample_t.len();
+        let count = ts.len();
+        // Asked once, not per sample; the slices are checked once, not per index.
+        let hidden = sys.search_hidden_crossings(i);
+        let limit = not_after.unwrap_or(f64::INFINITY);
+        let gs = &gs[..count * ne];
+        let g0 = gs[i].to_bits();
+        if (1..count).all(|k| gs[k * ne + i].to_bits() == g0) {
+            // One value at every sample (a constant function): no sign change between samples
+            // and no sample nearer zero than its neighbours, so nothing below would start.
+            return None;
+        }
         for k in 1..count {
-            let (ta, tb) = (self.sample_t[k - 1], self.sample_t[k]);
-            if not_after.is_some_and(|t| ta > t) {
+            let (ta, tb) = (ts[k - 1], ts[k]);
+            if ta > limit {
                 return None;
             }
-            let (ga, gb) = (self.sample_g[(k - 1) * ne + i], self.sample_g[k * ne + i]);
+            let (ga, gb) = (gs[(k - 1) * ne + i], gs[k * ne + i]);
             if let Some(direction) = crossing(ga, gb) {
                 let t = self.refine(sys, i, (ta, ga), (tb, gb), tol);
                 return Some(Event {
@@ -450,12 +516,12 @@ impl Integrator {
                     direction,
                 });
             }
-            if k + 1 < count && sys.search_hidden_crossings(i) {
-                let gc = self.sample_g[(k + 1) * ne + i];
+            if hidden && k + 1 < count {
+                let gc = gs[(k + 1) * ne + i];
                 let same_sign =
                     (ga > 0.0 && gb > 0.0 && gc > 0.0) || (ga < 0.0 && gb < 0.0 && gc < 0.0);
                 if same_sign && gb.abs() < ga.abs() && gb.abs() <= gc.abs() {
-                    let tc = self.sample_t[k + 1];
+                    let tc = ts[k + 1];
                     if let Some((t_ext, g_ext)) =
                         self.hidden_crossing(sys, i, [ta, tb, tc], gb, tol)
                     {

@@ -10,6 +10,43 @@ use crate::{OdeError, OdeSystem, Options, Stats};
 const STAGES: usize = 12;
 const STAGES_DENSE: usize = 16;
 
+/// The state sizes whose stage kernels are compiled with the length known (N components, the
+/// first CP of them coupled), so that the component loops unroll and no bounds check is left:
+/// the Jeffcott rotor (4, 4) and the 4-DOF rotor with its audit integrals (13 to 15, 8).
+/// Any other size takes the general kernels, the same code with the lengths read at run time
+/// (the same arithmetic in the same order: the results agree to the bit).
+#[derive(Clone, Copy)]
+enum Sizes {
+    Jeffcott,
+    Rotor13,
+    Rotor14,
+    Rotor15,
+    Any,
+}
+
+impl Sizes {
+    #[inline]
+    fn of<S: OdeSystem + ?Sized>(n: usize, sys: &S) -> Self {
+        match (n, sys.coupled_dimension().min(n)) {
+            (4, 4) => Self::Jeffcott,
+            (13, 8) => Self::Rotor13,
+            (14, 8) => Self::Rotor14,
+            (15, 8) => Self::Rotor15,
+            _ => Self::Any,
+        }
+    }
+}
+
+/// `known` if it is not 0 (a length fixed at compile time), else `runtime`.
+#[inline(always)]
+fn known_or(known: usize, runtime: usize) -> usize {
+    if known == 0 {
+        runtime
+    } else {
+        known
+    }
+}
+
 /// DOP853: the shared Runge-Kutta state (16 stage blocks; block 12 is the FSAL evaluation,
 /// 13-15 the extra dense-output stages) and the dense-output coefficients.
 pub(crate) struct Dop853 {
@@ -70,12 +107,16 @@ macro_rules! row_sum {
         row_sum!(@sum $acc, |_i: usize| 0.0, $h, $row, $k, $stride; $($j)*)
     };
     ($acc:expr, from $a:expr, $h:expr, $row:expr, $k:expr, $stride:expr; $($j:literal)*) => {{
-        let a: &[f64] = $a;
-        row_sum!(@sum $acc, |i: usize| a[i], $h, $row, $k, $stride; $($j)*)
+        let acc: &mut [f64] = $acc;
+        let a: &[f64] = &$a[..acc.len()];
+        row_sum!(@sum acc, |i: usize| a[i], $h, $row, $k, $stride; $($j)*)
     }};
     (@sum $acc:expr, $start:expr, $h:expr, $row:expr, $k:expr, $stride:expr; $($j:literal)*) => {{
         let acc: &mut [f64] = $acc;
         let (k, stride, h): (&[f64], usize, f64) = ($k, $stride, $h);
+        // One bounds check up front: with the sizes known at compile time every index below
+        // is then proved in range and the blocks unroll.
+        let k = &k[..STAGES_DENSE * stride];
         let row = &$row;
         let start = $start;
         let m = acc.len();
@@ -110,13 +151,12 @@ macro_rules! row_sum {
 /// One explicit stage: `ytmp = y0 + h sum_j a_sj k_j` over the coupled components, then
 /// `k_s = f(t0 + c_s h, ytmp)`. A macro so that each row is a compile-time constant.
 macro_rules! stage {
-    ($rk:ident, $sys:ident, $h:ident, $coupled:ident, $s:literal, $row:expr; $($j:literal)*) => {{
-        let n = $rk.n;
-        row_sum!(&mut $rk.ytmp[..$coupled], from &$rk.y0, $h, $row, &$rk.k, n; $($j)*);
+    ($rk:ident, $sys:ident, $h:ident, $n:ident, $coupled:ident, $s:literal, $row:expr; $($j:literal)*) => {{
+        row_sum!(&mut $rk.ytmp[..$coupled], from &$rk.y0, $h, $row, &$rk.k, $n; $($j)*);
         $sys.rhs(
             $rk.t0 + C[$s] * $h,
-            &$rk.ytmp,
-            &mut $rk.k[$s * n..($s + 1) * n],
+            &$rk.ytmp[..$n],
+            &mut $rk.k[$s * $n..($s + 1) * $n],
         );
     }};
 }
@@ -124,29 +164,38 @@ macro_rules! stage {
 /// The stages 1..11 of a trial step of size `h` from (t0, y0), the new state y1, and
 /// f(t0 + h, y1) into the FSAL block 12 (the same arithmetic as the shared
 /// `RkState::stages`, with the rows unrolled). Returns whether y1 and f(y1) are finite.
-fn stages<S: OdeSystem + ?Sized>(rk: &mut RkState, sys: &S, h: f64, stats: &mut Stats) -> bool {
-    let n = rk.n;
-    let coupled = sys.coupled_dimension().min(n);
-    stage!(rk, sys, h, coupled, 1, A1; 0);
-    stage!(rk, sys, h, coupled, 2, A2; 0 1);
-    stage!(rk, sys, h, coupled, 3, A3; 0 1 2);
-    stage!(rk, sys, h, coupled, 4, A4; 0 1 2 3);
-    stage!(rk, sys, h, coupled, 5, A5; 0 1 2 3 4);
-    stage!(rk, sys, h, coupled, 6, A6; 0 1 2 3 4 5);
-    stage!(rk, sys, h, coupled, 7, A7; 0 1 2 3 4 5 6);
-    stage!(rk, sys, h, coupled, 8, A8; 0 1 2 3 4 5 6 7);
-    stage!(rk, sys, h, coupled, 9, A9; 0 1 2 3 4 5 6 7 8);
-    stage!(rk, sys, h, coupled, 10, A10; 0 1 2 3 4 5 6 7 8 9);
-    stage!(rk, sys, h, coupled, 11, A11; 0 1 2 3 4 5 6 7 8 9 10);
+///
+/// `N` and `CP` are the state's length and its coupled part when known at compile time (see
+/// [`Sizes`]), 0 when not.
+#[inline(always)]
+fn stages<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
+    rk: &mut RkState,
+    sys: &S,
+    h: f64,
+    stats: &mut Stats,
+) -> bool {
+    let n = known_or(N, rk.n);
+    let coupled = known_or(CP, sys.coupled_dimension().min(n));
+    stage!(rk, sys, h, n, coupled, 1, A1; 0);
+    stage!(rk, sys, h, n, coupled, 2, A2; 0 1);
+    stage!(rk, sys, h, n, coupled, 3, A3; 0 1 2);
+    stage!(rk, sys, h, n, coupled, 4, A4; 0 1 2 3);
+    stage!(rk, sys, h, n, coupled, 5, A5; 0 1 2 3 4);
+    stage!(rk, sys, h, n, coupled, 6, A6; 0 1 2 3 4 5);
+    stage!(rk, sys, h, n, coupled, 7, A7; 0 1 2 3 4 5 6);
+    stage!(rk, sys, h, n, coupled, 8, A8; 0 1 2 3 4 5 6 7);
+    stage!(rk, sys, h, n, coupled, 9, A9; 0 1 2 3 4 5 6 7 8);
+    stage!(rk, sys, h, n, coupled, 10, A10; 0 1 2 3 4 5 6 7 8 9);
+    stage!(rk, sys, h, n, coupled, 11, A11; 0 1 2 3 4 5 6 7 8 9 10);
     row_sum!(&mut rk.y1, from &rk.y0, h, B, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11);
     sys.rhs(rk.t0 + h, &rk.y1, &mut rk.k[STAGES * n..(STAGES + 1) * n]);
     stats.rhs_calls += STAGES as u64;
-    all_finite(&rk.y1) && all_finite(rk.f_end())
+    all_finite(&rk.y1[..n]) && all_finite(&rk.k[STAGES * n..(STAGES + 1) * n])
 }
 
 /// A trial step of size `h`; returns Hairer's combined 5th/3rd-order error norm (NaN if
 /// non-finite), robust when the 5th-order estimate is tiny.
-fn trial<S: OdeSystem + ?Sized>(
+fn trial<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
     rk: &mut RkState,
     e5: &mut [f64],
     e3: &mut [f64],
@@ -155,15 +204,17 @@ fn trial<S: OdeSystem + ?Sized>(
     opts: &Options,
     stats: &mut Stats,
 ) -> f64 {
-    if !stages(rk, sys, h, stats) {
+    if !stages::<S, N, CP>(rk, sys, h, stats) {
         return f64::NAN;
     }
-    let n = rk.n;
+    let n = known_or(N, rk.n);
+    let (e5, e3) = (&mut e5[..n], &mut e3[..n]);
+    let (y0, y1) = (&rk.y0[..n], &rk.y1[..n]);
     row_sum!(e5, from zero, 1.0, E5, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12);
     row_sum!(e3, from zero, 1.0, E3, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12);
     let (mut err5, mut err3) = (0.0, 0.0);
     for i in 0..n {
-        let sc = opts.atol.get(i) + opts.rtol * rk.y0[i].abs().max(rk.y1[i].abs());
+        let sc = opts.atol.get(i) + opts.rtol * y0[i].abs().max(y1[i].abs());
         let inv = 1.0 / sc;
         err5 += (e5[i] * inv).powi(2);
         err3 += (e3[i] * inv).powi(2);
@@ -174,7 +225,7 @@ fn trial<S: OdeSystem + ?Sized>(
 }
 
 /// Extra stages 13..15 of the accepted step of size `h` and its dense-output coefficients.
-fn build_dense<S: OdeSystem + ?Sized>(
+fn build_dense<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
     rk: &mut RkState,
     d: &mut [f64],
     packed: &mut [[f64; 8]],
@@ -182,15 +233,17 @@ fn build_dense<S: OdeSystem + ?Sized>(
     h: f64,
     stats: &mut Stats,
 ) {
-    let n = rk.n;
-    let coupled = sys.coupled_dimension().min(n);
-    stage!(rk, sys, h, coupled, 13, A13; 0 1 2 3 4 5 6 7 8 9 10 11 12);
-    stage!(rk, sys, h, coupled, 14, A14; 0 1 2 3 4 5 6 7 8 9 10 11 12 13);
-    stage!(rk, sys, h, coupled, 15, A15; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14);
+    let n = known_or(N, rk.n);
+    let coupled = known_or(CP, sys.coupled_dimension().min(n));
+    let (d, packed) = (&mut d[..7 * n], &mut packed[..n]);
+    stage!(rk, sys, h, n, coupled, 13, A13; 0 1 2 3 4 5 6 7 8 9 10 11 12);
+    stage!(rk, sys, h, n, coupled, 14, A14; 0 1 2 3 4 5 6 7 8 9 10 11 12 13);
+    stage!(rk, sys, h, n, coupled, 15, A15; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14);
     stats.rhs_calls += (STAGES_DENSE - STAGES - 1) as u64;
-    let k = &rk.k;
+    let k = &rk.k[..STAGES_DENSE * n];
+    let (y0, y1) = (&rk.y0[..n], &rk.y1[..n]);
     for i in 0..n {
-        let dy = rk.y1[i] - rk.y0[i];
+        let dy = y1[i] - y0[i];
         let bspl = h * k[i] - dy;
         d[i] = dy;
         d[n + i] = bspl;
@@ -203,7 +256,7 @@ fn build_dense<S: OdeSystem + ?Sized>(
     row_sum!(&mut d[6 * n..7 * n], from zero, h, D[3], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
     for (i, p) in packed.iter_mut().enumerate() {
         *p = [
-            rk.y0[i],
+            y0[i],
             d[i],
             d[n + i],
             d[2 * n + i],
@@ -257,7 +310,14 @@ impl StepMethod for Dop853 {
         self.h_used = self
             .rk
             .advance(t_limit, opts, stats, &control, |rk, h, stats| {
-                trial(rk, e5, e3, sys, h, opts, stats)
+                let sizes = Sizes::of(rk.n, sys);
+                match sizes {
+                    Sizes::Jeffcott => trial::<S, 4, 4>(rk, e5, e3, sys, h, opts, stats),
+                    Sizes::Rotor13 => trial::<S, 13, 8>(rk, e5, e3, sys, h, opts, stats),
+                    Sizes::Rotor14 => trial::<S, 14, 8>(rk, e5, e3, sys, h, opts, stats),
+                    Sizes::Rotor15 => trial::<S, 15, 8>(rk, e5, e3, sys, h, opts, stats),
+                    Sizes::Any => trial::<S, 0, 0>(rk, e5, e3, sys, h, opts, stats),
+                }
             })?;
         self.dense_ready = false;
         if self.deferred {
@@ -283,14 +343,14 @@ impl StepMethod for Dop853 {
             return Ok(());
         }
         let h = self.h_used;
-        build_dense(
-            &mut self.rk,
-            &mut self.dense,
-            &mut self.packed,
-            sys,
-            h,
-            stats,
-        );
+        let (rk, d, p) = (&mut self.rk, &mut self.dense, &mut self.packed);
+        match Sizes::of(rk.n, sys) {
+            Sizes::Jeffcott => build_dense::<S, 4, 4>(rk, d, p, sys, h, stats),
+            Sizes::Rotor13 => build_dense::<S, 13, 8>(rk, d, p, sys, h, stats),
+            Sizes::Rotor14 => build_dense::<S, 14, 8>(rk, d, p, sys, h, stats),
+            Sizes::Rotor15 => build_dense::<S, 15, 8>(rk, d, p, sys, h, stats),
+            Sizes::Any => build_dense::<S, 0, 0>(rk, d, p, sys, h, stats),
+        }
         if !self.packed.iter().flatten().all(|x| x.is_finite()) {
             // The accepted end state is finite but the interpolant is not (an extra stage
             // overflowed): give up at the step's start rather than hand out non-finite values.
@@ -346,6 +406,44 @@ impl StepMethod for Dop853 {
         }
     }
 
+    fn screen_interpolate_samples(
+        &self,
+        ts: &[f64],
+        which: &[usize],
+        fine: &mut [f64],
+        coarse: &mut [f64],
+    ) {
+        let rk = &self.rk;
+        let n = rk.n;
+        let m = ts.len();
+        const MAX: usize = 32;
+        if m > MAX {
+            for (k, &t) in ts.iter().enumerate() {
+                let block = k * n..(k + 1) * n;
+                self.screen_interpolate(t, which, &mut fine[block.clone()], &mut coarse[block]);
+            }
+            return;
+        }
+        // Per sample, the same arithmetic as `screen_interpolate`.
+        let mut at = [[0.0; 4]; MAX];
+        for (p, &t) in at.iter_mut().zip(ts) {
+            let s = (t - rk.t0) / (rk.t1 - rk.t0);
+            let s1 = 1.0 - s;
+            *p = [s, s1, (s * s1).powi(2), s - self.screen_sigma];
+        }
+        let at = &at[..m];
+        let (fine, coarse) = (&mut fine[..m * n], &mut coarse[..m * n]);
+        for &i in which {
+            let [d0, d1, d2, a, b] = self.screen[i];
+            let y0 = rk.y0[i];
+            for (k, &[s, s1, w, ds]) in at.iter().enumerate() {
+                let cubic = y0 + s * (d0 + s1 * (d1 + s * d2));
+                coarse[k * n + i] = cubic;
+                fine[k * n + i] = cubic + w * (a + b * ds);
+            }
+        }
+    }
+
     fn window(&self) -> (f64, f64) {
         (self.rk.t0, self.rk.t1)
     }
@@ -360,6 +458,40 @@ impl StepMethod for Dop853 {
 
     fn interpolate_some(&self, t: f64, which: &[usize], out: &mut [f64]) {
         self.dense_at(t, which.iter().copied(), out);
+    }
+
+    fn interpolate_samples(&self, ts: &[f64], which: &[usize], out: &mut [f64]) {
+        let rk = &self.rk;
+        let n = rk.n;
+        let h = rk.t1 - rk.t0;
+        // The event search's samples: 10 by default; more go through the one-time path.
+        const MAX: usize = 32;
+        if h == 0.0 || ts.len() > MAX {
+            for (k, &t) in ts.iter().enumerate() {
+                self.interpolate_some(t, which, &mut out[k * n..(k + 1) * n]);
+            }
+            return;
+        }
+        let mut s = [0.0; MAX];
+        for (sk, &t) in s.iter_mut().zip(ts) {
+            *sk = (t - rk.t0) / h;
+        }
+        let s = &s[..ts.len()];
+        let out = &mut out[..ts.len() * n];
+        for &i in which {
+            let [y0, d0, d1, d2, d3, d4, d5, d6] = self.packed[i];
+            for (k, &s) in s.iter().enumerate() {
+                // The same Horner steps as `dense_at`.
+                let s1 = 1.0 - s;
+                let inner = d5 + s * d6;
+                let inner = d4 + s1 * inner;
+                let inner = d3 + s * inner;
+                let inner = d2 + s1 * inner;
+                let inner = d1 + s * inner;
+                let inner = d0 + s1 * inner;
+                out[k * n + i] = y0 + s * inner;
+            }
+        }
     }
 }
 

@@ -44,6 +44,15 @@ pub(crate) trait StepMethod {
         let _ = which;
         self.interpolate(t, out);
     }
+    /// Dense output of the components `which` at each time of `ts`, into consecutive blocks
+    /// of `n` components of `out` (the same values as [`StepMethod::interpolate_some`] at
+    /// each time, in one pass).
+    fn interpolate_samples(&self, ts: &[f64], which: &[usize], out: &mut [f64]) {
+        let n = out.len() / ts.len().max(1);
+        for (k, &t) in ts.iter().enumerate() {
+            self.interpolate_some(t, which, &mut out[k * n..(k + 1) * n]);
+        }
+    }
     /// Whether the dense output of the last accepted step is formed (always, for methods that
     /// do not defer it).
     fn dense_ready(&self) -> bool {
@@ -76,6 +85,21 @@ pub(crate) trait StepMethod {
     fn screen_interpolate(&self, t: f64, which: &[usize], fine: &mut [f64], coarse: &mut [f64]) {
         self.interpolate_some(t, which, fine);
         self.interpolate_some(t, which, coarse);
+    }
+    /// [`StepMethod::screen_interpolate`] at each time of `ts`, into consecutive blocks of `n`
+    /// components of `fine` and `coarse`.
+    fn screen_interpolate_samples(
+        &self,
+        ts: &[f64],
+        which: &[usize],
+        fine: &mut [f64],
+        coarse: &mut [f64],
+    ) {
+        let n = fine.len() / ts.len().max(1);
+        for (k, &t) in ts.iter().enumerate() {
+            let block = k * n..(k + 1) * n;
+            self.screen_interpolate(t, which, &mut fine[block.clone()], &mut coarse[block]);
+        }
     }
 }
 
@@ -143,6 +167,9 @@ impl StepMethod for AnyMethod {
     fn interpolate_some(&self, t: f64, which: &[usize], out: &mut [f64]) {
         dispatch!(self, m => m.interpolate_some(t, which, out))
     }
+    fn interpolate_samples(&self, ts: &[f64], which: &[usize], out: &mut [f64]) {
+        dispatch!(self, m => m.interpolate_samples(ts, which, out))
+    }
     fn dense_ready(&self) -> bool {
         dispatch!(self, m => m.dense_ready())
     }
@@ -161,6 +188,15 @@ impl StepMethod for AnyMethod {
     }
     fn screen_interpolate(&self, t: f64, which: &[usize], fine: &mut [f64], coarse: &mut [f64]) {
         dispatch!(self, m => m.screen_interpolate(t, which, fine, coarse))
+    }
+    fn screen_interpolate_samples(
+        &self,
+        ts: &[f64],
+        which: &[usize],
+        fine: &mut [f64],
+        coarse: &mut [f64],
+    ) {
+        dispatch!(self, m => m.screen_interpolate_samples(ts, which, fine, coarse))
     }
 }
 
