@@ -149,3 +149,93 @@ fn dense_output_of_a_deferred_step_is_refused_with_a_clear_error() {
     integ.step(&sys, 2.0).expect("step");
     integ.dense(next, &mut out).expect("formed");
 }
+
+/// A damped oscillator (10 Hz) with switching functions that dip below zero for a moment:
+/// g_j = (t - t_j)^2 - eps^2 has one pair of sign changes 2 eps apart at t_j, far narrower
+/// than the sample spacing, so only the hidden-crossing search, started by a sample nearer
+/// zero than both neighbours, finds it (exactly: at t_j - eps and t_j + eps). Nothing
+/// restarts: the events are only reported.
+struct NarrowDips {
+    w: f64,
+    dips: Vec<f64>,
+    eps: f64,
+}
+
+impl OdeSystem for NarrowDips {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&self, _t: f64, y: &[f64], d: &mut [f64]) {
+        d[0] = y[1];
+        d[1] = -0.07 * self.w * y[1] - self.w * self.w * y[0];
+    }
+    fn event_count(&self) -> usize {
+        self.dips.len() + 1
+    }
+    fn switching(&self, t: f64, y: &[f64], g: &mut [f64]) {
+        for (g, t_j) in g.iter_mut().zip(&self.dips) {
+            *g = (t - t_j).powi(2) - self.eps * self.eps;
+        }
+        // And one ordinary function of the state: the oscillator's zero crossings.
+        g[self.dips.len()] = y[0];
+    }
+}
+
+fn dip_events(rtol: f64, deferred: bool) -> (Vec<Event>, ode::Stats) {
+    let sys = NarrowDips {
+        w: 2.0 * std::f64::consts::PI * 10.0,
+        // Irregularly placed in (0, 1) s, so they fall anywhere between samples.
+        dips: (1..40).map(|j| (j as f64 * 0.618_034).fract()).collect(),
+        eps: 1e-7,
+    };
+    let opts = Options {
+        rtol,
+        atol: ode::AbsTol::Scalar(1e-12),
+        ..Options::default()
+    };
+    let mut integ = Integrator::new(&sys, Method::Dop853, opts, 0.0, &[1.0, 0.0]).expect("valid");
+    if deferred {
+        integ.set_next_output_time(f64::INFINITY);
+    }
+    let mut events = Vec::new();
+    loop {
+        match integ.step(&sys, 1.0).expect("step") {
+            StepOutcome::Event(e) => events.push(e),
+            StepOutcome::Step { .. } => {}
+            StepOutcome::Stopped { .. } => break,
+        }
+    }
+    (events, integ.stats())
+}
+
+/// The screening must send every step with a hidden pair to the search: the same events, to
+/// the bit, with the dense output deferred as with it formed on every step, and every dip's
+/// pair among them (found on the dense output). Seen red with the screening's hidden-crossing
+/// rule dropped (the deferred run loses the dips' pairs).
+#[test]
+fn deferred_dense_output_keeps_the_hidden_crossing_pairs() {
+    for rtol in [1e-5, 1e-7, 1e-9] {
+        let (eager, _) = dip_events(rtol, false);
+        let (lazy, stats) = dip_events(rtol, true);
+        let dips = 39;
+        let pairs = eager.iter().filter(|e| e.index < dips).count();
+        assert_eq!(pairs, 2 * dips, "rtol {rtol}: {pairs} dip events");
+        assert!(
+            stats.dense_formed < stats.accepted,
+            "rtol {rtol}: the screening skipped no step ({} of {})",
+            stats.dense_formed,
+            stats.accepted
+        );
+        let key = |e: &Event| (e.t.to_bits(), e.index, e.direction);
+        let a: Vec<_> = lazy.iter().map(key).collect();
+        let b: Vec<_> = eager.iter().map(key).collect();
+        assert_eq!(
+            a.len(),
+            b.len(),
+            "rtol {rtol}: deferred {} events against {}",
+            a.len(),
+            b.len()
+        );
+        assert_eq!(a, b, "rtol {rtol}");
+    }
+}
