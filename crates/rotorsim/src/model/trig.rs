@@ -62,11 +62,11 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     /// The shift rounding agrees with `f64::round` everywhere the sine uses it, the ties and
-    /// the negative side included (a mutant returning the ties-to-even value fails at 2.5).
+    /// the negative side included (seen red with the ties left to the shift, ties to even).
     #[test]
     fn shift_rounding_is_the_standard_rounding() {
         let mut v: Vec<f64> = vec![0.5, 1.5, 2.5, -0.5, -2.5, 1e6 + 0.5, 0.49999999999999994];
-        v.extend((0..20_000).map(|i| (i as f64 - 10_000.0) * 0.3183098861837907));
+        v.extend((0..20_000).map(|i| (i as f64 - 10_000.0) * 0.25 + 1e-3 * (i % 7) as f64));
         for x in v {
             let got = super::round_half_away(x);
             // Equal, or both zero (the shift gives +0 where the library gives -0).
