@@ -127,6 +127,11 @@ pub struct EnergyAudit {
     /// strain energy, its dissipation is part of `dissipated_j`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub moving_stator: Option<StatorEnergy>,
+    /// Work of the contact forces on the residual (static-correction) deflection the disks'
+    /// unbalance loads give the stator nodes, if a reduced finite-element model carries one
+    /// (docs/fe_transient.md); it enters the balance with the motor work.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub residual_flexibility_work_j: Option<f64>,
     /// What the balance leaves over: a measure of integration error.
     pub residual_j: f64,
     /// The vibration energy scale the residual is to be judged against (J): the largest of
@@ -159,6 +164,7 @@ impl EnergyAudit {
             self.contact_dissipated_j.unwrap_or(0.0),
             self.fluid_stiffness_work_j.unwrap_or(0.0),
             self.moving_stator.map_or(0.0, |s| s.dissipated_j),
+            self.residual_flexibility_work_j.unwrap_or(0.0),
         ]
         .into_iter()
         .map(f64::abs)

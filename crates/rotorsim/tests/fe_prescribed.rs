@@ -61,68 +61,107 @@ fn run_prescribed(
     (r, sink)
 }
 
-/// At a constant prescribed speed the orbit settles on the linear unbalance response
-/// (K - w^2 M + i w (C + w G)) Q = F: x(t) = Re(Q_x e^{i w t}), theta = w t. Compared over
-/// the last 0.2 s of 2 s at both disks and at node 2, at 4000 rpm (above the second critical
-/// speed, where the gyroscopic moments matter), on the full-order model: 1.2e-6 of the
-/// amplitude. (The modal reduction at its 10 000 rad/s default differs by 6.3e-3 here, at
-/// 1e5 rad/s by 8.8e-5: the static flexibility of the dropped modes, docs/fe_transient.md.)
-#[test]
-fn steady_orbit_at_constant_prescribed_speed_matches_the_unbalance_response() {
+/// The worst difference, over the last 0.2 s of 2 s at a constant prescribed `rpm`, between
+/// the orbit at `nodes` and the linear unbalance response (K - w^2 M + i w (C + w G)) Q = F,
+/// x(t) = Re(Q_x e^{i w t}), theta = w t, relative to each node's amplitude; and the run's
+/// steps.
+fn steady_orbit_error(rpm: f64, reduction: Reduction, nodes: &[usize]) -> (f64, u64) {
     let rotor = damped_two_disk();
-    let nodes = [2, 4, 8];
-    for rpm in [4000.0] {
-        let w = rotorsim::units::rpm_to_rad_s(rpm);
-        let linear = unbalance_response(
-            &FeRotor::new(rotor.clone()),
-            &UnbalanceOptions {
-                speeds_rad_s: vec![w],
-                probes: nodes.to_vec(),
-                operating_rad_s: None,
-            },
-        )
-        .expect("linear response");
-        let (r, sink) = run_prescribed(
-            rotor.clone(),
-            SpeedProfile::Ramp {
-                initial_rad_s: w,
-                target_rad_s: w,
-                ramp_time_s: 0.0,
-            },
-            Reduction::None,
-            2.0,
-            nodes.to_vec(),
+    let w = rotorsim::units::rpm_to_rad_s(rpm);
+    let linear = unbalance_response(
+        &FeRotor::new(rotor.clone()),
+        &UnbalanceOptions {
+            speeds_rad_s: vec![w],
+            probes: nodes.to_vec(),
+            operating_rad_s: None,
+        },
+    )
+    .expect("linear response");
+    let (r, sink) = run_prescribed(
+        rotor,
+        SpeedProfile::Ramp {
+            initial_rad_s: w,
+            target_rad_s: w,
+            ramp_time_s: 0.0,
+        },
+        reduction,
+        2.0,
+        nodes.to_vec(),
+    );
+    assert_eq!(r.summary.outcome, "completed");
+    let t = sink.column("t_s").expect("t");
+    let mut worst_all: f64 = 0.0;
+    for (p, &node) in nodes.iter().enumerate() {
+        let lr = &linear.probes[p];
+        let (ax, px, ay, py) = (
+            lr.x_amplitude_m[0],
+            lr.x_phase_rad[0],
+            lr.y_amplitude_m[0],
+            lr.y_phase_rad[0],
         );
-        assert_eq!(r.summary.outcome, "completed");
-        let t = sink.column("t_s").expect("t");
-        for (p, &node) in nodes.iter().enumerate() {
-            let lr = &linear.probes[p];
-            let (ax, px, ay, py) = (
-                lr.x_amplitude_m[0],
-                lr.x_phase_rad[0],
-                lr.y_amplitude_m[0],
-                lr.y_phase_rad[0],
-            );
-            let xs = sink.column(&format!("x_node{node}_m")).expect("x");
-            let ys = sink.column(&format!("y_node{node}_m")).expect("y");
-            let mut worst: f64 = 0.0;
-            for k in 0..t.len() {
-                if t[k] < 1.8 {
-                    continue;
-                }
-                let (xl, yl) = (ax * (w * t[k] + px).cos(), ay * (w * t[k] + py).cos());
-                worst = worst.max((xs[k] - xl).abs().max((ys[k] - yl).abs()));
+        let xs = sink.column(&format!("x_node{node}_m")).expect("x");
+        let ys = sink.column(&format!("y_node{node}_m")).expect("y");
+        let mut worst: f64 = 0.0;
+        for k in 0..t.len() {
+            if t[k] < 1.8 {
+                continue;
             }
-            let scale = ax.max(ay);
-            println!(
-                "{rpm} rpm node {node}: |Q_x| {ax:e} m, worst difference {:e} of it",
-                worst / scale
-            );
-            assert!(
-                worst < 1e-4 * scale,
-                "{rpm} rpm node {node}: {:e}",
-                worst / scale
-            );
+            let (xl, yl) = (ax * (w * t[k] + px).cos(), ay * (w * t[k] + py).cos());
+            worst = worst.max((xs[k] - xl).abs().max((ys[k] - yl).abs()));
+        }
+        worst_all = worst_all.max(worst / ax.max(ay));
+    }
+    (worst_all, r.summary.solver.steps)
+}
+
+/// At a constant prescribed speed the orbit settles on the linear unbalance response. On the
+/// full-order model at 4000 rpm (above the second critical speed, where the gyroscopic
+/// moments matter), at both disks and at node 2: 1.2e-6 of the amplitude. Slow (about a
+/// minute): the reduced-order test below is the one CI runs; `cargo test -- --ignored`.
+#[test]
+#[ignore]
+fn steady_orbit_at_constant_prescribed_speed_matches_the_unbalance_response() {
+    let (e, _) = steady_orbit_error(4000.0, Reduction::None, &[2, 4, 8]);
+    println!("full order, 4000 rpm: worst difference {e:e} of the amplitude");
+    assert!(e < 1e-4, "{e:e}");
+}
+
+/// The same at the default cutoff, 10 000 rad/s, reduced to 20 of 65 coordinates: with the
+/// static correction the orbit is within 2.0e-4 of the unbalance response, without it
+/// 6.3e-3 (the dropped modes' flexibility under the bearing dampers, which this rotor's
+/// raised damping makes large; docs/fe_transient.md). Seen red with the damping term's sign
+/// flipped (1.2e-2) and with the correction's damping term left out (6.2e-3).
+#[test]
+fn static_correction_brings_the_reduced_steady_orbit_onto_the_unbalance_response() {
+    let reduction = |static_correction| Reduction::Modal {
+        cutoff_rad_s: 10_000.0,
+        static_correction,
+    };
+    let (corrected, _) = steady_orbit_error(4000.0, reduction(true), &[2, 4, 8]);
+    let (plain, _) = steady_orbit_error(4000.0, reduction(false), &[2, 4, 8]);
+    println!("4000 rpm, cutoff 10 000 rad/s: worst difference {corrected:e} corrected, {plain:e} without");
+    assert!(corrected < 5e-4, "corrected {corrected:e}");
+    assert!(plain > 10.0 * corrected, "{plain:e} vs {corrected:e}");
+}
+
+/// The error against the cutoff, with and without the correction, for the docs' table
+/// (`cargo test --release --test fe_prescribed -- --ignored --nocapture cutoff_table`).
+#[test]
+#[ignore]
+fn steady_orbit_error_against_the_cutoff_table() {
+    for rpm in [4000.0, 9000.0] {
+        for cutoff in [2_000.0, 3_000.0, 10_000.0, 30_000.0] {
+            for static_correction in [false, true] {
+                let (e, steps) = steady_orbit_error(
+                    rpm,
+                    Reduction::Modal {
+                        cutoff_rad_s: cutoff,
+                        static_correction,
+                    },
+                    &[2, 4, 8],
+                );
+                println!("{rpm} rpm cutoff {cutoff} correction {static_correction}: {e:e} ({steps} steps)");
+            }
         }
     }
 }
@@ -145,6 +184,7 @@ fn prescribed_run_up_reports_the_torque_that_closes_the_energy_balance() {
         },
         Reduction::Modal {
             cutoff_rad_s: 10_000.0,
+            static_correction: true,
         },
         2.5,
         vec![4, 8],
@@ -183,4 +223,86 @@ fn prescribed_run_up_reports_the_torque_that_closes_the_energy_balance() {
     let mean = on_ramp.iter().sum::<f64>() / on_ramp.len() as f64;
     println!("mean torque on the ramp {mean} N m, J a = {rigid} N m");
     assert!((mean - rigid).abs() < 1e-2 * rigid);
+}
+
+/// The residual flexibility the static correction adds is what the dropped modes carry: the
+/// kept modes' sum phi^2 / omega^2 plus it is the static compliance K^-1 (the same sum over
+/// every mode, cutoff above the highest), at a disk's x and tilt, for two cutoffs.
+#[test]
+fn residual_flexibility_completes_the_kept_modes_to_the_static_compliance() {
+    let basis = |cutoff_rad_s: f64| {
+        FeTransient::new(TransientSpec {
+            rotor: damped_two_disk(),
+            stators: Vec::new(),
+            probe_nodes: vec![4],
+            drive: Drive::PrescribedSpeed {
+                profile: SpeedProfile::Ramp {
+                    initial_rad_s: 100.0,
+                    target_rad_s: 100.0,
+                    ramp_time_s: 0.0,
+                },
+            },
+            load: None,
+            reduction: Reduction::Modal {
+                cutoff_rad_s,
+                static_correction: true,
+            },
+            runaway_clearance_multiple: 3.0,
+        })
+        .expect("model")
+        .basis()
+        .clone()
+    };
+    // Kept and residual compliance at FE DOF `dof` of node 4. The kept sum is taken from the
+    // uncorrected basis: the corrected one re-diagonalises its modes against the damping's
+    // mass correction, so its frequencies are no longer the stiffness's alone.
+    let compliance = |b: &rotorsim::fe::transient::Basis, dof: usize| {
+        let i = b.q_index(rotorsim::fe::dof::index(4, dof)).expect("q");
+        let kept: f64 = (0..b.m)
+            .map(|j| b.row(i)[j].powi(2) / b.frequencies_rad_s[j].powi(2))
+            .sum();
+        (kept, b.residual_flexibility(i, i))
+    };
+    let all = basis(1e12);
+    assert_eq!(all.n_dropped, 0);
+    for dof in [rotorsim::fe::dof::X, rotorsim::fe::dof::ALPHA] {
+        let (full, _) = compliance(&all, dof);
+        for cutoff in [2_000.0, 10_000.0] {
+            let (_, res) = compliance(&basis(cutoff), dof);
+            let (kept, res0) = compliance(&basis_without_correction(cutoff), dof);
+            assert_eq!(res0, 0.0);
+            println!(
+                "cutoff {cutoff}, dof {dof}: kept {kept:e} + residual {res:e} vs K^-1 {full:e}"
+            );
+            assert!(res > 0.0);
+            assert!(
+                (kept + res - full).abs() < 1e-12 * full,
+                "{kept:e} + {res:e} vs {full:e}"
+            );
+        }
+    }
+}
+
+fn basis_without_correction(cutoff_rad_s: f64) -> rotorsim::fe::transient::Basis {
+    FeTransient::new(TransientSpec {
+        rotor: damped_two_disk(),
+        stators: Vec::new(),
+        probe_nodes: vec![4],
+        drive: Drive::PrescribedSpeed {
+            profile: SpeedProfile::Ramp {
+                initial_rad_s: 100.0,
+                target_rad_s: 100.0,
+                ramp_time_s: 0.0,
+            },
+        },
+        load: None,
+        reduction: Reduction::Modal {
+            cutoff_rad_s,
+            static_correction: false,
+        },
+        runaway_clearance_multiple: 3.0,
+    })
+    .expect("model")
+    .basis()
+    .clone()
 }

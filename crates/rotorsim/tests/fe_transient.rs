@@ -126,6 +126,7 @@ fn jeffcott_fe_startup_reproduces_the_4dof_fig8_exact_rotation() {
         Vec::new(),
         Reduction::Modal {
             cutoff_rad_s: 10_000.0,
+            static_correction: true,
         },
         20.0,
         1e-9,
@@ -173,6 +174,7 @@ fn jeffcott_fe_with_the_fig9_stator_first_touches_when_the_4dof_does() {
         vec![paper_stator(1.7e-5)],
         Reduction::Modal {
             cutoff_rad_s: 10_000.0,
+            static_correction: true,
         },
         20.0,
         1e-9,
@@ -271,22 +273,43 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
     let (full, n) = run(Reduction::None);
     let t_full = full.first_contact_time_s.expect("contact");
     let mut errors = Vec::new();
+    let mut corrected = Vec::new();
     for cutoff in [1_000.0, 3_000.0, 10_000.0] {
-        let (s, m) = run(Reduction::Modal {
-            cutoff_rad_s: cutoff,
-        });
-        let e_t = rel(s.first_contact_time_s.expect("contact"), t_full);
-        let e_r = rel(s.probes[1].r_max_m, full.probes[1].r_max_m);
-        println!(
-            "cutoff {cutoff} rad/s: {m} of {n} coordinates, first contact error {e_t:e}, R_max(node4) error {e_r:e}, contacts {} vs {}",
-            s.contact_count, full.contact_count
-        );
-        assert!(
-            s.energy.residual_j.abs() < 1e-6 * s.energy.vibration_scale_j,
-            "energy"
-        );
-        errors.push((e_t, e_r, s.contact_count));
+        for static_correction in [false, true] {
+            let (s, m) = run(Reduction::Modal {
+                cutoff_rad_s: cutoff,
+                static_correction,
+            });
+            let e_t = rel(s.first_contact_time_s.expect("contact"), t_full);
+            let e_r = rel(s.probes[1].r_max_m, full.probes[1].r_max_m);
+            println!(
+                "cutoff {cutoff} rad/s, correction {static_correction}: {m} of {n} coordinates, first contact error {e_t:e}, R_max(node4) error {e_r:e}, contacts {} vs {}, energy residual {:e} of {:e}, steps {}",
+                s.contact_count, full.contact_count, s.energy.residual_j, s.energy.vibration_scale_j, s.solver.steps
+            );
+            assert!(
+                s.energy.residual_j.abs() < 1e-6 * s.energy.vibration_scale_j,
+                "energy"
+            );
+            if static_correction {
+                corrected.push((e_t, e_r, s.contact_count));
+            } else {
+                errors.push((e_t, e_r, s.contact_count));
+            }
+        }
     }
+    println!("full order: {} steps", full.solver.steps);
+    // The static correction (the dropped modes' flexibility under the unbalance loads, the
+    // dampers and the contact force) cuts the error at every cutoff; at 10 000 rad/s below
+    // 1e-6 in both (8.2e-6 and 4.6e-6 without it). Seen red with the damping term's sign
+    // flipped and with the unbalance loads' shift left out at the stator node.
+    for (c, p) in corrected.iter().zip(&errors) {
+        assert!(c.0 < p.0 && c.1 < p.1, "{corrected:?} vs {errors:?}");
+        assert_eq!(c.2, full.contact_count);
+    }
+    assert!(
+        corrected[2].0 < 1e-6 && corrected[2].1 < 1e-6,
+        "{corrected:?}"
+    );
     // 1000 rad/s drops the 2nd bending pair's neighbours: an error of order 1e-3 in the
     // contact time; from 3000 rad/s on it is below 1e-4 and shrinks.
     assert!(

@@ -138,6 +138,7 @@ impl Model for Oscillator {
             fluid_stiffness_work_j: None,
             external_potential_j: None,
             moving_stator: None,
+            residual_flexibility_work_j: None,
             residual_j: kinetic + strain - initial_j,
             vibration_scale_j: initial_j,
         }

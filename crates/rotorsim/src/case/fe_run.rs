@@ -125,6 +125,7 @@ impl FeRun {
                     s.modal_cutoff_rad_s,
                     "rad/s",
                 )?,
+                static_correction: s.static_correction,
             },
         };
         let stop: StopSection = cf.stop.clone().unwrap_or_default();

@@ -134,6 +134,9 @@ pub struct FeSolverSection {
     /// Highest natural frequency (rotor angle held) kept by the modal reduction (rad/s);
     /// default 10 000.
     pub modal_cutoff_rad_s: f64,
+    /// Whether the modal reduction adds the dropped modes' static (residual) flexibility at
+    /// the disks' unbalance and the stators; default true.
+    pub static_correction: bool,
 }
 
 impl Default for FeSolverSection {
@@ -148,6 +151,7 @@ impl Default for FeSolverSection {
             max_steps: 100_000_000,
             reduction: ReductionName::Modal,
             modal_cutoff_rad_s: 10_000.0,
+            static_correction: true,
         }
     }
 }

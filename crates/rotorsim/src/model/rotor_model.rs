@@ -200,6 +200,7 @@ impl Model for RotorSystem {
             fluid_stiffness_work_j: fluid,
             external_potential_j: potential,
             moving_stator: None,
+            residual_flexibility_work_j: None,
             residual_j: residual,
             vibration_scale_j: vibration_scale,
         }

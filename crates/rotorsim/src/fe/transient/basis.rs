@@ -20,6 +20,9 @@ pub enum Reduction {
     Modal {
         /// Highest natural frequency kept (rad/s).
         cutoff_rad_s: f64,
+        /// Whether the dropped modes' static (residual) flexibility is added at the disks'
+        /// unbalance and at the stators (docs/fe_transient.md, "Static correction").
+        static_correction: bool,
     },
 }
 
@@ -53,6 +56,13 @@ pub struct Basis {
     pub frequencies_rad_s: Vec<f64>,
     /// The highest natural frequency of the full model with theta held (rad/s).
     pub full_max_frequency_rad_s: f64,
+    /// The dropped modes scaled by their frequency, Psi = Phi_d Omega_d^-1 (`nq` x
+    /// `n_dropped`, row-major), when the static correction is asked for (else empty): the
+    /// residual flexibility is R = Psi Psi^T = sum over dropped modes phi phi^T / omega^2
+    /// = K^-1 - Phi Omega^-2 Phi^T.
+    pub residual: Vec<f64>,
+    /// Number of columns of `residual`.
+    pub n_dropped: usize,
 }
 
 impl Basis {
@@ -60,6 +70,24 @@ impl Basis {
     #[inline]
     pub fn row(&self, i: usize) -> &[f64] {
         &self.phi[i * self.m..(i + 1) * self.m]
+    }
+    /// The residual flexibility R_ij between physical DOFs `i` and `j` (m/N or rad/(N m)):
+    /// the static deflection at i per unit force at j that the dropped modes carry (0 without
+    /// the static correction).
+    pub fn residual_flexibility(&self, i: usize, j: usize) -> f64 {
+        let n = self.n_dropped;
+        if n == 0 {
+            return 0.0;
+        }
+        let (a, b) = (
+            &self.residual[i * n..(i + 1) * n],
+            &self.residual[j * n..(j + 1) * n],
+        );
+        a.iter().zip(b).map(|(x, y)| x * y).sum()
+    }
+    /// Whether the static correction is on (some mode dropped and the correction asked for).
+    pub fn corrected(&self) -> bool {
+        self.n_dropped > 0
     }
     /// Number of physical DOFs.
     pub fn nq(&self) -> usize {
@@ -181,31 +209,50 @@ pub fn build(
                 m: n,
                 frequencies_rad_s: vec![lowest; n],
                 full_max_frequency_rad_s: full_max,
+                residual: Vec::new(),
+                n_dropped: 0,
             })
         }
-        Reduction::Modal { cutoff_rad_s } => {
+        Reduction::Modal {
+            cutoff_rad_s,
+            static_correction,
+        } => {
             let chosen: Vec<usize> = (0..n).filter(|&i| freqs[i] <= cutoff_rad_s).collect();
             if chosen.is_empty() {
                 return Err(BasisError::NoModes(cutoff_rad_s));
             }
-            let m = chosen.len();
-            // Phi = L^-T V (columns of the chosen eigenvectors).
-            let mut v = vec![0.0; n * m];
-            for (jj, &j) in chosen.iter().enumerate() {
-                for i in 0..n {
-                    v[i * m + jj] = u[(i, j)];
+            // Phi = L^-T V (columns of the chosen eigenvectors); Psi the same of the dropped
+            // ones, each divided by its frequency (all above the cutoff, so not zero).
+            let modes = |cols: &[usize], scale: &dyn Fn(usize) -> f64| {
+                let m = cols.len();
+                let mut v = vec![0.0; n * m];
+                for (jj, &j) in cols.iter().enumerate() {
+                    for i in 0..n {
+                        v[i * m + jj] = u[(i, j)] * scale(j);
+                    }
                 }
-            }
-            for c in 0..m {
-                backward_transpose_column(&l, n, &mut v, m, c);
-            }
+                for c in 0..m {
+                    backward_transpose_column(&l, n, &mut v, m, c);
+                }
+                v
+            };
+            let m = chosen.len();
+            let phi = modes(&chosen, &|_| 1.0);
+            let dropped: Vec<usize> = if static_correction {
+                (0..n).filter(|&i| freqs[i] > cutoff_rad_s).collect()
+            } else {
+                Vec::new()
+            };
+            let residual = modes(&dropped, &|j| 1.0 / freqs[j]);
             Ok(Basis {
                 keep,
                 reference,
-                phi: v,
+                phi,
                 m,
                 frequencies_rad_s: chosen.iter().map(|&j| freqs[j]).collect(),
                 full_max_frequency_rad_s: full_max,
+                residual,
+                n_dropped: dropped.len(),
             })
         }
     }

@@ -12,7 +12,7 @@ impl FeTransient {
     /// The kinematics at stator `k`'s node relative to the stator's centre.
     #[inline]
     pub(crate) fn stator_kinematics(&self, y: &[f64], k: usize) -> ContactKinematics {
-        let nm = self.node_motion(y, &self.stator_sites[k]);
+        let nm = self.stator_node_motion(y, k);
         let w = y[self.basis.m + 1];
         self.fe_stators[k]
             .stator

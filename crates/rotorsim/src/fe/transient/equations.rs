@@ -108,6 +108,7 @@ impl FeTransient {
             self.add(r, u.site.ix, c * cs);
             self.add(r, u.site.iy, c * sn);
             sc.coef[k] = (-u.u_kg_m * sn, u.u_kg_m * cs);
+            sc.spins[k] = (spin, sn, cs);
         }
         // Gyroscopic moments at each node's spin, in the skew form
         // f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) v_j, which does no work.
@@ -152,6 +153,7 @@ impl FeTransient {
         let mut p_contact = 0.0;
         for (k, st) in self.fe_stators.iter().enumerate() {
             let mut cf = ContactForce::default();
+            sc.contact_el[k] = (0.0, 0.0, 0.0);
             let site = &self.stator_sites[k];
             if self.closed[k] {
                 let kin = self.stator_kinematics(y, k);
@@ -165,6 +167,7 @@ impl FeTransient {
                     }
                     p_friction += cf.friction_power_w(&kin);
                     p_contact += cf.damping_dissipation_w();
+                    sc.contact_el[k] = (cf.normal_n - cf.damping_n, kin.x / kin.r, kin.y / kin.r);
                 }
             }
             if let Some(c) = contacts.as_deref_mut() {
@@ -221,6 +224,10 @@ impl FeTransient {
         d[au + 6] = rigid;
         if let Some(i) = self.contact_dissipation_index() {
             d[i] = p_contact;
+        }
+        if let Some(i) = self.residual_work_index() {
+            let p = self.residual_work_power_w(y, &d[m + 1..2 * m + 2], &sc.contact_el, &sc.spins);
+            d[i] = p;
         }
         motor
     }

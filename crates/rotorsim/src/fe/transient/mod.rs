@@ -15,6 +15,7 @@ mod equations;
 mod mass;
 mod model;
 mod operator;
+mod residual;
 
 pub use basis::{Basis, BasisError, Reduction};
 
@@ -24,6 +25,7 @@ use crate::interface::{ProbeInfo, StatorInfo};
 use crate::model::{Drive, DrivePhase, LoadTorque, Stator};
 use mass::{MassScratch, MassSolver};
 use operator::Operator;
+use residual::StaticCorrection;
 use std::cell::RefCell;
 
 /// A stator at a node.
@@ -66,6 +68,9 @@ pub enum TransientError {
     /// The mass matrix of the accelerations is not positive definite.
     #[error("the mass matrix of the start-up equations is not positive definite (a DOF without inertia)")]
     MassNotDefinite,
+    /// The static correction's damping term leaves the reduced mass indefinite.
+    #[error("the static correction's damping term (the dropped modes' flexibility under the bearing dampers) leaves the reduced mass not positive definite: raise solver.modal_cutoff_rad_s or set solver.static_correction = false")]
+    CorrectedMassNotDefinite,
 }
 
 /// The physical DOFs (positions in q) of a node's lateral motion and torsion.
@@ -124,7 +129,11 @@ pub struct FeTransient {
     pub(crate) unbalances: Vec<Unbalance>,
     pub(crate) speed_bearings: Vec<SpeedBearing>,
     pub(crate) stator_sites: Vec<Site>,
+    /// The stators, each with its contact stiffness in series with its node's residual
+    /// compliance when the static correction is on (`stators` keeps the physical one).
     pub(crate) fe_stators: Vec<FeStator>,
+    /// The static correction's residual flexibilities, when it is on.
+    pub(crate) correction: Option<StaticCorrection>,
     pub(crate) probe_sites: Vec<Site>,
     pub(crate) drive: Drive,
     pub(crate) drive_phase: DrivePhase,
@@ -149,6 +158,10 @@ pub(crate) struct Scratch {
     pub(crate) gyro_om: Vec<f64>,
     pub(crate) gyro_f: Vec<f64>,
     pub(crate) gyro_psid: Vec<f64>,
+    /// Per unbalance (S, sin a, cos a), and per stator (elastic normal force, n_x, n_y), for
+    /// the static correction's audit slot.
+    pub(crate) spins: Vec<(f64, f64, f64)>,
+    pub(crate) contact_el: Vec<(f64, f64, f64)>,
     pub(crate) mass: MassScratch,
 }
 
@@ -176,7 +189,7 @@ impl FeTransient {
             .filter(|b| b.depends_on_speed())
             .collect();
         let k_rest = rotor.stiffness(0.0);
-        let basis = basis::build(&rotor, &k_rest, spec.reduction)?;
+        let mut basis = basis::build(&rotor, &k_rest, spec.reduction)?;
         // Constant parts: remove the speed-dependent bearings' coefficients at rest.
         let mut k_const = k_rest;
         let mut c_const = rotor.damping(0.0);
@@ -202,6 +215,7 @@ impl FeTransient {
             }
         }
         let cq = basis::restrict(&c_const, &keep);
+        residual::rediagonalise(&mut basis, &cq)?;
         let nodes = rotor.nodes();
         let tors_q: Vec<bool> = keep.iter().map(|&k| dof::is_torsional(k, nodes)).collect();
         let (mut clat, mut ctor) = (vec![0.0; n * n], vec![0.0; n * n]);
@@ -322,7 +336,8 @@ impl FeTransient {
             .collect();
         let drive_phase = spec.drive.phase_at(0.0);
         let m = basis.m;
-        let mass_r = basis.project(&mq);
+        let mut mass_r = basis.project(&mq);
+        residual::damping_mass_correction(&basis, &cq, &mut mass_r);
         let coupling_r = basis.project_vector(&b);
         let mass = mass_solver(
             &basis,
@@ -332,6 +347,26 @@ impl FeTransient {
             &unbalances,
             matches!(spec.drive, Drive::PrescribedSpeed { .. }),
         )?;
+        let unbalance_sites: Vec<Site> = unbalances.iter().map(|u| u.site).collect();
+        let gq = basis::restrict(&g, &keep);
+        let correction = StaticCorrection::new(
+            &basis,
+            &unbalance_sites,
+            &stator_sites,
+            &probe_sites,
+            &residual::LinearForces {
+                skew: &kskew,
+                damping: &cq,
+                gyroscopic: &gq,
+            },
+        );
+        let mut fe_stators = spec.stators;
+        if let Some(c) = &correction {
+            for (st, rho) in fe_stators.iter_mut().zip(&c.compliance_m_per_n) {
+                let k = st.stator.stiffness_n_per_m;
+                st.stator.stiffness_n_per_m = k / (1.0 + rho * k);
+            }
+        }
         let nt = gyro_dofs.len();
         let scratch = RefCell::new(Scratch {
             r: vec![0.0; m + 1],
@@ -341,6 +376,8 @@ impl FeTransient {
             gyro_om: vec![0.0; nt],
             gyro_f: vec![0.0; nt],
             gyro_psid: vec![0.0; gyro_psi.len()],
+            spins: vec![(0.0, 0.0, 0.0); unbalances.len()],
+            contact_el: vec![(0.0, 0.0, 0.0); fe_stators.len()],
             mass: MassScratch::new(unbalances.len()),
         });
         Ok(Self {
@@ -361,8 +398,9 @@ impl FeTransient {
             unbalances,
             speed_bearings,
             stator_sites,
-            closed: vec![false; spec.stators.len()],
-            fe_stators: spec.stators,
+            closed: vec![false; fe_stators.len()],
+            fe_stators,
+            correction,
             probe_sites,
             drive: spec.drive,
             drive_phase,

@@ -22,7 +22,10 @@ impl FeTransient {
 
 impl OdeSystem for FeTransient {
     fn dimension(&self) -> usize {
-        self.audit_index() + AUDIT_LEN + usize::from(self.contact_dissipation_index().is_some())
+        self.audit_index()
+            + AUDIT_LEN
+            + usize::from(self.contact_dissipation_index().is_some())
+            + usize::from(self.residual_work_index().is_some())
     }
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
         self.evaluate(t, y, d, None);
@@ -38,8 +41,8 @@ impl OdeSystem for FeTransient {
             g[k] = st.stator.contact_switching(&kin);
             g[ns + k] = kin.r - self.runaway_clearance_multiple * st.stator.clearance_m;
         }
-        for (p, s) in self.probe_sites.iter().enumerate() {
-            let nm = self.node_motion(y, s);
+        for p in 0..np {
+            let nm = self.probe_motion(y, p);
             g[2 * ns + p] = nm.x * nm.xd + nm.y * nm.yd;
             g[2 * ns + np + p] = nm.psid;
         }
@@ -69,7 +72,7 @@ impl Model for FeTransient {
         &self.probes
     }
     fn probe(&self, y: &[f64], probe: usize) -> ProbeState {
-        let nm = self.node_motion(y, &self.probe_sites[probe]);
+        let nm = self.probe_motion(y, probe);
         ProbeState {
             x_m: nm.x,
             y_m: nm.y,
@@ -104,8 +107,15 @@ impl Model for FeTransient {
             }
         }
     }
+    /// The true penetration: with the static correction, the contact law's less the node's
+    /// residual deflection under the normal force, rho F_N.
     fn penetration_m(&self, y: &[f64], stator: usize) -> f64 {
-        self.stator_kinematics(y, stator).r - self.fe_stators[stator].stator.clearance_m
+        let delta =
+            self.stator_kinematics(y, stator).r - self.fe_stators[stator].stator.clearance_m;
+        match &self.correction {
+            Some(c) => delta - c.compliance_m_per_n[stator] * self.normal_force_n(y, stator),
+            None => delta,
+        }
     }
     fn normal_force_n(&self, y: &[f64], stator: usize) -> f64 {
         if !self.closed[stator] {
@@ -167,9 +177,11 @@ impl Model for FeTransient {
         let spin = 0.5 * self.j_total * w * w;
         let kinetic = kinetic_relative + spin;
         let contact = self.contact_dissipation_index().map(|i| y[i]);
+        let residual_work = self.residual_work_index().map(|i| y[i]);
         let residual = kinetic_relative + strain
             - initial_j
-            - (motor_vib - bearing - torsional + cross + friction - contact.unwrap_or(0.0));
+            - (motor_vib - bearing - torsional + cross + friction - contact.unwrap_or(0.0)
+                + residual_work.unwrap_or(0.0));
         // Reported in full: the motor's work, and the initial energy with the rigid spin
         // 1/2 J theta'^2 - integral J theta'' theta' dt it started with.
         let motor = motor_vib + rigid - load;
@@ -182,6 +194,7 @@ impl Model for FeTransient {
             cross.abs(),
             friction.abs(),
             contact.unwrap_or(0.0),
+            residual_work.map_or(0.0, f64::abs),
         ]
         .into_iter()
         .fold(0.0, f64::max);
@@ -200,6 +213,7 @@ impl Model for FeTransient {
             fluid_stiffness_work_j: None,
             external_potential_j: None,
             moving_stator: None,
+            residual_flexibility_work_j: residual_work,
             residual_j: residual,
             vibration_scale_j: vibration_scale,
         }
@@ -235,8 +249,8 @@ impl Model for FeTransient {
         row[2] = rad_s_to_rpm(self.speed_rad_s(y));
         row[3] = motor;
         let mut k = 4;
-        for s in &self.probe_sites {
-            let nm = self.node_motion(y, s);
+        for p in 0..self.probe_sites.len() {
+            let nm = self.probe_motion(y, p);
             row[k..k + 4].copy_from_slice(&[nm.x, nm.y, nm.x.hypot(nm.y), nm.psi]);
             k += 4;
         }
