@@ -270,7 +270,7 @@ fn residual_flexibility_completes_the_kept_modes_to_the_static_compliance() {
         for cutoff in [2_000.0, 10_000.0] {
             let (_, res) = compliance(&basis(cutoff), dof);
             let (kept, res0) = compliance(&basis_without_correction(cutoff), dof);
-            assert_eq!(res0, 0.0);
+            assert!(res0.abs() < f64::MIN_POSITIVE, "{res0:e}");
             println!(
                 "cutoff {cutoff}, dof {dof}: kept {kept:e} + residual {res:e} vs K^-1 {full:e}"
             );

@@ -348,7 +348,7 @@ impl FeTransient {
             matches!(spec.drive, Drive::PrescribedSpeed { .. }),
         )?;
         let unbalance_sites: Vec<Site> = unbalances.iter().map(|u| u.site).collect();
-        let gq = basis::restrict(&g, &keep);
+        let gq = basis::restrict(g, &keep);
         let correction = StaticCorrection::new(
             &basis,
             &unbalance_sites,

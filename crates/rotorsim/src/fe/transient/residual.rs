@@ -78,7 +78,6 @@ fn linear_rows(basis: &super::Basis, site: &Site, forces: &LinearForces) -> Vec<
     per_matrix(forces.skew);
     per_matrix(forces.damping);
     per_matrix(forces.gyroscopic);
-    drop(per_matrix);
     out.into_iter().flatten().collect()
 }
 
