@@ -164,7 +164,6 @@ impl EnergyAudit {
             self.contact_dissipated_j.unwrap_or(0.0),
             self.fluid_stiffness_work_j.unwrap_or(0.0),
             self.moving_stator.map_or(0.0, |s| s.dissipated_j),
-            self.residual_flexibility_work_j.unwrap_or(0.0),
         ]
         .into_iter()
         .map(f64::abs)
