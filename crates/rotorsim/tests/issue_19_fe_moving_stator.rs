@@ -76,6 +76,10 @@ fn pressed_run() -> FeRun {
     solver.rtol = 1e-11;
     solver.output_step_s = 2e-5;
     solver.end_time_s = 0.5;
+    // The closed form below is the two-mass chain of the retained modes and the ring: the
+    // static correction would put the node's residual compliance in series with the contact
+    // (a third spring), so it is off here.
+    solver.static_correction = false;
     let case = FeCase::from_file(&f, "test").expect("valid");
     let mut run = FeRun::from_case(&case).expect("transient");
     run.spec.stators[0].stator.centre_offset_m = Some([-(CLEARANCE + PRELOAD), 0.0]);
@@ -410,7 +414,9 @@ fn the_ring_adds_state_only_when_the_stator_moves() {
     let (fixed, moving) = (build(false), build(true));
     let m = fixed.coordinates();
     use ode::OdeSystem;
-    assert_eq!(fixed.dimension(), 2 * m + 2 + 7);
+    // 7 audit slots and, with the static correction on (the default) and a stator, the
+    // residual-flexibility work.
+    assert_eq!(fixed.dimension(), 2 * m + 2 + 7 + 1);
     assert_eq!(fixed.audit_start(), 2 * m + 2);
     assert_eq!(fixed.stator_state_index(0), None);
     assert_eq!(moving.dimension(), fixed.dimension() + 5);

@@ -13,7 +13,7 @@ impl FeTransient {
     /// for a moving stator its ring's displacement).
     #[inline]
     pub(crate) fn stator_kinematics(&self, y: &[f64], k: usize) -> ContactKinematics {
-        let nm = self.node_motion(y, &self.stator_sites[k]);
+        let nm = self.stator_node_motion(y, k);
         let w = y[self.basis.m + 1];
         let st = &self.fe_stators[k].stator;
         match self.ring_motion(y, k) {
