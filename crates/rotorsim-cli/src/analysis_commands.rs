@@ -1,7 +1,7 @@
 //! `steady`, `bifurcation` and `waterfall`.
 
-use crate::args::{BifurcationArgs, CaseArgs, SteadyArgs, SweepParam};
-use crate::{exit_status, interrupt_flag, load};
+use crate::args::{bad_input, BifurcationArgs, CaseArgs, SteadyArgs, SweepParam};
+use crate::{exit_status, interrupt_flag, load_case};
 use rotorsim::case::Case;
 use rotorsim::simulate::{self, RunControl};
 use std::path::PathBuf;
@@ -32,10 +32,7 @@ fn non_negative(name: &str, v: f64) -> Result<(), ExitCode> {
 
 /// Loads the case of `a`, or prints the error and returns the exit status.
 fn load_for_analysis(a: &CaseArgs) -> Result<Case, ExitCode> {
-    load(a.case.as_ref(), a.paper_case.as_deref(), &a.sets).map_err(|e| {
-        eprintln!("error: {e}");
-        ExitCode::from(2)
-    })
+    load_case(a).map_err(bad_input)
 }
 
 fn positive(name: &str, v: f64) -> Result<(), ExitCode> {

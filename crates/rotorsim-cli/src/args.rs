@@ -1,11 +1,15 @@
 //! Command-line arguments shared by several subcommands.
 
-use std::path::PathBuf;
+use anyhow::Context;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
 
 /// Which case, and overrides.
 #[derive(clap::Args, Default, Clone)]
 pub(crate) struct CaseArgs {
-    /// Case file (TOML). Without it, the built-in default (fig9) is used.
+    /// Case file (TOML): the paper's 4-DOF rotor, or a finite-element rotor where the command
+    /// takes one (`run`, `campbell`, `unbalance-response`, `critical-speeds`). Without it, the
+    /// built-in default (fig9) is used.
     pub(crate) case: Option<PathBuf>,
     /// A built-in case by name (see `rotorsim cases`).
     #[arg(long, conflicts_with = "case")]
@@ -13,9 +17,48 @@ pub(crate) struct CaseArgs {
     /// Override a field: dotted key into the case schema, TOML value (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub(crate) sets: Vec<String>,
-    /// Output directory (default: out/<case name>-<analysis>).
+    /// Output directory (default: out/<case name> for `run`, out/<case name>-<analysis>
+    /// for an analysis).
     #[arg(short = 'o', long)]
     pub(crate) out: Option<PathBuf>,
+}
+
+impl CaseArgs {
+    /// The case file when it holds a finite-element rotor.
+    pub(crate) fn finite_element_file(&self) -> Option<&Path> {
+        self.case.as_deref().filter(|p| is_finite_element_file(p))
+    }
+}
+
+/// Whether `path` is a readable case file with `model = "finite-element"`.
+pub(crate) fn is_finite_element_file(path: &Path) -> bool {
+    rotorsim::case::read_case_text(path)
+        .is_ok_and(|text| rotorsim::case::is_finite_element_text(&text))
+}
+
+/// The output directory of an analysis, created: `out`, or out/<name>-<analysis>.
+pub(crate) fn analysis_dir(
+    out: Option<&Path>,
+    name: &str,
+    analysis: &str,
+) -> anyhow::Result<PathBuf> {
+    let dir = out.map_or_else(
+        || PathBuf::from("out").join(format!("{name}-{analysis}")),
+        Path::to_path_buf,
+    );
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    Ok(dir)
+}
+
+/// Writes `text` to `path` under a temporary name, renamed when complete.
+pub(crate) fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
+    Ok(rotorsim::output::write_atomic(path, text.as_bytes())?)
+}
+
+/// Bad input from the command line or a case file: the message on stderr, exit status 2.
+pub(crate) fn bad_input(msg: impl std::fmt::Display) -> ExitCode {
+    eprintln!("error: {msg}");
+    ExitCode::from(2)
 }
 
 #[derive(clap::Args)]
@@ -89,17 +132,8 @@ pub(crate) enum SweepParam {
 
 #[derive(clap::Args, Default)]
 pub(crate) struct RunArgs {
-    /// Case file (TOML). Without it, the built-in default (fig9) runs.
-    pub(crate) case: Option<PathBuf>,
-    /// Run a built-in case by name (see `rotorsim cases`).
-    #[arg(long, conflicts_with = "case")]
-    pub(crate) paper_case: Option<String>,
-    /// Output directory (default: out/<case name>).
-    #[arg(short = 'o', long)]
-    pub(crate) out: Option<PathBuf>,
-    /// Override a field: dotted key into the case schema, TOML value (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub(crate) sets: Vec<String>,
+    #[command(flatten)]
+    pub(crate) case: CaseArgs,
     /// No progress bar, no summary on stdout.
     #[arg(short, long)]
     pub(crate) quiet: bool,

@@ -1,6 +1,6 @@
 //! `modes` and `static`: linear analyses of finite-element rotors.
 
-use anyhow::Context;
+use crate::args::{analysis_dir, bad_input, write_atomic};
 use rotorsim::case::{self, CaseError, FeCase};
 use rotorsim::fe::{self, FeRotor, ModalResults, Mode};
 use rotorsim::units::rpm_to_rad_s;
@@ -38,49 +38,25 @@ pub(crate) struct ModesArgs {
 pub(crate) fn load_fe(path: &Path, sets: &[String]) -> Result<FeCase, CaseError> {
     let source = path.display().to_string();
     let text = case::read_case_text(path)?;
-    if !case::is_finite_element_text(&text) {
-        return Err(CaseError::Invalid {
-            file: source,
-            field: "model".into(),
-            value: "not \"finite-element\"".into(),
-            allowed: "this analysis needs a finite-element rotor (model = \"finite-element\"); see examples/rotors/".into(),
-        });
-    }
-    let file = case::parse_fe_case_text(&text, &source)?;
+    let file = case::parse_finite_element_case_text(&text, &source)?;
     let file = case::apply_fe_overrides(&file, sets, &source)?;
     FeCase::from_file(&file, &source)
 }
 
 fn out_dir(args: &FeCaseArgs, name: &str, analysis: &str) -> anyhow::Result<PathBuf> {
-    let dir = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}-{analysis}")));
-    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    Ok(dir)
-}
-
-/// Writes `text` under a temporary name and renames it when complete.
-fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("renaming to {}", path.display()))
+    analysis_dir(args.out.as_deref(), name, analysis)
 }
 
 pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
     if !(args.speed_rpm.is_finite() && args.speed_rpm >= 0.0) {
-        eprintln!(
-            "error: --speed-rpm = {}: must be a finite speed >= 0 (rpm)",
+        return Ok(bad_input(format!(
+            "--speed-rpm = {}: must be a finite speed >= 0 (rpm)",
             args.speed_rpm
-        );
-        return Ok(ExitCode::from(2));
+        )));
     }
     let case = match load_fe(&args.case.case, &args.case.sets) {
         Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
+        Err(e) => return Ok(bad_input(e)),
     };
     let rotor = FeRotor::new(case.rotor.clone());
     let res = fe::modes(&rotor, rpm_to_rad_s(args.speed_rpm))?;
@@ -232,18 +208,12 @@ fn plot_mode(dir: &Path, k: usize, m: &Mode) -> anyhow::Result<()> {
 pub(crate) fn static_deflection(args: FeCaseArgs) -> anyhow::Result<ExitCode> {
     let case = match load_fe(&args.case, &args.sets) {
         Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
+        Err(e) => return Ok(bad_input(e)),
     };
     let rotor = FeRotor::new(case.rotor.clone());
     let res = match fe::static_deflection(&rotor) {
         Ok(r) => r,
-        Err(e) => {
-            eprintln!("error: {}: {e}", case.source);
-            return Ok(ExitCode::from(2));
-        }
+        Err(e) => return Ok(bad_input(format!("{}: {e}", case.source))),
     };
     let dir = out_dir(&args, &case.name, "static")?;
     let json =

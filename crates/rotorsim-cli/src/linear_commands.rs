@@ -1,9 +1,10 @@
 //! `campbell`, `unbalance-response` and `critical-speeds`: linear analyses of finite-element
 //! rotors and of the paper's 4-DOF rotor linearised about steady rotation.
 
+use crate::args::{analysis_dir, bad_input, write_atomic, CaseArgs};
 use crate::fe_commands::load_fe;
-use anyhow::Context;
-use rotorsim::case;
+use crate::load_case;
+use rotorsim::case::CaseError;
 use rotorsim::fe::FeRotor;
 use rotorsim::linear::{self, Campbell, LinearRotor, PaperLinear};
 use rotorsim::units::{rad_s_to_rpm, rpm_to_rad_s};
@@ -11,26 +12,10 @@ use rotorsim_report::{render_line_chart, LineChart, Series};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// A finite-element or 4-DOF case.
-#[derive(clap::Args)]
-pub(crate) struct LinearCaseArgs {
-    /// Case file (TOML): a finite-element rotor or the paper's 4-DOF rotor.
-    pub(crate) case: Option<PathBuf>,
-    /// A built-in 4-DOF case instead of a file (`rotorsim cases`).
-    #[arg(long)]
-    pub(crate) paper_case: Option<String>,
-    /// Override a field (repeatable): dotted key, TOML value.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub(crate) sets: Vec<String>,
-    /// Output directory (default: out/<case name>-<analysis>).
-    #[arg(short = 'o', long)]
-    pub(crate) out: Option<PathBuf>,
-}
-
 #[derive(clap::Args)]
 pub(crate) struct CampbellArgs {
     #[command(flatten)]
-    pub(crate) case: LinearCaseArgs,
+    pub(crate) case: CaseArgs,
     /// Highest speed (rpm).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) to_rpm: f64,
@@ -53,7 +38,7 @@ pub(crate) struct CampbellArgs {
 #[derive(clap::Args)]
 pub(crate) struct UnbalanceArgs {
     #[command(flatten)]
-    pub(crate) case: LinearCaseArgs,
+    pub(crate) case: CaseArgs,
     /// Highest speed (rpm).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) to_rpm: f64,
@@ -71,7 +56,7 @@ pub(crate) struct UnbalanceArgs {
 #[derive(clap::Args)]
 pub(crate) struct CriticalArgs {
     #[command(flatten)]
-    pub(crate) case: LinearCaseArgs,
+    pub(crate) case: CaseArgs,
     /// Critical speeds per stiffness.
     #[arg(long, default_value_t = 4)]
     pub(crate) count: usize,
@@ -92,37 +77,21 @@ impl Loaded {
 }
 
 /// The case as a linear rotor and its name, or the message of a bad case.
-fn load(args: &LinearCaseArgs) -> Result<(Loaded, String), String> {
-    if let Some(path) = &args.case {
-        let text = case::read_case_text(path).map_err(|e| e.to_string())?;
-        if case::is_finite_element_text(&text) {
-            let c = load_fe(path, &args.sets).map_err(|e| e.to_string())?;
-            return Ok((Loaded::Fe(FeRotor::new(c.rotor)), c.name));
-        }
+fn load(args: &CaseArgs) -> Result<(Loaded, String), CaseError> {
+    if let Some(path) = args.finite_element_file() {
+        let c = load_fe(path, &args.sets)?;
+        return Ok((Loaded::Fe(FeRotor::new(c.rotor)), c.name));
     }
-    let c = crate::load(args.case.as_ref(), args.paper_case.as_deref(), &args.sets)
-        .map_err(|e| e.to_string())?;
+    let c = load_case(args)?;
     Ok((Loaded::Paper(PaperLinear::new(&c.eom)), c.name))
 }
 
-fn out_dir(args: &LinearCaseArgs, name: &str, analysis: &str) -> anyhow::Result<PathBuf> {
-    let dir = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}-{analysis}")));
-    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    Ok(dir)
-}
-
-fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("renaming to {}", path.display()))
+fn out_dir(args: &CaseArgs, name: &str, analysis: &str) -> anyhow::Result<PathBuf> {
+    analysis_dir(args.out.as_deref(), name, analysis)
 }
 
 fn bad(msg: impl std::fmt::Display) -> anyhow::Result<ExitCode> {
-    eprintln!("error: {msg}");
-    Ok(ExitCode::from(2))
+    Ok(bad_input(msg))
 }
 
 const COLORS: [(u8, u8, u8); 8] = [

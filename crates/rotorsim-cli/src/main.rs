@@ -8,6 +8,7 @@ mod fe_run_command;
 mod linear_commands;
 mod progress;
 mod run_commands;
+mod run_summary;
 mod sweep_commands;
 
 use args::{BifurcationArgs, CaseArgs, PlotArgs, RunArgs, SteadyArgs};
@@ -185,6 +186,11 @@ pub(crate) fn interrupt_flag() -> &'static AtomicBool {
         );
     }
     &FLAG
+}
+
+/// Loads the 4-DOF case of the case arguments (a file, a built-in or the default).
+pub(crate) fn load_case(args: &CaseArgs) -> Result<Case, CaseError> {
+    load(args.case.as_ref(), args.paper_case.as_deref(), &args.sets)
 }
 
 /// Loads the case named by the arguments, applies overrides and validates it.

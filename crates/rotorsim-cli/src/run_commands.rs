@@ -1,7 +1,8 @@
 //! `run`, `check`, `paper`, `verify` and `plot`.
 
-use crate::args::{PlotArgs, RunArgs};
-use crate::{interrupt_flag, load, progress};
+use crate::args::{bad_input, is_finite_element_file, PlotArgs, RunArgs};
+use crate::run_summary::{print_summary, SummaryModel};
+use crate::{interrupt_flag, load, load_case, progress};
 use anyhow::Context;
 use rotorsim::output::{prepare_dir, FileSink};
 use rotorsim::simulate::{self, RunControl};
@@ -9,69 +10,75 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 pub(crate) fn check(path: &PathBuf, sets: &[String]) -> anyhow::Result<ExitCode> {
-    if let Ok(text) = rotorsim::case::read_case_text(path) {
-        if rotorsim::case::is_finite_element_text(&text) {
-            return Ok(match crate::fe_run_command::load_fe_run(path, sets) {
-                Ok(case) => {
-                    println!("{}: case `{}` is valid", path.display(), case.case.name);
-                    ExitCode::SUCCESS
-                }
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    ExitCode::from(2)
-                }
-            });
-        }
-    }
-    match load(Some(path), None, sets) {
-        Ok(case) => {
+    let name = if is_finite_element_file(path) {
+        crate::fe_run_command::load_fe_run(path, sets).map(|run| run.case.name)
+    } else {
+        load(Some(path), None, sets).map(|case| {
             for w in &case.warnings {
                 eprintln!("warning: {w}");
             }
-            println!("{}: case `{}` is valid", path.display(), case.name);
-            Ok(ExitCode::SUCCESS)
+            case.name
+        })
+    };
+    Ok(match name {
+        Ok(name) => {
+            println!("{}: case `{name}` is valid", path.display());
+            ExitCode::SUCCESS
         }
-        Err(e) => {
-            eprintln!("error: {e}");
-            Ok(ExitCode::from(2))
-        }
+        Err(e) => bad_input(e),
+    })
+}
+
+/// `--max-wall-s`, when given, must be a finite time > 0.
+pub(crate) fn check_max_wall(max_wall_s: Option<f64>) -> Result<(), String> {
+    match max_wall_s {
+        Some(m) if !(m.is_finite() && m > 0.0) => Err(format!(
+            "--max-wall-s = {m}: must be a finite number of seconds > 0"
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// The run's output directory: `--out`, or out/<case name>.
+pub(crate) fn run_dir(args: &RunArgs, name: &str) -> PathBuf {
+    args.case
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(name))
+}
+
+/// Makes `dir` ready for the results of case `name`; `Some(exit status)` when it holds
+/// another case's results and `force` is not given.
+pub(crate) fn prepare_run_dir(
+    dir: &std::path::Path,
+    name: &str,
+    force: bool,
+) -> anyhow::Result<Option<ExitCode>> {
+    match prepare_dir(dir, name, force) {
+        Ok(()) => Ok(None),
+        Err(e @ rotorsim::output::OutputError::OtherCase { .. }) => Ok(Some(bad_input(e))),
+        Err(e) => Err(e.into()),
     }
 }
 
 pub(crate) fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
-    if let Some(path) = args.case.clone() {
-        let fe = rotorsim::case::read_case_text(&path)
-            .is_ok_and(|text| rotorsim::case::is_finite_element_text(&text));
-        if fe {
-            return crate::fe_run_command::run_fe(args, path);
-        }
+    if let Some(path) = args.case.finite_element_file() {
+        let path = path.to_path_buf();
+        return crate::fe_run_command::run_fe(args, path);
     }
-    let case = match load(args.case.as_ref(), args.paper_case.as_deref(), &args.sets) {
+    let case = match load_case(&args.case) {
         Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
+        Err(e) => return Ok(bad_input(e)),
     };
-    if let Some(m) = args.max_wall_s {
-        if !(m.is_finite() && m > 0.0) {
-            eprintln!("error: --max-wall-s = {m}: must be a finite number of seconds > 0");
-            return Ok(ExitCode::from(2));
-        }
+    if let Err(e) = check_max_wall(args.max_wall_s) {
+        return Ok(bad_input(e));
     }
     for w in &case.warnings {
         eprintln!("warning: {w}");
     }
-    let dir = args
-        .out
-        .unwrap_or_else(|| PathBuf::from("out").join(&case.name));
-    match prepare_dir(&dir, &case.name, args.force) {
-        Ok(()) => {}
-        Err(e @ rotorsim::output::OutputError::OtherCase { .. }) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
-        Err(e) => return Err(e.into()),
+    let dir = run_dir(&args, &case.name);
+    if let Some(code) = prepare_run_dir(&dir, &case.name, args.force)? {
+        return Ok(code);
     }
     let mut sink = FileSink::create(&dir)?;
     let mut bar = progress::Bar::new(args.quiet, case.solver.end_time_s);
@@ -96,52 +103,9 @@ pub(crate) fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     sink.finish(&result.summary, &case_toml)?;
     let s = &result.summary;
     if !args.quiet {
-        use rotorsim::units::{fixed, sci};
-        println!("case      {}", s.case);
-        println!("outcome   {}", s.outcome_description);
-        println!(
-            "R_max     {} m at t = {} s ({} rpm)",
-            sci(s.r_max_m, 4),
-            fixed(s.t_at_r_max_s, 4),
-            fixed(s.speed_at_r_max_rpm, 1)
-        );
-        if s.contact_count == 0 {
-            println!("contacts  0");
-        } else {
-            println!(
-                "contacts  {} ({} s in contact)",
-                s.contact_count,
-                sci(s.contact_time_s, 4)
-            );
-        }
         // The lateral model has no torsional degree of freedom: no psi to report.
         let torsion = case.eom.params.kind != rotorsim::model::ModelKind::Lateral;
-        if torsion {
-            println!("psi_max   {} rad", sci(s.psi_max_abs_rad, 4));
-        } else {
-            println!("psi_max   none (the lateral model has no torsion)");
-        }
-        println!(
-            "speed     {} rpm at t = {} s",
-            fixed(s.final_speed_rpm, 1),
-            fixed(s.stop_time_s, 4)
-        );
-        println!(
-            "energy    motor work {} J, residual {} J",
-            sci(s.energy.motor_work_j, 6),
-            sci(s.energy.residual_j, 3)
-        );
-        println!(
-            "solver    {} rtol {}: {} steps, {} rejected, {} rhs calls, {} events, {} s",
-            s.solver.method,
-            sci(s.solver.rtol, 0),
-            s.solver.steps,
-            s.solver.rejected,
-            s.solver.rhs_calls,
-            s.solver.events,
-            fixed(s.wall_time_s, 3)
-        );
-        println!("results   {}", dir.display());
+        print_summary(s, &SummaryModel::Paper { torsion }, &dir);
     }
     if args.plot {
         plot_after_run(&dir, Some(dense), args.quiet)?;

@@ -66,6 +66,18 @@ pub(crate) fn toml_value(v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     )))
 }
 
+/// The keyword arguments of `with_` as `--set` strings: `key=<TOML value>`.
+pub(crate) fn override_strings(changes: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
+    let mut sets = Vec::new();
+    if let Some(d) = changes {
+        for (k, v) in d.iter() {
+            let key: String = k.extract()?;
+            sets.push(format!("{key}={}", toml_value(&v)?));
+        }
+    }
+    Ok(sets)
+}
+
 #[pymethods]
 impl Case {
     /// The built-in default case (the paper's Fig. 9, Table 1 data).
@@ -110,13 +122,7 @@ impl Case {
     /// `case.with_(**{"stator.clearance_m": 1.5e-5, "solver.method": "dopri5"})`.
     #[pyo3(signature = (**changes))]
     fn with_(&self, changes: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut sets = Vec::new();
-        if let Some(d) = changes {
-            for (k, v) in d.iter() {
-                let key: String = k.extract()?;
-                sets.push(format!("{key}={}", toml_value(&v)?));
-            }
-        }
+        let sets = override_strings(changes)?;
         let source = self.inner.source.as_str();
         let file =
             rcase::apply_overrides(&self.inner.file, &sets, source).map_err(|e| case_error(&e))?;

@@ -1,7 +1,7 @@
 //! `rotorsim.FeCase` and `modes`: finite-element rotors (`model = "finite-element"`) and
 //! their damped modes at a speed, as `rotorsim modes`.
 
-use crate::case::{case_error, toml_value};
+use crate::case::{case_error, override_strings};
 use crate::interrupt::interruptible;
 use numpy::IntoPyArray;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -30,15 +30,7 @@ fn validated(file: &FeCaseFile, source: &str) -> PyResult<FeCase> {
 }
 
 fn from_text(text: &str, source: &str) -> PyResult<FeCase> {
-    if !rcase::is_finite_element_text(text) {
-        return Err(case_error(&rcase::CaseError::Invalid {
-            file: source.into(),
-            field: "model".into(),
-            value: "not \"finite-element\"".into(),
-            allowed: "this analysis needs a finite-element rotor (model = \"finite-element\"); see examples/rotors/".into(),
-        }));
-    }
-    let file = rcase::parse_fe_case_text(text, source).map_err(|e| case_error(&e))?;
+    let file = rcase::parse_finite_element_case_text(text, source).map_err(|e| case_error(&e))?;
     validated(&file, source)
 }
 
@@ -61,13 +53,7 @@ impl FeCase {
     /// A validated copy with dotted keys set, as `--set key=value` (`disk[1].width_m`).
     #[pyo3(signature = (**changes))]
     fn with_(&self, changes: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut sets = Vec::new();
-        if let Some(d) = changes {
-            for (k, v) in d.iter() {
-                let key: String = k.extract()?;
-                sets.push(format!("{key}={}", toml_value(&v)?));
-            }
-        }
+        let sets = override_strings(changes)?;
         let source = self.inner.source.as_str();
         let file = rcase::apply_fe_overrides(&self.inner.file, &sets, source)
             .map_err(|e| case_error(&e))?;

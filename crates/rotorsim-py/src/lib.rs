@@ -32,6 +32,22 @@ pyo3::create_exception!(
      last good state."
 );
 
+/// `all()` on a pool of `workers` threads, or on rayon's global pool (all cores) when None;
+/// the message of a pool that cannot be built.
+pub(crate) fn on_workers<T: Send>(
+    workers: Option<usize>,
+    all: impl FnOnce() -> T + Send,
+) -> Result<T, String> {
+    match workers {
+        None => Ok(all()),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map(|pool| pool.install(all))
+            .map_err(|e| e.to_string()),
+    }
+}
+
 /// The native part of the `rotorsim` package. Use `import rotorsim`, not this module.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {

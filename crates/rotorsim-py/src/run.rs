@@ -144,14 +144,7 @@ pub fn run_many(
                 .map(|c| record(c, keep_series, max_wall_s, flag))
                 .collect()
         };
-        match workers {
-            None => Ok(all()),
-            Some(n) => rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map(|pool| pool.install(all))
-                .map_err(|e| e.to_string()),
-        }
+        crate::on_workers(workers, all)
     })?;
     let done = done.map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
     done.into_iter().map(|r| to_python(py, r)).collect()

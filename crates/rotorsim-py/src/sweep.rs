@@ -209,14 +209,7 @@ pub fn run_points(
                 .map(|&i| rsweep::run_point(inner, i, None, Some(flag)))
                 .collect()
         };
-        match workers {
-            None => Ok(all()),
-            Some(n) => rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map(|pool| pool.install(all))
-                .map_err(|e| e.to_string()),
-        }
+        crate::on_workers(workers, all)
     })?;
     let done = done.map_err(PyRuntimeError::new_err)?;
     done.into_iter()

@@ -1,4 +1,8 @@
-"""Type stubs of the native module `rotorsim._native` (Rust, pyo3). Use `import rotorsim`."""
+"""Type stubs of the native module `rotorsim._native` (Rust, pyo3). Use `import rotorsim`.
+
+The docstrings are the first paragraphs of the Rust doc comments (the runtime `__doc__`),
+which are their one source: tests/test_stub_docs.py fails when the two differ.
+"""
 
 from os import PathLike
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
@@ -8,55 +12,58 @@ import numpy as np
 VERSION: str
 
 class CaseError(ValueError):
-    """A case that cannot be run; the message is the CLI's (file, field, value, what is allowed)."""
+    """A case that cannot be run: unknown or misspelt field, wrong type, value out of range. The
+    message is the CLI's: the file, the field, the value and what is allowed."""
 
 class SolverError(RuntimeError):
-    """A run that ended as a fault (solver failure, wall-clock limit); ``result`` holds the partial result."""
+    """A run that ended as a fault (solver failure or wall-clock limit). The message is the outcome
+    description of summary.json; `err.result` holds everything computed up to the last good
+    state."""
 
     result: Any
 
 class Case:
-    """A validated rotorsim case (the TOML schema of ``rotorsim case --print-default``); immutable."""
+    """A validated rotorsim case (the TOML schema of `rotorsim case --print-default`)."""
 
     @staticmethod
     def default() -> "Case":
         """The built-in default case (the paper's Fig. 9, Table 1 data)."""
     @staticmethod
     def paper(name: str) -> "Case":
-        """The paper's built-in case ``name`` (see ``rotorsim.paper_cases()``)."""
+        """The paper's built-in case `name` (see `rotorsim.paper_cases()`)."""
     @staticmethod
     def from_toml(path: Union[str, "PathLike[str]"]) -> "Case":
-        """Reads and validates the case file at ``path`` (TOML)."""
+        """Reads and validates the case file at `path` (TOML)."""
     @staticmethod
     def from_toml_text(text: str, source: str = "case text") -> "Case":
-        """Parses and validates case-file text; ``source`` names it in messages."""
+        """Parses and validates case-file text; `source` names it in messages."""
     def with_(self, **changes: Any) -> "Case":
-        """A validated copy with dotted keys set, as ``--set key=value``:
-        ``case.with_(**{"stator.clearance_m": 1.5e-5})``."""
+        """A validated copy with dotted keys of the schema set, as `--set key=value` does:
+        `case.with_(**{"stator.clearance_m": 1.5e-5, "solver.method": "dopri5"})`."""
     def to_toml(self) -> str:
-        """The case as TOML, as the CLI writes ``case.toml``."""
+        """The case as TOML, as the CLI writes it to `case.toml` (overrides included)."""
     @property
     def name(self) -> str:
         """The case name."""
     @property
     def source(self) -> str:
-        """Where the case came from, as messages name it."""
+        """Where the case came from (file name, `built-in case ...`), as messages name it."""
     @property
     def warnings(self) -> List[str]:
-        """Legal but suspicious choices in the case, in words."""
+        """Legal but suspicious choices in the case, in words (the CLI prints them as warnings)."""
     def __eq__(self, other: object) -> bool: ...
 
 class FeCase:
-    """A validated finite-element rotor case (``model = "finite-element"``); immutable."""
+    """A validated finite-element rotor case (`model = "finite-element"`; see examples/rotors/)."""
 
     @staticmethod
     def from_toml(path: Union[str, "PathLike[str]"]) -> "FeCase":
-        """Reads and validates the finite-element case file at ``path`` (TOML)."""
+        """Reads and validates the finite-element case file at `path` (TOML)."""
     @staticmethod
     def from_toml_text(text: str, source: str = "case text") -> "FeCase":
-        """Parses and validates finite-element case text."""
+        """Parses and validates finite-element case text; `source` names it in messages."""
     def with_(self, **changes: Any) -> "FeCase":
-        """A validated copy with dotted keys set, as ``--set`` (``disk[1].width_m``)."""
+        """A validated copy with dotted keys set, as `--set key=value` (`disk[1].width_m`)."""
     def to_toml(self) -> str:
         """The case as TOML."""
     @property
@@ -64,7 +71,7 @@ class FeCase:
         """The case name."""
     @property
     def source(self) -> str:
-        """Where the case came from."""
+        """Where the case came from, as messages name it."""
 
 RawRun = Tuple[List[str], List[np.ndarray], str, Dict[str, Any]]
 
@@ -72,7 +79,8 @@ def paper_case_names() -> List[Tuple[str, str]]:
     """Names and one-line descriptions of the paper's built-in cases."""
 
 def run(case: Case, *, max_wall_s: Optional[float] = None) -> RawRun:
-    """Runs ``case``: (column names, one array per column, summary.json text, contacts)."""
+    """Runs `case` (GIL released; Ctrl-C raises KeyboardInterrupt). Returns the column names, one
+    numpy array per column, the summary as summary.json text and the contacts."""
 
 def run_many(
     cases: Sequence[Case],
@@ -81,7 +89,8 @@ def run_many(
     workers: Optional[int] = None,
     max_wall_s: Optional[float] = None,
 ) -> List[RawRun]:
-    """Runs ``cases`` in parallel, results in order (series empty without ``keep_series``)."""
+    """Runs `cases` on `workers` threads (all cores when None), results in the order given;
+    `keep_series=False` keeps only the summaries and contacts."""
 
 def steady(
     case: Case,
@@ -92,7 +101,9 @@ def steady(
     section_rad: float = 0.0,
     lyapunov: bool = False,
 ) -> Tuple[str, Dict[str, np.ndarray]]:
-    """A constant-speed run: (steady.json text, arrays of the record and the full spectrum)."""
+    """A constant-speed run of `case` (as `rotorsim steady`): returns the result as JSON text
+    (summary, Poincare points, orders, classification, Lyapunov exponent) and a dict of arrays (the
+    recorded samples t_s, x_m, y_m, psi_rad, and the full spectrum)."""
 
 def bifurcation(
     case: Case,
@@ -106,40 +117,51 @@ def bifurcation(
     lyapunov: bool = False,
     continuation: bool = False,
 ) -> str:
-    """A bifurcation sweep over ``param``: bifurcation.json's points as JSON text."""
+    """A bifurcation sweep of `case` over `param` (speed, clearance or friction), one steady run per
+    value, in parallel (or, with `continuation`, in order from the previous final state). Returns
+    the points as JSON text."""
 
 def modes(case: FeCase, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray]]:
-    """Damped modes at ``speed_rpm``: (modes.json text, per-mode arrays)."""
+    """The damped modes of `case` at `speed_rpm`: modes.json's content as JSON text (the same keys
+    as `rotorsim modes` writes) and a dict of per-mode arrays."""
 
 class Sweep:
-    """A checked sweep file (the schema of ``rotorsim sweep``): runs numbered from 0."""
+    """A checked sweep file: a base case and the keys to vary (grids, zipped groups, Monte Carlo
+    draws), numbered runs from 0 as `rotorsim sweep` numbers them."""
 
     @staticmethod
     def from_toml(path: Union[str, "PathLike[str]"]) -> "Sweep":
-        """Reads and checks the sweep file at ``path`` (a relative ``base.case`` is relative to it)."""
+        """Reads and checks the sweep file at `path` (a relative `base.case` is relative to it)."""
     @staticmethod
     def from_toml_text(text: str, path: Union[str, "PathLike[str]"] = "sweep text") -> "Sweep":
-        """Checks sweep-file text; ``path`` names it and anchors a relative ``base.case``."""
+        """Checks sweep-file text; `path` names it in messages and anchors a relative `base.case`
+        path (the current directory by default)."""
     def __len__(self) -> int: ...
     @property
     def columns(self) -> List[Tuple[str, str]]:
-        """The table's columns as (name, kind), kind one of "int", "float", "text", "bool"."""
+        """The table's columns as (name, kind), kind one of "int", "float", "text", "bool":
+        `run_id`, the varied keys, `outcome`, `message`, then the summary's scalars."""
     @property
     def parameters(self) -> List[str]:
         """The varied keys, in column order."""
     @property
     def wall_clock_columns(self) -> List[str]:
-        """Columns that measure the machine, not the physics."""
+        """Columns that measure the machine, not the physics (they differ between reruns)."""
     @property
     def hash(self) -> str:
-        """The hash of the sweep file and its base case file."""
+        """The hash of the sweep file (and its base case file), as the CLI's manifest keeps it."""
     def values(self, run_id: int) -> List[Any]:
-        """The varied values of run ``run_id``."""
+        """The varied values of run `run_id`, in parameter order (random draws depend on the seed
+        and the run id only)."""
     def point(self, run_id: int) -> str:
-        """Run ``run_id`` as self-contained TOML text, for ``run_point`` in any process."""
+        """Run `run_id` as a self-contained point (TOML text: its base case, overrides and values),
+        for `run_point` in any process."""
 
 def run_point(point: str) -> List[Any]:
-    """Runs one point (``Sweep.point``): its row of the sweep table, cells in column order."""
+    """Runs one point (the TOML of `Sweep.point`) and returns its row of the sweep table, cells in
+    column order (None where the CLI's table is empty). A point that fails (an invalid case, a
+    solver failure) is a row with its outcome; only text that is no point raises."""
 
 def run_points(sweep: Sweep, run_ids: Sequence[int], *, workers: Optional[int] = None) -> List[List[Any]]:
-    """Runs points of ``sweep`` on ``workers`` threads, rows in the order of ``run_ids``."""
+    """Runs the points `run_ids` of `sweep` on `workers` threads (all cores when None), rows in the
+    order given, as `rotorsim sweep` runs them."""

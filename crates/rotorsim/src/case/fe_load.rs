@@ -39,6 +39,20 @@ pub fn parse_fe_case_text(text: &str, file: &str) -> Result<FeCaseFile, CaseErro
     })
 }
 
+/// Parses case text that must be a finite-element rotor: text of the 4-DOF schema is an
+/// error naming `model`. `file` names the text in messages.
+pub fn parse_finite_element_case_text(text: &str, file: &str) -> Result<FeCaseFile, CaseError> {
+    if !is_finite_element_text(text) {
+        return Err(CaseError::Invalid {
+            file: file.into(),
+            field: "model".into(),
+            value: "not \"finite-element\"".into(),
+            allowed: "this analysis needs a finite-element rotor (model = \"finite-element\"); see examples/rotors/".into(),
+        });
+    }
+    parse_fe_case_text(text, file)
+}
+
 /// Reads a case file of either schema, choosing by its `model`.
 pub fn load_any_case_file(path: &std::path::Path) -> Result<AnyCaseFile, CaseError> {
     let file = path.display().to_string();

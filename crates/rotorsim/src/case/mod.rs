@@ -16,7 +16,7 @@ mod validate_options;
 pub use error::CaseError;
 pub use fe_load::{
     apply_fe_overrides, is_finite_element_text, load_any_case_file, parse_fe_case_text,
-    AnyCaseFile, FINITE_ELEMENT_MODEL,
+    parse_finite_element_case_text, AnyCaseFile, FINITE_ELEMENT_MODEL,
 };
 pub use fe_run::FeRun;
 pub use fe_schema::{
