@@ -1,10 +1,12 @@
 //! `rotorsim.Case`: a validated case, immutable; `with_` returns a modified copy.
 
+use crate::interrupt::interruptible;
 use crate::CaseError;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use rotorsim::case::{self as rcase, CaseFile};
+use std::sync::atomic::AtomicBool;
 
 /// The CLI's message of a case error, as `rotorsim.CaseError`.
 pub fn case_error(e: &rcase::CaseError) -> PyErr {
@@ -86,20 +88,22 @@ impl Case {
         Self::validated(&CaseFile::default(), "built-in default case")
     }
 
-    /// The paper's built-in case `name` (see `rotorsim.paper_cases()`).
+    /// The built-in case `name`, any that `rotorsim run --paper-case` takes (see
+    /// `rotorsim.paper_cases()`). A `-scaled` variant runs its no-rub case first (well under
+    /// a second) and takes its clearance from that run's R_max, as the CLI does.
     #[staticmethod]
-    fn paper(name: &str) -> PyResult<Self> {
-        match rcase::paper_case(name) {
+    fn paper(py: Python<'_>, name: &str) -> PyResult<Self> {
+        let flag = AtomicBool::new(false);
+        let file = interruptible(py, &flag, |_| rotorsim::simulate::builtin_case(name))?
+            .map_err(|e| case_error(&e))?;
+        match file {
             Some(f) => Self::validated(&f, &format!("built-in case {name}")),
-            None => {
-                let names: Vec<&str> = rcase::PAPER_CASES.iter().map(|c| c.0).collect();
-                Err(case_error(&rcase::CaseError::Invalid {
-                    file: "Case.paper".into(),
-                    field: "name".into(),
-                    value: name.into(),
-                    allowed: format!("one of {}", names.join(", ")),
-                }))
-            }
+            None => Err(case_error(&rcase::CaseError::Invalid {
+                file: "Case.paper".into(),
+                field: "name".into(),
+                value: name.into(),
+                allowed: format!("one of {}", rcase::builtin_case_names()),
+            })),
         }
     }
 
@@ -167,8 +171,9 @@ impl Case {
     }
 }
 
-/// Names and one-line descriptions of the paper's built-in cases.
+/// Names and one-line descriptions of every built-in case, in the order of `rotorsim cases`:
+/// the paper's seven, `fig4-drive` and the `-scaled` variants.
 #[pyfunction]
-pub fn paper_case_names() -> Vec<(&'static str, &'static str)> {
-    rcase::PAPER_CASES.to_vec()
+pub fn builtin_case_names() -> Vec<(String, String)> {
+    rcase::builtin_cases()
 }

@@ -58,7 +58,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<case::Case>()?;
     m.add_class::<fe::FeCase>()?;
     m.add_class::<sweep::Sweep>()?;
-    m.add_function(wrap_pyfunction!(case::paper_case_names, m)?)?;
+    m.add_function(wrap_pyfunction!(case::builtin_case_names, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_many, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::run_point, m)?)?;

@@ -95,3 +95,34 @@ def test_steady_equals_the_cli_steady_json(cli, tmp_path):
     for d in (expected, got.data):
         d["summary"] = without_wall_clock(d["summary"])
     assert got.data == expected
+
+
+def _cli_builtin_cases(cli):
+    """`rotorsim cases` as name -> description (the name padded to a column, then the text)."""
+    out = {}
+    for line in run_cli(cli, "cases").stdout.splitlines():
+        name, _, what = line.partition(" ")
+        out[name] = what.strip()
+    return out
+
+
+def test_paper_cases_are_the_cli_built_in_cases(cli):
+    expected = _cli_builtin_cases(cli)
+    assert any(n.endswith("-scaled") for n in expected) and "fig4-drive" in expected
+    got = rotorsim.paper_cases()
+    assert list(got) == list(expected), "the same names in the same order"
+    assert got == expected, "the same descriptions"
+
+
+def test_every_cli_built_in_case_resolves_to_the_case_the_cli_runs(cli, tmp_path):
+    short = {"solver.end_time_s": 0.002}
+    for name in _cli_builtin_cases(cli):
+        out = tmp_path / name
+        run_cli(cli, "run", "--quiet", "-o", str(out), "--paper-case", name, "--set", "solver.end_time_s=0.002")
+        case = rotorsim.Case.paper(name)
+        assert case.name == name
+        # case.toml holds the CLI's resolved case: for a -scaled one, the clearance from its
+        # no-rub run's R_max.
+        assert case.with_(**short).to_toml() == (out / "case.toml").read_text(), name
+    with pytest.raises(rotorsim.CaseError, match="fig6-lateral-rub-scaled"):
+        rotorsim.Case.paper("no-such-case")

@@ -62,8 +62,13 @@ FAILURE_OUTCOMES = ("solver-failure", "wall-clock-limit")
 
 
 def paper_cases() -> Dict[str, str]:
-    """The paper's built-in cases: name -> one-line description (for :meth:`Case.paper`)."""
-    return dict(_native.paper_case_names())
+    """Every built-in case, as ``rotorsim cases`` lists them: name -> one-line description.
+
+    The paper's seven cases, ``fig4-drive`` and the ``-scaled`` variants (clearance from a
+    run of their no-rub case), in figure order; each name is one :meth:`Case.paper` and the
+    CLI's ``--paper-case`` take.
+    """
+    return dict(_native.builtin_case_names())
 
 
 def _as_case(case: Optional[Case]) -> Case:

@@ -30,7 +30,9 @@ class Case:
         """The built-in default case (the paper's Fig. 9, Table 1 data)."""
     @staticmethod
     def paper(name: str) -> "Case":
-        """The paper's built-in case `name` (see `rotorsim.paper_cases()`)."""
+        """The built-in case `name`, any that `rotorsim run --paper-case` takes (see
+        `rotorsim.paper_cases()`). A `-scaled` variant runs its no-rub case first (well under a
+        second) and takes its clearance from that run's R_max, as the CLI does."""
     @staticmethod
     def from_toml(path: Union[str, "PathLike[str]"]) -> "Case":
         """Reads and validates the case file at `path` (TOML)."""
@@ -75,8 +77,9 @@ class FeCase:
 
 RawRun = Tuple[List[str], List[np.ndarray], str, Dict[str, Any]]
 
-def paper_case_names() -> List[Tuple[str, str]]:
-    """Names and one-line descriptions of the paper's built-in cases."""
+def builtin_case_names() -> List[Tuple[str, str]]:
+    """Names and one-line descriptions of every built-in case, in the order of `rotorsim cases`: the
+    paper's seven, `fig4-drive` and the `-scaled` variants."""
 
 def run(case: Case, *, max_wall_s: Optional[float] = None) -> RawRun:
     """Runs `case` (GIL released; Ctrl-C raises KeyboardInterrupt). Returns the column names, one
