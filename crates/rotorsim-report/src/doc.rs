@@ -29,13 +29,23 @@ pub enum Block {
     },
 }
 
-/// Markdown text of the blocks.
+/// Markdown text of the blocks. As in [`to_html`], every heading carries its anchor (an
+/// `<a id>` line before it, the same ids) and a table of contents of the level-2 and level-3
+/// headings, linked to those anchors, follows the first level-1 heading.
 pub fn to_markdown(blocks: &[Block]) -> String {
+    let ids = anchors(blocks);
+    let mut toc_done = false;
     let mut out = String::new();
-    for b in blocks {
+    for (b, id) in blocks.iter().zip(&ids) {
         match b {
             Block::Heading(level, text) => {
+                let id = id.as_deref().unwrap_or("section");
+                let _ = writeln!(out, "<a id=\"{id}\"></a>\n");
                 let _ = writeln!(out, "{} {text}\n", "#".repeat(usize::from(*level)));
+                if *level == 1 && !toc_done {
+                    out.push_str(&markdown_contents(blocks, &ids));
+                    toc_done = true;
+                }
             }
             Block::Para(text) => {
                 let _ = writeln!(out, "{text}\n");
@@ -142,19 +152,30 @@ fn anchors(blocks: &[Block]) -> Vec<Option<String>> {
         .collect()
 }
 
-/// The table of contents: the level-2 and level-3 headings, linked to their anchors, placed
-/// after the first level-1 heading.
+/// The entries of the table of contents: (level, heading text, anchor) of the level-2 and
+/// level-3 headings, in order.
+fn contents<'a>(blocks: &'a [Block], ids: &'a [Option<String>]) -> Vec<(u8, &'a str, &'a str)> {
+    blocks
+        .iter()
+        .zip(ids)
+        .filter_map(|(b, id)| match (b, id) {
+            (Block::Heading(level @ 2..=3, text), Some(id)) => {
+                Some((*level, text.as_str(), id.as_str()))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// The HTML table of contents, placed after the first level-1 heading.
 fn table_of_contents(blocks: &[Block], ids: &[Option<String>]) -> String {
     let mut out = String::from("<nav id=\"contents\"><h2>Contents</h2>\n<ul>\n");
     let mut open_sub = false;
-    for (b, id) in blocks.iter().zip(ids) {
-        let (Block::Heading(level @ 2..=3, text), Some(id)) = (b, id) else {
-            continue;
-        };
-        if *level == 3 && !open_sub {
+    for (level, text, id) in contents(blocks, ids) {
+        if level == 3 && !open_sub {
             out.push_str("<ul>\n");
             open_sub = true;
-        } else if *level == 2 && open_sub {
+        } else if level == 2 && open_sub {
             out.push_str("</ul>\n");
             open_sub = false;
         }
@@ -164,6 +185,17 @@ fn table_of_contents(blocks: &[Block], ids: &[Option<String>]) -> String {
         out.push_str("</ul>\n");
     }
     out.push_str("</ul></nav>\n");
+    out
+}
+
+/// The Markdown table of contents: the same entries as the HTML one, a nested list of links.
+fn markdown_contents(blocks: &[Block], ids: &[Option<String>]) -> String {
+    let mut out = String::from("<a id=\"contents\"></a>\n\n## Contents\n\n");
+    for (level, text, id) in contents(blocks, ids) {
+        let indent = if level == 3 { "  " } else { "" };
+        let _ = writeln!(out, "{indent}- [{text}](#{id})");
+    }
+    out.push('\n');
     out
 }
 
@@ -243,7 +275,7 @@ pub fn to_html(blocks: &[Block], title: &str, base: &Path) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::{anchor, to_html, Block};
+    use super::{anchor, to_html, to_markdown, Block};
 
     #[test]
     fn headings_get_unique_anchors_and_a_linked_table_of_contents() {
@@ -275,5 +307,55 @@ mod tests {
         );
         assert!(toc.is_some_and(|t| h2.is_some_and(|h| t < h)));
         assert!(html.contains("class=\"missing-image\""));
+    }
+
+    #[test]
+    fn markdown_has_the_html_anchors_and_table_of_contents() {
+        let blocks = vec![
+            Block::Heading(1, "Report".into()),
+            Block::Para("intro".into()),
+            Block::Heading(2, "Figures".into()),
+            Block::Heading(3, "fig5-lateral".into()),
+            Block::Heading(2, "Figures".into()),
+            Block::Heading(2, "The `rotorsim` checks".into()),
+        ];
+        let md = to_markdown(&blocks);
+        let html = to_html(&blocks, "t", std::path::Path::new("/nonexistent"));
+        let links = |text: &str, open: &str| -> Vec<String> {
+            text.match_indices(open)
+                .map(|(i, _)| {
+                    let rest = &text[i + open.len()..];
+                    rest[..rest.find(['"', ')']).unwrap()].to_string()
+                })
+                .collect()
+        };
+        let md_links = links(&md, "](#");
+        assert_eq!(
+            md_links,
+            [
+                "figures",
+                "fig5-lateral",
+                "figures-2",
+                "the-rotorsim-checks"
+            ]
+        );
+        assert_eq!(md_links, links(&html, "href=\"#"), "the HTML's contents");
+        for id in &md_links {
+            // Every link lands on the anchor line just before its heading.
+            let at = md.find(&format!("<a id=\"{id}\"></a>\n\n#")).expect(id);
+            assert!(
+                at > md.find("## Contents").unwrap(),
+                "{id} after the contents"
+            );
+        }
+        // The contents follow the title, nested one level for level-3 headings.
+        let (title, toc, intro) = (
+            md.find("# Report").unwrap(),
+            md.find("## Contents").unwrap(),
+            md.find("intro").unwrap(),
+        );
+        assert!(title < toc && toc < intro);
+        assert!(md.contains("\n  - [fig5-lateral](#fig5-lateral)\n"));
+        assert!(md.contains("\n- [The `rotorsim` checks](#the-rotorsim-checks)\n"));
     }
 }
