@@ -13,6 +13,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+#: Where the generated table ends and the hand-run mutants of docs/mutants.md begin.
+HAND_RUN = "## Tests seen failing by hand-run mutants"
 ROOT = Path(__file__).resolve().parents[2]
 
 # (name, what it breaks, file, original text, mutated text)
@@ -121,7 +123,11 @@ def main():
     survived = [r[0] for r in rows if r[3] != "caught"]
     lines += ["", f"{len(rows) - len(survived)} of {len(rows)} mutants caught."]
     if not args.only:
-        (ROOT / "docs" / "mutants.md").write_text("\n".join(lines) + "\n")
+        doc = ROOT / "docs" / "mutants.md"
+        # The hand-run section below HAND_RUN is kept as it is.
+        kept = (doc.read_text() if doc.exists() else "").partition(HAND_RUN)
+        tail = kept[1] + kept[2] if kept[1] else ""
+        doc.write_text("\n".join(lines) + "\n" + ("\n" + tail if tail else ""))
     print("\n".join(lines))
     sys.exit(1 if survived else 0)
 
