@@ -325,7 +325,7 @@ mod tests {
             text.match_indices(open)
                 .map(|(i, _)| {
                     let rest = &text[i + open.len()..];
-                    rest[..rest.find(['"', ')']).unwrap()].to_string()
+                    rest[..rest.find(['"', ')']).expect("present")].to_string()
                 })
                 .collect()
         };
@@ -344,15 +344,15 @@ mod tests {
             // Every link lands on the anchor line just before its heading.
             let at = md.find(&format!("<a id=\"{id}\"></a>\n\n#")).expect(id);
             assert!(
-                at > md.find("## Contents").unwrap(),
+                at > md.find("## Contents").expect("present"),
                 "{id} after the contents"
             );
         }
         // The contents follow the title, nested one level for level-3 headings.
         let (title, toc, intro) = (
-            md.find("# Report").unwrap(),
-            md.find("## Contents").unwrap(),
-            md.find("intro").unwrap(),
+            md.find("# Report").expect("present"),
+            md.find("## Contents").expect("present"),
+            md.find("intro").expect("present"),
         );
         assert!(title < toc && toc < intro);
         assert!(md.contains("\n  - [fig5-lateral](#fig5-lateral)\n"));
