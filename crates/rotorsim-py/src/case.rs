@@ -1,10 +1,12 @@
 //! `rotorsim.Case`: a validated case, immutable; `with_` returns a modified copy.
 
+use crate::interrupt::interruptible;
 use crate::CaseError;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use rotorsim::case::{self as rcase, CaseFile};
+use std::sync::atomic::AtomicBool;
 
 /// The CLI's message of a case error, as `rotorsim.CaseError`.
 pub fn case_error(e: &rcase::CaseError) -> PyErr {
@@ -66,6 +68,18 @@ pub(crate) fn toml_value(v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     )))
 }
 
+/// The keyword arguments of `with_` as `--set` strings: `key=<TOML value>`.
+pub(crate) fn override_strings(changes: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
+    let mut sets = Vec::new();
+    if let Some(d) = changes {
+        for (k, v) in d.iter() {
+            let key: String = k.extract()?;
+            sets.push(format!("{key}={}", toml_value(&v)?));
+        }
+    }
+    Ok(sets)
+}
+
 #[pymethods]
 impl Case {
     /// The built-in default case (the paper's Fig. 9, Table 1 data).
@@ -74,20 +88,22 @@ impl Case {
         Self::validated(&CaseFile::default(), "built-in default case")
     }
 
-    /// The paper's built-in case `name` (see `rotorsim.paper_cases()`).
+    /// The built-in case `name`, any that `rotorsim run --paper-case` takes (see
+    /// `rotorsim.paper_cases()`). A `-scaled` variant runs its no-rub case first (well under
+    /// a second) and takes its clearance from that run's R_max, as the CLI does.
     #[staticmethod]
-    fn paper(name: &str) -> PyResult<Self> {
-        match rcase::paper_case(name) {
+    fn paper(py: Python<'_>, name: &str) -> PyResult<Self> {
+        let flag = AtomicBool::new(false);
+        let file = interruptible(py, &flag, |_| rotorsim::simulate::builtin_case(name))?
+            .map_err(|e| case_error(&e))?;
+        match file {
             Some(f) => Self::validated(&f, &format!("built-in case {name}")),
-            None => {
-                let names: Vec<&str> = rcase::PAPER_CASES.iter().map(|c| c.0).collect();
-                Err(case_error(&rcase::CaseError::Invalid {
-                    file: "Case.paper".into(),
-                    field: "name".into(),
-                    value: name.into(),
-                    allowed: format!("one of {}", names.join(", ")),
-                }))
-            }
+            None => Err(case_error(&rcase::CaseError::Invalid {
+                file: "Case.paper".into(),
+                field: "name".into(),
+                value: name.into(),
+                allowed: format!("one of {}", rcase::builtin_case_names()),
+            })),
         }
     }
 
@@ -110,13 +126,7 @@ impl Case {
     /// `case.with_(**{"stator.clearance_m": 1.5e-5, "solver.method": "dopri5"})`.
     #[pyo3(signature = (**changes))]
     fn with_(&self, changes: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut sets = Vec::new();
-        if let Some(d) = changes {
-            for (k, v) in d.iter() {
-                let key: String = k.extract()?;
-                sets.push(format!("{key}={}", toml_value(&v)?));
-            }
-        }
+        let sets = override_strings(changes)?;
         let source = self.inner.source.as_str();
         let file =
             rcase::apply_overrides(&self.inner.file, &sets, source).map_err(|e| case_error(&e))?;
@@ -161,8 +171,9 @@ impl Case {
     }
 }
 
-/// Names and one-line descriptions of the paper's built-in cases.
+/// Names and one-line descriptions of every built-in case, in the order of `rotorsim cases`:
+/// the paper's seven, `fig4-drive` and the `-scaled` variants.
 #[pyfunction]
-pub fn paper_case_names() -> Vec<(&'static str, &'static str)> {
-    rcase::PAPER_CASES.to_vec()
+pub fn builtin_case_names() -> Vec<(String, String)> {
+    rcase::builtin_cases()
 }

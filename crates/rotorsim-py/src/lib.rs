@@ -32,6 +32,22 @@ pyo3::create_exception!(
      last good state."
 );
 
+/// `all()` on a pool of `workers` threads, or on rayon's global pool (all cores) when None;
+/// the message of a pool that cannot be built.
+pub(crate) fn on_workers<T: Send>(
+    workers: Option<usize>,
+    all: impl FnOnce() -> T + Send,
+) -> Result<T, String> {
+    match workers {
+        None => Ok(all()),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map(|pool| pool.install(all))
+            .map_err(|e| e.to_string()),
+    }
+}
+
 /// The native part of the `rotorsim` package. Use `import rotorsim`, not this module.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -42,7 +58,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<case::Case>()?;
     m.add_class::<fe::FeCase>()?;
     m.add_class::<sweep::Sweep>()?;
-    m.add_function(wrap_pyfunction!(case::paper_case_names, m)?)?;
+    m.add_function(wrap_pyfunction!(case::builtin_case_names, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_many, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::run_point, m)?)?;
