@@ -76,28 +76,31 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
     });
     let clearance = case.eom.params.stator.map(|s| s.clearance_m);
     rotorsim_report::analyses::write_steady(&r, &case.name, clearance, &dir)?;
-    println!(
+    outln!(
         "speed     {:.1} rpm ({:.3} Hz), {} revolutions recorded after {} discarded",
-        r.speed_rpm, r.rotation_hz, a.revs, a.discard_revs
+        r.speed_rpm,
+        r.rotation_hz,
+        a.revs,
+        a.discard_revs
     );
-    println!(
+    outln!(
         "response  {}, whirl {}, contacts {} ({} in the record)",
         r.response.label(),
         kebab(&r.whirl),
         kebab(&r.contact_pattern),
         r.record_contacts
     );
-    println!("outcome   {}", r.summary.outcome_description);
+    outln!("outcome   {}", r.summary.outcome_description);
     let orders: Vec<String> = r
         .orders
         .iter()
         .map(|(o, amp)| format!("{o:.3}X {amp:.3e} m"))
         .collect();
-    println!("orders    {}", orders.join(", "));
+    outln!("orders    {}", orders.join(", "));
     if let Some(l) = &r.lyapunov {
-        println!("lyapunov  {:.5} 1/s: {}", l.exponent, l.verdict.label());
+        outln!("lyapunov  {:.5} 1/s: {}", l.exponent, l.verdict.label());
     }
-    println!("results   {}", dir.display());
+    outln!("results   {}", dir.display());
     Ok(exit_status(&r.summary.outcome_detail))
 }
 
@@ -221,7 +224,7 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         );
         return Ok(ExitCode::from(130));
     }
-    println!(
+    outln!(
         "{} points in {:.2} s: {}",
         points.len(),
         started.elapsed().as_secs_f64(),
@@ -284,7 +287,7 @@ pub(crate) fn waterfall(a: CaseArgs) -> anyhow::Result<ExitCode> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-waterfall", case.name)));
     rotorsim_report::analyses::write_waterfall(&w, &case.name, &dir)?;
-    println!(
+    outln!(
         "{} windows of {:.3} s up to {:.0} rpm ({}): {}",
         w.time_s.len(),
         window as f64 * dt,

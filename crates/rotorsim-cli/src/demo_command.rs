@@ -73,9 +73,13 @@ pub(crate) fn sommerfeld(args: DemoArgs) -> anyhow::Result<ExitCode> {
     for f in &files {
         let dir = out.join(&f.name);
         let s = run_one(f, &dir)?;
-        println!(
+        outln!(
             "{:<22} {}: final speed {:.0} rpm, R_max {:.3e} m at {:.0} rpm",
-            f.name, s.outcome, s.final_speed_rpm, s.r_max_m, s.speed_at_r_max_rpm
+            f.name,
+            s.outcome,
+            s.final_speed_rpm,
+            s.r_max_m,
+            s.speed_at_r_max_rpm
         );
         dirs.push(dir);
     }
@@ -85,7 +89,7 @@ pub(crate) fn sommerfeld(args: DemoArgs) -> anyhow::Result<ExitCode> {
         .collect::<Result<Vec<_>, _>>()?;
     let plots = out.join("overlay");
     let outcome = rotorsim_report::plot::plot_runs(&runs, &plots)?;
-    println!(
+    outln!(
         "critical speed {:.0} rpm; the weak motor stays below it, feeding the whirl (Sommerfeld); \
          {} figures in {}",
         files

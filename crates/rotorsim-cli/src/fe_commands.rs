@@ -79,15 +79,15 @@ pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
     for (k, m) in res.modes.iter().take(args.plot_modes).enumerate() {
         plot_mode(&dir, k, m)?;
     }
-    println!(
+    outln!(
         "case      {} at {} rpm ({} DOFs)",
         case.name,
         args.speed_rpm,
         rotor.dofs()
     );
-    println!("  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind");
+    outln!("  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind");
     for (k, m) in res.modes.iter().take(20).enumerate() {
-        println!(
+        outln!(
             "{k:3} {:14.4} {:15.4} {:14.3e} {:9.4}  {:9} {}",
             m.natural_frequency_rad_s,
             m.damped_frequency_rad_s,
@@ -98,10 +98,10 @@ pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
         );
     }
     if res.modes.len() > 20 {
-        println!("    ... {} modes in all", res.modes.len());
+        outln!("    ... {} modes in all", res.modes.len());
     }
-    println!("rigid-body modes: {}", res.rigid_body_modes.len());
-    println!("results   {}", dir.display());
+    outln!("rigid-body modes: {}", res.rigid_body_modes.len());
+    outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }
 
@@ -246,17 +246,21 @@ pub(crate) fn static_deflection(args: FeCaseArgs) -> anyhow::Result<ExitCode> {
         (0, 0.0),
         |acc, (i, &y)| if y < acc.1 { (i, y) } else { acc },
     );
-    println!("case      {} (weight {:.3} N)", case.name, res.weight_n);
-    println!(
+    outln!("case      {} (weight {:.3} N)", case.name, res.weight_n);
+    outln!(
         "largest sag {:.4e} m at node {i} ({:.4} m)",
-        -ymin, res.position_m[i]
+        -ymin,
+        res.position_m[i]
     );
     for r in &res.reactions {
-        println!(
+        outln!(
             "bearing {} at node {}: Fx {:.4} N, Fy {:.4} N",
-            r.bearing, r.node, r.fx_n, r.fy_n
+            r.bearing,
+            r.node,
+            r.fx_n,
+            r.fy_n
         );
     }
-    println!("results   {}", dir.display());
+    outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -155,13 +155,13 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     )?;
     write_atomic(&dir.join("campbell.csv"), &campbell_csv(&res))?;
     plot_campbell(&dir, &name, &res)?;
-    println!(
+    outln!(
         "case      {name} ({} DOFs), 0 to {} rpm in {} steps, {wall:.3} s",
         loaded.rotor().dofs(),
         args.to_rpm,
         args.steps
     );
-    println!(
+    outln!(
         "modes     {}",
         match res.spectrum {
             linear::Spectrum::Lowest(n) => format!(
@@ -174,7 +174,7 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
         }
     );
     for c in &res.critical_speeds {
-        println!(
+        outln!(
             "critical  {:10.2} rpm  {}X  track {}  {} {}  log dec {}",
             c.speed_rpm,
             c.harmonic,
@@ -185,11 +185,11 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
         );
     }
     match res.onset_of_instability_rpm {
-        Some(r) => println!("onset of instability {r:.4} rpm"),
-        None if res.unstable_at_first_speed => println!("unstable from 0 rpm"),
-        None => println!("stable up to {} rpm", args.to_rpm),
+        Some(r) => outln!("onset of instability {r:.4} rpm"),
+        None if res.unstable_at_first_speed => outln!("unstable from 0 rpm"),
+        None => outln!("stable up to {} rpm", args.to_rpm),
     }
-    println!("results   {}", dir.display());
+    outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }
 
@@ -459,13 +459,14 @@ pub(crate) fn unbalance_response(args: UnbalanceArgs) -> anyhow::Result<ExitCode
             )?;
         }
     }
-    println!(
+    outln!(
         "case      {name}, {} to {} rpm, {steps} speeds",
-        res.speeds_rpm[0], args.to_rpm
+        res.speeds_rpm[0],
+        args.to_rpm
     );
     for p in &res.probes {
         for pk in &p.peaks {
-            println!(
+            outln!(
                 "node {:3}  peak {:10.2} rpm  {:.4e} m  AF {}  margin {} (required {})",
                 p.station,
                 pk.speed_rpm,
@@ -479,7 +480,7 @@ pub(crate) fn unbalance_response(args: UnbalanceArgs) -> anyhow::Result<ExitCode
             );
         }
     }
-    println!("results   {}", dir.display());
+    outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }
 
@@ -558,12 +559,12 @@ pub(crate) fn critical_speeds(args: CriticalArgs) -> anyhow::Result<ExitCode> {
         },
         &dir.join("critical_speed_map"),
     )?;
-    println!(
+    outln!(
         "case      {name}: {} stiffnesses from {:.0e} to {:.0e} N/m",
         map.stiffnesses_n_per_m.len(),
         map.stiffnesses_n_per_m[0],
         map.stiffnesses_n_per_m.last().copied().unwrap_or(0.0)
     );
-    println!("results   {}", dir.display());
+    outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -1,5 +1,22 @@
 //! The `rotorsim` command: run cases, list the built-in ones, print and check case files.
 
+/// `println!` to stdout that stops printing, instead of panicking, once stdout is closed
+/// (`rotorsim run | head`): the command goes on and writes its files as without the pipe.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
+/// `print!` to stdout that ignores a closed stdout, as [`outln!`].
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod analysis_commands;
 mod args;
 mod demo_command;
@@ -118,13 +135,13 @@ fn main() -> ExitCode {
         Command::CriticalSpeeds(a) => linear_commands::critical_speeds(a),
         Command::Cases => {
             for (name, what) in case::builtin_cases() {
-                println!("{name:33} {what}");
+                outln!("{name:33} {what}");
             }
             Ok(ExitCode::SUCCESS)
         }
         Command::Case { print_default } => {
             if print_default {
-                print!("{}", case::default_case_template());
+                out!("{}", case::default_case_template());
                 Ok(ExitCode::SUCCESS)
             } else {
                 eprintln!("rotorsim case: say what to do, e.g. `rotorsim case --print-default`");

@@ -22,7 +22,7 @@ pub(crate) fn check(path: &PathBuf, sets: &[String]) -> anyhow::Result<ExitCode>
     };
     Ok(match name {
         Ok(name) => {
-            println!("{}: case `{name}` is valid", path.display());
+            outln!("{}: case `{name}` is valid", path.display());
             ExitCode::SUCCESS
         }
         Err(e) => bad_input(e),
@@ -126,7 +126,7 @@ pub(crate) fn plot_after_run(
     let out = dir.join("plots");
     let outcome = plot_runs(&[folder], &out)?;
     if !quiet {
-        println!(
+        outln!(
             "plots     {} figures (PNG and SVG) in {}",
             outcome.written.len(),
             out.display()
@@ -160,7 +160,7 @@ pub(crate) fn paper(out: PathBuf, end_time_s: Option<f64>) -> anyhow::Result<Exi
         }
         Err(e) => return Err(e.into()),
     };
-    println!(
+    outln!(
         "wrote {} and {} ({} figures, PNG and SVG) in {:.2} s",
         summary.markdown.display(),
         summary.html.display(),
@@ -215,7 +215,7 @@ pub(crate) fn verify(out: &std::path::Path, python: bool) -> anyhow::Result<Exit
     let json = serde_json::to_string_pretty(&rows).context("serialising the checks")?;
     rotorsim::output::write_atomic(&out.join("verification.json"), json.as_bytes())?;
     let failed = rows.iter().filter(|r| !r.passed).count();
-    println!(
+    outln!(
         "{} checks, {failed} failed, in {:.1} s: {}",
         rows.len(),
         started.elapsed().as_secs_f64(),
@@ -253,7 +253,7 @@ fn plot_sweep(args: &PlotArgs, dir: &std::path::Path) -> anyhow::Result<ExitCode
     let stem = out.join(format!("heat_map_{}", choice.scalar));
     match plot_sweep_map(&sweep, &choice, &name, &stem) {
         Ok(r) => {
-            println!("wrote {} (and SVG)", r.png.display());
+            outln!("wrote {} (and SVG)", r.png.display());
             Ok(ExitCode::SUCCESS)
         }
         Err(e @ PlotRunError::Sweep { .. }) => {
@@ -301,9 +301,9 @@ pub(crate) fn plot(args: PlotArgs) -> anyhow::Result<ExitCode> {
         Err(e) => return Err(e.into()),
     };
     for s in &outcome.skipped {
-        println!("skipped   {s}");
+        outln!("skipped   {s}");
     }
-    println!(
+    outln!(
         "wrote {} figures (PNG and SVG) in {}",
         outcome.written.len(),
         out.display()

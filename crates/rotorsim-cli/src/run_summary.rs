@@ -16,15 +16,15 @@ pub(crate) enum SummaryModel {
 /// Prints the run's summary `s` and its results directory `dir` on stdout.
 pub(crate) fn print_summary(s: &Summary, model: &SummaryModel, dir: &Path) {
     match model {
-        SummaryModel::Paper { .. } => println!("case      {}", s.case),
-        SummaryModel::FiniteElement { coordinates, dofs } => println!(
+        SummaryModel::Paper { .. } => outln!("case      {}", s.case),
+        SummaryModel::FiniteElement { coordinates, dofs } => outln!(
             "case      {} (finite element, {coordinates} coordinates of {dofs} DOFs)",
             s.case
         ),
     }
-    println!("outcome   {}", s.outcome_description);
+    outln!("outcome   {}", s.outcome_description);
     match model {
-        SummaryModel::Paper { .. } => println!(
+        SummaryModel::Paper { .. } => outln!(
             "R_max     {} m at t = {} s ({} rpm)",
             sci(s.r_max_m, 4),
             fixed(s.t_at_r_max_s, 4),
@@ -32,7 +32,7 @@ pub(crate) fn print_summary(s: &Summary, model: &SummaryModel, dir: &Path) {
         ),
         SummaryModel::FiniteElement { .. } => {
             for p in &s.probes {
-                println!(
+                outln!(
                     "R_max     {} m at {} t = {} s ({} rpm)",
                     sci(p.r_max_m, 4),
                     p.probe,
@@ -43,38 +43,38 @@ pub(crate) fn print_summary(s: &Summary, model: &SummaryModel, dir: &Path) {
         }
     }
     if s.contact_count == 0 {
-        println!("contacts  0");
+        outln!("contacts  0");
     } else {
-        println!(
+        outln!(
             "contacts  {} ({} s in contact)",
             s.contact_count,
             sci(s.contact_time_s, 4)
         );
     }
     if let SummaryModel::Paper { torsion: false } = model {
-        println!("psi_max   none (the lateral model has no torsion)");
+        outln!("psi_max   none (the lateral model has no torsion)");
     } else {
-        println!("psi_max   {} rad", sci(s.psi_max_abs_rad, 4));
+        outln!("psi_max   {} rad", sci(s.psi_max_abs_rad, 4));
     }
-    println!(
+    outln!(
         "speed     {} rpm at t = {} s",
         fixed(s.final_speed_rpm, 1),
         fixed(s.stop_time_s, 4)
     );
     match model {
-        SummaryModel::Paper { .. } => println!(
+        SummaryModel::Paper { .. } => outln!(
             "energy    motor work {} J, residual {} J",
             sci(s.energy.motor_work_j, 6),
             sci(s.energy.residual_j, 3)
         ),
-        SummaryModel::FiniteElement { .. } => println!(
+        SummaryModel::FiniteElement { .. } => outln!(
             "energy    motor work {} J, residual {} J of vibration scale {} J",
             sci(s.energy.motor_work_j, 6),
             sci(s.energy.residual_j, 3),
             sci(s.energy.vibration_scale_j, 3)
         ),
     }
-    println!(
+    outln!(
         "solver    {} rtol {}: {} steps, {} rejected, {} rhs calls, {} events, {} s",
         s.solver.method,
         sci(s.solver.rtol, 0),
@@ -84,5 +84,5 @@ pub(crate) fn print_summary(s: &Summary, model: &SummaryModel, dir: &Path) {
         s.solver.events,
         fixed(s.wall_time_s, 3)
     );
-    println!("results   {}", dir.display());
+    outln!("results   {}", dir.display());
 }

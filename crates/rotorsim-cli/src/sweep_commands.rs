@@ -110,7 +110,7 @@ pub(crate) fn sweep(args: SweepArgs) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::from(130));
     }
     if !args.quiet {
-        println!(
+        outln!(
             "{} runs (shard {shard} of {}), {} run now, {} already done, in {:.2} s",
             report.points,
             sweep.len(),
@@ -125,14 +125,14 @@ pub(crate) fn sweep(args: SweepArgs) -> anyhow::Result<ExitCode> {
                 .take(5)
                 .map(|(id, o)| format!("{id} ({o})"))
                 .collect();
-            println!(
+            outln!(
                 "failed    {} runs: {}{} (their rows say why)",
                 report.failed.len(),
                 shown.join(", "),
                 if report.failed.len() > 5 { ", ..." } else { "" }
             );
         }
-        println!(
+        outln!(
             "results   {} and sweep.parquet",
             dir.join("sweep.csv").display()
         );
@@ -143,7 +143,7 @@ pub(crate) fn sweep(args: SweepArgs) -> anyhow::Result<ExitCode> {
 pub(crate) fn merge(args: MergeArgs) -> anyhow::Result<ExitCode> {
     match sweep::merge(&args.dirs, &args.out) {
         Ok(r) => {
-            println!(
+            outln!(
                 "merged {} runs from {} folders into {} and sweep.parquet",
                 r.table.rows.len(),
                 r.shards,

@@ -299,3 +299,37 @@ fn second_sigint_exits_at_once_without_a_truncated_final_file() {
     assert!(!dir.join("case.toml").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A closed stdout (`rotorsim run | head`) ends the printing, not the command: no panic, exit
+/// 0, and the run's files complete. Seen failing (a "failed printing to stdout: Broken pipe"
+/// panic, exit 101) with the console summary printed by `println!`.
+#[test]
+fn closed_stdout_is_not_a_crash() {
+    let dir = temp("closed-stdout");
+    let mut child = bin()
+        .args([
+            "run",
+            "--paper-case",
+            "fig8-torsion-stiff",
+            "--set",
+            "solver.end_time_s=0.5",
+            "-o",
+        ])
+        .arg(&dir)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("wait");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success(),
+        "status {:?}, stderr {stderr}",
+        out.status
+    );
+    assert!(!stderr.contains("panicked"), "stderr {stderr}");
+    assert_eq!(summary(&dir)["outcome"], "completed");
+    assert_eq!(rows(&dir).len(), 501);
+    let _ = std::fs::remove_dir_all(&dir);
+}
