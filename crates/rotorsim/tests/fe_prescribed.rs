@@ -230,29 +230,7 @@ fn prescribed_run_up_reports_the_torque_that_closes_the_energy_balance() {
 /// every mode, cutoff above the highest), at a disk's x and tilt, for two cutoffs.
 #[test]
 fn residual_flexibility_completes_the_kept_modes_to_the_static_compliance() {
-    let basis = |cutoff_rad_s: f64| {
-        FeTransient::new(TransientSpec {
-            rotor: damped_two_disk(),
-            stators: Vec::new(),
-            probe_nodes: vec![4],
-            drive: Drive::PrescribedSpeed {
-                profile: SpeedProfile::Ramp {
-                    initial_rad_s: 100.0,
-                    target_rad_s: 100.0,
-                    ramp_time_s: 0.0,
-                },
-            },
-            load: None,
-            reduction: Reduction::Modal {
-                cutoff_rad_s,
-                static_correction: true,
-            },
-            runaway_clearance_multiple: 3.0,
-        })
-        .expect("model")
-        .basis()
-        .clone()
-    };
+    let basis = |cutoff_rad_s: f64| two_disk_basis(cutoff_rad_s, true);
     // Kept and residual compliance at FE DOF `dof` of node 4. The kept sum is taken from the
     // uncorrected basis: the corrected one re-diagonalises its modes against the damping's
     // mass correction, so its frequencies are no longer the stiffness's alone.
@@ -269,7 +247,7 @@ fn residual_flexibility_completes_the_kept_modes_to_the_static_compliance() {
         let (full, _) = compliance(&all, dof);
         for cutoff in [2_000.0, 10_000.0] {
             let (_, res) = compliance(&basis(cutoff), dof);
-            let (kept, res0) = compliance(&basis_without_correction(cutoff), dof);
+            let (kept, res0) = compliance(&two_disk_basis(cutoff, false), dof);
             assert!(res0.abs() < f64::MIN_POSITIVE, "{res0:e}");
             println!(
                 "cutoff {cutoff}, dof {dof}: kept {kept:e} + residual {res:e} vs K^-1 {full:e}"
@@ -283,7 +261,8 @@ fn residual_flexibility_completes_the_kept_modes_to_the_static_compliance() {
     }
 }
 
-fn basis_without_correction(cutoff_rad_s: f64) -> rotorsim::fe::transient::Basis {
+/// The damped two-disk rotor's basis at `cutoff_rad_s`, with or without the static correction.
+fn two_disk_basis(cutoff_rad_s: f64, static_correction: bool) -> rotorsim::fe::transient::Basis {
     FeTransient::new(TransientSpec {
         rotor: damped_two_disk(),
         stators: Vec::new(),
@@ -298,7 +277,7 @@ fn basis_without_correction(cutoff_rad_s: f64) -> rotorsim::fe::transient::Basis
         load: None,
         reduction: Reduction::Modal {
             cutoff_rad_s,
-            static_correction: false,
+            static_correction,
         },
         runaway_clearance_multiple: 3.0,
     })

@@ -14,6 +14,10 @@ use rotorsim::interface::Model;
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
 use std::path::PathBuf;
 
+#[path = "support/two_mass.rs"]
+mod two_mass;
+use two_mass::{assert_audit_closes, off_mode_shape, period, two_mass_modes};
+
 /// Contact stiffness (N/m), ring mass (kg), its support stiffness along x and y (N/m) and the
 /// clearance (m) of the pressed-contact test (the 4-DOF test's values).
 const KC: f64 = 4e6;
@@ -38,16 +42,6 @@ fn run(run: &mut FeRun, control: RunControl<'_>) -> (RunResult, MemorySink) {
     let mut sink = MemorySink::default();
     let r = run_model(&mut model, &run.settings, &mut sink, control).expect("run");
     (r, sink)
-}
-
-/// Mean period between rising zero crossings of `v` (linear interpolation in t).
-fn period(t: &[f64], v: &[f64]) -> f64 {
-    let rising: Vec<f64> = (1..v.len())
-        .filter(|&i| v[i - 1] < 0.0 && v[i] >= 0.0)
-        .map(|i| t[i - 1] + (t[i] - t[i - 1]) * (-v[i - 1]) / (v[i] - v[i - 1]))
-        .collect();
-    assert!(rising.len() > 10, "{} crossings", rising.len());
-    (rising[rising.len() - 1] - rising[0]) / (rising.len() - 1) as f64
 }
 
 /// jeffcott-fe without unbalance, lateral damping or spin, its stator a frictionless ring of
@@ -138,11 +132,8 @@ fn fe_rotor_and_pressed_ring_oscillate_at_the_two_mass_frequencies() {
     let xs_eq = (k11 * b2 - k12 * b1) / det;
     let penetration = x_eq - xs_eq + PRELOAD;
     assert!(penetration > 2e-5, "pressed in by {penetration} m");
-    let (a, b) = ((k_r + KC) / m_r, (KC + K2X) / M2);
-    let root = ((a - b).powi(2) + 4.0 * KC * KC / (m_r * M2)).sqrt();
     let ring = model.stator_state_index(0).expect("a moving stator");
-    for w2 in [(a + b - root) / 2.0, (a + b + root) / 2.0] {
-        let v2 = (k_r + KC - w2 * m_r) / KC;
+    for (w2, v2) in two_mass_modes(k_r, KC, K2X, m_r, M2) {
         // Amplitude: the relative motion stays within a quarter of the penetration.
         let amp = 0.25 * penetration / (1.0 - v2).abs().max(1.0);
         let mut y0 = model.initial_state();
@@ -177,20 +168,10 @@ fn fe_rotor_and_pressed_ring_oscillate_at_the_two_mass_frequencies() {
             "period {measured} s, two-mass closed form {expected} s"
         );
         let xs = sink.column("stator_x_stator0_node4_m").expect("ring x");
-        let worst = x
-            .iter()
-            .zip(&xs)
-            .map(|(xr, s)| (s - xs_eq - v2 * xr).abs())
-            .fold(0.0, f64::max);
+        let worst = off_mode_shape(&x, &xs, xs_eq, v2);
         println!("off the mode shape by {worst:e} m of {amp:e} m");
         assert!(worst < 1e-6 * amp, "off the mode shape by {worst} m");
-        let e = &res.summary.energy;
-        assert!(
-            e.residual_j.abs() < 1e-8 * e.vibration_scale_j,
-            "undamped: residual {} J, scale {} J",
-            e.residual_j,
-            e.vibration_scale_j
-        );
+        assert_audit_closes(&res, 1e-8, "undamped");
     }
 }
 
@@ -224,12 +205,7 @@ fn fe_energy_audit_closes_with_the_rings_energy() {
         s.contact_count, e.residual_j, e.vibration_scale_j, ring.kinetic_j, ring.strain_j, ring.dissipated_j, e.friction_work_j
     );
     assert!(s.contact_count > 5, "{} contacts", s.contact_count);
-    assert!(
-        e.residual_j.abs() < 1e-6 * e.vibration_scale_j,
-        "residual {} J, scale {} J",
-        e.residual_j,
-        e.vibration_scale_j
-    );
+    assert_audit_closes(&res, 1e-6, "rubbing run-up with a ring");
     // The test sees the ring: its dissipation is far above the residual's bound.
     assert!(
         ring.dissipated_j > 10.0 * 1e-6 * e.vibration_scale_j,
@@ -338,13 +314,7 @@ fn fe_moving_stator_matches_the_4dof_moving_stator() {
         sf.contacts.iter().all(|c| c.max_penetration_m > 0.0),
         "a contact without its deepest point"
     );
-    let e = &rf.summary.energy;
-    assert!(
-        e.residual_j.abs() < 1e-6 * e.vibration_scale_j,
-        "FE residual {} J, scale {} J",
-        e.residual_j,
-        e.vibration_scale_j
-    );
+    assert_audit_closes(&rf, 1e-6, "FE");
 }
 
 /// The ring's fields are checked as the 4-DOF `[stator]`'s, each error naming

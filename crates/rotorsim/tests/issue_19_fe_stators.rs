@@ -11,6 +11,10 @@ use rotorsim::case::{
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
 use std::path::PathBuf;
 
+#[path = "support/two_mass.rs"]
+mod two_mass;
+use two_mass::assert_audit_closes;
+
 /// Kelvin-Voigt damping of 20% of critical on the disk mass against k_s = 5e8 N/m (N s/m).
 fn kelvin_voigt() -> ContactDampingTable {
     ContactDampingTable {
@@ -87,16 +91,6 @@ fn first_contact(sink: &MemorySink) -> (f64, f64, f64) {
     (c.start_s, c.end_s - c.start_s, c.max_penetration_m)
 }
 
-fn assert_audit_closes(r: &RunResult, what: &str) {
-    let e = &r.summary.energy;
-    assert!(
-        e.residual_j.abs() < 1e-6 * e.vibration_scale_j,
-        "{what}: residual {:e} J of {:e} J",
-        e.residual_j,
-        e.vibration_scale_j
-    );
-}
-
 /// With contact damping the FE stator touches when the 4-DOF one does, and the first contact
 /// lasts as long (to its release: at F_N = 0 for Kelvin-Voigt, before the elastic contact's,
 /// at delta = 0 for Hunt-Crossley) and goes as deep. The FE audit books the contact damping.
@@ -140,8 +134,8 @@ fn fe_contact_damping_matches_the_4dof_first_contact() {
             rel(dissipated, reference) < 3e-2,
             "{name}: contact dissipation {dissipated:e} J (FE), {reference:e} J (4-DOF)"
         );
-        assert_audit_closes(&rf, name);
-        assert_audit_closes(&r4, name);
+        assert_audit_closes(&rf, 1e-6, name);
+        assert_audit_closes(&r4, 1e-6, name);
     }
 }
 
@@ -184,7 +178,7 @@ fn fe_stator_offset_onset_is_on_the_offset_circle() {
     assert!(before < clearance, "inside before the onset: {before:e} m");
     // The test sees the offset: the centred circle is far from where the contact began.
     assert!((xo.hypot(yo) - clearance).abs() > 0.1 * clearance);
-    assert_audit_closes(&rf, "offset");
+    assert_audit_closes(&rf, 1e-6, "offset");
 }
 
 #[test]

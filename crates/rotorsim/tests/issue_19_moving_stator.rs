@@ -9,6 +9,10 @@ use rotorsim::interface::Model;
 use rotorsim::model::{state, stator_state, MovingStatorSystem, RotorSystem};
 use rotorsim::simulate::{self, MemorySink, RunControl, RunResult};
 
+#[path = "support/two_mass.rs"]
+mod two_mass;
+use two_mass::{assert_audit_closes, off_mode_shape, period, two_mass_modes};
+
 /// Rotor mass (kg, no unbalance), rotor stiffness, contact stiffness (N/m), stator mass (kg),
 /// its stiffness along x and along y (N/m), the clearance (m).
 const M1: f64 = 16.47;
@@ -65,16 +69,6 @@ fn run_from(case: &Case, y0: Vec<f64>) -> (RunResult, MemorySink) {
     (res, sink)
 }
 
-/// Mean period between rising zero crossings of `v` (linear interpolation in t).
-fn period(t: &[f64], v: &[f64]) -> f64 {
-    let rising: Vec<f64> = (1..v.len())
-        .filter(|&i| v[i - 1] < 0.0 && v[i] >= 0.0)
-        .map(|i| t[i - 1] + (t[i] - t[i - 1]) * (-v[i - 1]) / (v[i] - v[i - 1]))
-        .collect();
-    assert!(rising.len() > 10, "{} crossings", rising.len());
-    (rising[rising.len() - 1] - rising[0]) / (rising.len() - 1) as f64
-}
-
 /// In permanent contact along x the rotor and the stator are the chain
 /// ground -k- m1 -k_c- m2 -k_sx- ground: M v'' + K v = 0 with M = diag(m1, m2),
 /// K = [[k + k_c, -k_c], [-k_c, k_c + k_sx]]. det(K - w^2 M) = 0 gives
@@ -92,10 +86,7 @@ fn pressed_rotor_and_stator_oscillate_at_the_two_mass_frequencies() {
     let xs_eq = (k11 * b2 - k12 * b1) / det;
     let penetration = x_eq - xs_eq - CLEARANCE;
     assert!(penetration > 4e-5, "pressed in by {penetration} m");
-    let (a, b) = ((K1 + KC) / M1, (KC + K2X) / M2);
-    let root = ((a - b).powi(2) + 4.0 * KC * KC / (M1 * M2)).sqrt();
-    for w2 in [(a + b - root) / 2.0, (a + b + root) / 2.0] {
-        let v2 = (K1 + KC - w2 * M1) / KC;
+    for (w2, v2) in two_mass_modes(K1, KC, K2X, M1, M2) {
         // Amplitude: the relative motion stays within a quarter of the penetration.
         let amp = 0.25 * penetration / (1.0 - v2).abs().max(1.0);
         let y0 = state_with(&case, x_eq + amp, xs_eq + amp * v2);
@@ -117,19 +108,9 @@ fn pressed_rotor_and_stator_oscillate_at_the_two_mass_frequencies() {
         );
         // The stator follows the mode shape: x_s - x_s,eq = v2 (X - X_eq).
         let xs: Vec<f64> = sink.column("stator_x_m").expect("stator x");
-        let worst = x
-            .iter()
-            .zip(&xs)
-            .map(|(xr, s)| (s - xs_eq - v2 * xr).abs())
-            .fold(0.0, f64::max);
+        let worst = off_mode_shape(&x, &xs, xs_eq, v2);
         assert!(worst < 1e-6 * amp, "off the mode shape by {worst} m");
-        let e = &res.summary.energy;
-        assert!(
-            e.residual_j.abs() < 1e-8 * e.vibration_scale_j,
-            "undamped: residual {} J, scale {} J",
-            e.residual_j,
-            e.vibration_scale_j
-        );
+        assert_audit_closes(&res, 1e-8, "undamped");
     }
 }
 
