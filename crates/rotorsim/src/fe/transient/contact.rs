@@ -1,12 +1,11 @@
 //! The finite-element stators' contact, written with the 4-DOF model's contact law
 //! ([`crate::model::ContactForce`], [`crate::model::Stator`]): the node's motion relative to
 //! an off-centre stator, the Kelvin-Voigt switching function, and where the contact damping's
-//! dissipation is integrated (a slot after the five audit slots, only when some stator has
+//! dissipation is integrated (a slot after the audit slots, `model::StateLayout`, only when some stator has
 //! contact damping, so that a run without keeps its layout).
 
-use super::model::AUDIT_LEN;
 use super::FeTransient;
-use crate::model::{ContactDamping, ContactKinematics};
+use crate::model::ContactKinematics;
 
 impl FeTransient {
     /// The kinematics at stator `k`'s node relative to the stator's centre (its offset, and
@@ -37,9 +36,6 @@ impl FeTransient {
     /// Index of the contact damping's dissipation integral, if any stator has damping.
     #[inline]
     pub(crate) fn contact_dissipation_index(&self) -> Option<usize> {
-        self.fe_stators
-            .iter()
-            .any(|s| s.stator.contact_damping != ContactDamping::None)
-            .then_some(self.audit_index() + AUDIT_LEN)
+        self.layout.contact_dissipation
     }
 }

@@ -24,7 +24,7 @@ pub use basis::{Basis, BasisError, Reduction};
 use super::dof;
 use super::rotor::{FeRotor, RotorDescription};
 use crate::interface::{ProbeInfo, StatorInfo};
-use crate::model::{Drive, DrivePhase, LoadTorque, Stator, StatorSupport};
+use crate::model::{ContactDamping, Drive, DrivePhase, LoadTorque, Stator, StatorSupport};
 use mass::{MassScratch, MassSolver};
 use operator::Operator;
 use residual::StaticCorrection;
@@ -140,6 +140,8 @@ pub struct FeTransient {
     pub(crate) fe_stators: Vec<FeStator>,
     /// The static correction's residual flexibilities, when it is on.
     pub(crate) correction: Option<StaticCorrection>,
+    /// Where the rings and the optional audit slots sit in the state.
+    pub(crate) layout: model::StateLayout,
     pub(crate) probe_sites: Vec<Site>,
     pub(crate) drive: Drive,
     pub(crate) drive_phase: DrivePhase,
@@ -406,6 +408,14 @@ impl FeTransient {
             stator_sites,
             ring_slots: moving_stator::ring_slots(&fe_stators, 2 * m + 2),
             closed: vec![false; fe_stators.len()],
+            layout: model::StateLayout::new(
+                m,
+                fe_stators.iter().filter(|s| s.support.is_some()).count(),
+                fe_stators
+                    .iter()
+                    .any(|s| s.stator.contact_damping != ContactDamping::None),
+                correction.is_some() && !fe_stators.is_empty(),
+            ),
             fe_stators,
             correction,
             probe_sites,

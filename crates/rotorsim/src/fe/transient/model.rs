@@ -15,20 +15,57 @@ use ode::OdeSystem;
 /// work, friction work, load work, the rigid spin energy gained integral J theta'' theta' dt.
 pub(crate) const AUDIT_LEN: usize = 7;
 
+/// Where the parts of the state sit, fixed at construction: theta, eta (m), theta', eta' (m),
+/// 4 per moving stator's ring, the `AUDIT_LEN` audit slots, then only where present the contact
+/// damping's dissipation, the rings' support dissipation and the residual-flexibility work.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct StateLayout {
+    /// The first audit slot.
+    pub(crate) audit: usize,
+    /// The contact damping's dissipation integral (some stator has contact damping).
+    pub(crate) contact_dissipation: Option<usize>,
+    /// The rings' support dampers' dissipation integral (some stator moves).
+    pub(crate) ring_dissipation: Option<usize>,
+    /// The contact forces' work on the residual shift (static correction and a stator).
+    pub(crate) residual_work: Option<usize>,
+    /// The state's length.
+    pub(crate) len: usize,
+}
+
+impl StateLayout {
+    pub(crate) fn new(m: usize, rings: usize, contact_damping: bool, residual_work: bool) -> Self {
+        let audit = 2 * m + 2 + 4 * rings;
+        let mut len = audit + AUDIT_LEN;
+        let mut slot = |present: bool| {
+            present.then(|| {
+                len += 1;
+                len - 1
+            })
+        };
+        let contact_dissipation = slot(contact_damping);
+        let ring_dissipation = slot(rings > 0);
+        let residual_work = slot(residual_work);
+        Self {
+            audit,
+            contact_dissipation,
+            ring_dissipation,
+            residual_work,
+            len,
+        }
+    }
+}
+
 impl FeTransient {
     /// The first audit slot: after theta, eta, theta', eta' and the moving stators' rings.
+    #[inline]
     pub(crate) fn audit_index(&self) -> usize {
-        2 * self.basis.m + 2 + self.ring_coordinates()
+        self.layout.audit
     }
 }
 
 impl OdeSystem for FeTransient {
     fn dimension(&self) -> usize {
-        self.audit_index()
-            + AUDIT_LEN
-            + usize::from(self.contact_dissipation_index().is_some())
-            + usize::from(self.ring_dissipation_index().is_some())
-            + usize::from(self.residual_work_index().is_some())
+        self.layout.len
     }
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
         self.evaluate(t, y, d, None);
@@ -311,5 +348,39 @@ impl Model for FeTransient {
     }
     fn reported_state_names(&self) -> Vec<String> {
         vec!["theta_rad".into(), "theta_dot_rad_s".into()]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{StateLayout, AUDIT_LEN};
+
+    /// The optional slots follow the audit in a fixed order, each present one taking the
+    /// next index, so that no two parts of the state overlap.
+    #[test]
+    fn optional_slots_follow_the_audit_without_overlap() {
+        let all = StateLayout::new(3, 2, true, true);
+        assert_eq!(all.audit, 2 * 3 + 2 + 8);
+        let first = all.audit + AUDIT_LEN;
+        assert_eq!(
+            (
+                all.contact_dissipation,
+                all.ring_dissipation,
+                all.residual_work
+            ),
+            (Some(first), Some(first + 1), Some(first + 2))
+        );
+        assert_eq!(all.len, first + 3);
+        let some = StateLayout::new(3, 0, false, true);
+        assert_eq!(some.audit, 8);
+        assert_eq!(
+            (
+                some.contact_dissipation,
+                some.ring_dissipation,
+                some.residual_work
+            ),
+            (None, None, Some(8 + AUDIT_LEN))
+        );
+        assert_eq!(some.len, 8 + AUDIT_LEN + 1);
     }
 }

@@ -18,7 +18,6 @@
 //! stators together) is the last audit slot. A model without moving stators has none of
 //! these slots and does none of this arithmetic.
 
-use super::model::AUDIT_LEN;
 use super::FeTransient;
 use crate::interface::StatorEnergy;
 use crate::model::ContactForce;
@@ -48,12 +47,6 @@ pub(crate) fn ring_slots(stators: &[super::FeStator], first: usize) -> Vec<Optio
 }
 
 impl FeTransient {
-    /// Number of state slots the moving stators' coordinates take (4 each).
-    #[inline]
-    pub(crate) fn ring_coordinates(&self) -> usize {
-        4 * self.ring_count()
-    }
-
     /// The index of stator `k`'s x_s in the state (then y_s, x_s', y_s'), `None` when the
     /// stator is fixed.
     pub fn stator_state_index(&self, k: usize) -> Option<usize> {
@@ -75,9 +68,7 @@ impl FeTransient {
     /// audit slots and the contact damping's.
     #[inline]
     pub(crate) fn ring_dissipation_index(&self) -> Option<usize> {
-        (self.ring_coordinates() > 0).then(|| {
-            self.audit_index() + AUDIT_LEN + usize::from(self.contact_dissipation_index().is_some())
-        })
+        self.layout.ring_dissipation
     }
 
     /// Writes stator `k`'s rates into `d` under the contact force `cf` on the rotor (the ring

@@ -20,7 +20,6 @@
 //! - The probes' positions add the residual of every closed stator's normal force.
 
 use super::equations::NodeMotion;
-use super::model::AUDIT_LEN;
 use super::{FeTransient, Site};
 use crate::model::ContactForce;
 
@@ -237,12 +236,7 @@ impl FeTransient {
     /// Index of the audit slot of the contact forces' work on the unbalance loads' residual
     /// shift, when there is one (a correction, a stator and an unbalance).
     pub(crate) fn residual_work_index(&self) -> Option<usize> {
-        (self.correction.is_some() && !self.fe_stators.is_empty()).then(|| {
-            self.audit_index()
-                + AUDIT_LEN
-                + usize::from(self.contact_dissipation_index().is_some())
-                + usize::from(self.ring_dissipation_index().is_some())
-        })
+        self.layout.residual_work
     }
 
     /// The power of the closed contacts' elastic normal forces on the rate of the residual
