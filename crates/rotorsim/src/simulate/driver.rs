@@ -210,6 +210,10 @@ pub fn run_model<M: Model>(
     let mut row = vec![0.0; columns.len()];
     sink.begin(&columns, &stators)?;
     let mut last_progress = Instant::now();
+    // The clock is read every CLOCK_EVERY loop passes, not every step: a read costs about 2% of
+    // a fig8 step, and 64 steps are a fraction of a millisecond against the 100 ms progress.
+    const CLOCK_EVERY: u32 = 64;
+    let mut passes_since_clock = 0u32;
 
     let started_up = UniformGrid::new(0.0, settings.output_step_s, end).and_then(|g| {
         Integrator::new(&*model, settings.method, settings.options.clone(), 0.0, &y0)
@@ -244,9 +248,10 @@ pub fn run_model<M: Model>(
             });
         }
     };
-    // A dense record reads the dense output too, so it keeps every step's dense output formed.
-    let wants_rows = sink.wants_rows() || control.dense_record.is_some();
-    if !wants_rows {
+    // A dense record reads the dense output too, so it keeps every step's dense output formed;
+    // the main sink still gets rows only if it keeps them.
+    let wants_rows = sink.wants_rows();
+    if !wants_rows && control.dense_record.is_none() {
         // No row will be asked for: steps skip the dense output unless an event may lie in
         // them. (With rows, nearly every step of a 1 ms grid holds one: announcing each next
         // row saved 1.6% of fig8's instructions, not worth a different rhs-call count.)
@@ -439,7 +444,12 @@ pub fn run_model<M: Model>(
         if control.interrupt.is_some_and(|f| f.load(Ordering::Relaxed)) {
             break Outcome::Interrupted { time_s: t };
         }
-        if last_progress.elapsed().as_secs_f64() > 0.1 {
+        passes_since_clock += 1;
+        let clock_due = passes_since_clock >= CLOCK_EVERY;
+        if clock_due {
+            passes_since_clock = 0;
+        }
+        if clock_due && last_progress.elapsed().as_secs_f64() > 0.1 {
             last_progress = Instant::now();
             if control
                 .max_wall_s
