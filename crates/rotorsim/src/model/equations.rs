@@ -265,6 +265,57 @@ impl EquationsOfMotion {
         }
     }
 
+    /// The rub contact's forces at state (q, q'): zero when the contact is open.
+    #[inline(always)]
+    fn contact_force(&self, q: &[f64; 4], qd: &[f64; 4], closed: bool) -> ContactForce {
+        match (&self.params.stator, closed) {
+            (Some(stator), true) => ContactForce::closed(
+                stator,
+                self.params.disk_radius_m,
+                &self.contact_kinematics(q, qd),
+            ),
+            _ => ContactForce::default(),
+        }
+    }
+
+    /// The drive's torque at time `t` and state (q, q') (N m); `None` for a prescribed
+    /// rotation, whose torque follows from the accelerations.
+    #[inline(always)]
+    fn drive_torque_nm(
+        &self,
+        t: f64,
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        phase: DrivePhase,
+    ) -> Option<f64> {
+        let input = DriveInput {
+            t_s: t,
+            angle_rad: q[0],
+            speed_rad_s: qd[0],
+        };
+        self.drive.motor_torque_nm(input, phase)
+    }
+
+    /// The contact forces and the motor torque at (t, q, q'), as [`Self::evaluate`] gives them,
+    /// without solving for the accelerations unless the rotation is prescribed (its torque
+    /// is the theta row's balance): for the output rows, which record only these.
+    pub fn contact_and_motor_torque(
+        &self,
+        t: f64,
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        closed: bool,
+        phase: DrivePhase,
+    ) -> (ContactForce, f64) {
+        match self.drive_torque_nm(t, q, qd, phase) {
+            Some(tm) => (self.contact_force(q, qd, closed), tm),
+            None => {
+                let f = self.evaluate(t, q, qd, closed, phase);
+                (f.contact, f.motor_torque_nm)
+            }
+        }
+    }
+
     /// Accelerations and forces at time `t` for state (q, q'), with the contact `closed` or not,
     /// in drive `phase`.
     ///
@@ -282,18 +333,8 @@ impl EquationsOfMotion {
         phase: DrivePhase,
     ) -> GeneralizedForces {
         let p = &self.params;
-        let contact = match (&p.stator, closed) {
-            (Some(stator), true) => {
-                ContactForce::closed(stator, p.disk_radius_m, &self.contact_kinematics(q, qd))
-            }
-            _ => ContactForce::default(),
-        };
-        let input = DriveInput {
-            t_s: t,
-            angle_rad: q[0],
-            speed_rad_s: qd[0],
-        };
-        let motor = self.drive.motor_torque_nm(input, phase);
+        let contact = self.contact_force(q, qd, closed);
+        let motor = self.drive_torque_nm(t, q, qd, phase);
         let load_torque_nm = self.load.map_or(0.0, |l| l.torque_nm(qd[0]));
         let sc = super::trig::sin_cos(self.unbalance_angle(q[0], q[1]));
         // The load acts on the theta row with the motor; without one the motor torque enters

@@ -211,7 +211,10 @@ impl Model for RotorSystem {
     }
 
     fn record(&self, t: f64, y: &[f64], row: &mut [f64]) {
-        let f = self.forces(t, y);
+        let (q, qd) = coordinates(y);
+        let (contact, motor_torque_nm) =
+            self.eom
+                .contact_and_motor_torque(t, &q, &qd, self.contact_closed, self.drive_phase);
         row.copy_from_slice(&[
             t,
             y[state::THETA],
@@ -224,9 +227,9 @@ impl Model for RotorSystem {
             y[state::Y_DOT],
             y[state::X].hypot(y[state::Y]),
             f64::from(u8::from(self.contact_closed)),
-            f.contact.normal_n,
-            f.motor_torque_nm,
-            f.contact.friction_torque_nm,
+            contact.normal_n,
+            motor_torque_nm,
+            contact.friction_torque_nm,
         ]);
     }
 

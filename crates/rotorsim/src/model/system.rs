@@ -389,9 +389,10 @@ impl OdeSystem for RotorSystem {
 
     #[inline]
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
-        let r = (y[state::X] * y[state::X] + y[state::Y] * y[state::Y]).sqrt();
         let (contact, runaway) = match &self.eom.params.stator {
             Some(s) if s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None => {
+                // The radius only where a function reads it (a square root in every sample).
+                let r = (y[state::X] * y[state::X] + y[state::Y] * y[state::Y]).sqrt();
                 (
                     r - s.clearance_m,
                     r - self.runaway_clearance_multiple * s.clearance_m,
