@@ -215,7 +215,8 @@ pub trait RecordSink {
     fn contact(&mut self, c: &ContactRecord) -> std::io::Result<()>;
     /// Whether the sink keeps the rows (default: yes). A sink that discards them says no, and
     /// the run then forms no grid rows: the integrator skips the dense output of every step
-    /// that holds no possible event. The summary is the same, except that a solution becoming
+    /// that holds no possible event (unless a second grid, `RunControl::dense_record`, reads
+    /// it). The summary is the same, except that a solution becoming
     /// non-finite is then caught by the integrator rather than at a row.
     fn wants_rows(&self) -> bool {
         true
