@@ -226,8 +226,15 @@ fn prescribed_run_up_reports_the_torque_that_closes_the_energy_balance() {
 }
 
 /// The residual flexibility the static correction adds is what the dropped modes carry: the
-/// kept modes' sum phi^2 / omega^2 plus it is the static compliance K^-1 (the same sum over
-/// every mode, cutoff above the highest), at a disk's x and tilt, for two cutoffs.
+/// kept modes' sum phi^2 / omega^2 plus it is the static compliance, here (K^-1)_ii from the
+/// full stiffness at rest solved directly (faer's LU of the lateral block, no eigenvectors:
+/// bending does not couple with torsion at rest), at a disk's x and tilt, for two cutoffs.
+/// At the 2000 rad/s cutoff the residual is 1.3e-4 of the compliance at x and 0.21 at the
+/// tilt. Measured within 7.3e-12 of K^-1 (tolerance 1e-10), and within 1e-12 of the same
+/// eigen-decomposition's sum over every mode. Seen red against K^-1 with the lowest dropped
+/// mode left out of the residual (1.4e-8 at x), and with every frequency 1e-6 high (2e-6):
+/// an error of the eigen-decomposition itself, which the check against its own full modal
+/// sum cannot see.
 #[test]
 fn residual_flexibility_completes_the_kept_modes_to_the_static_compliance() {
     let basis = |cutoff_rad_s: f64| two_disk_basis(cutoff_rad_s, true);
@@ -243,22 +250,52 @@ fn residual_flexibility_completes_the_kept_modes_to_the_static_compliance() {
     };
     let all = basis(1e12);
     assert_eq!(all.n_dropped, 0);
-    for dof in [rotorsim::fe::dof::X, rotorsim::fe::dof::ALPHA] {
-        let (full, _) = compliance(&all, dof);
+    let static_compliance = static_compliance_from_k(&damped_two_disk(), 4);
+    for (dof, direct) in [
+        (rotorsim::fe::dof::X, static_compliance[0]),
+        (rotorsim::fe::dof::ALPHA, static_compliance[1]),
+    ] {
+        let (modal_sum, _) = compliance(&all, dof);
         for cutoff in [2_000.0, 10_000.0] {
             let (_, res) = compliance(&basis(cutoff), dof);
             let (kept, res0) = compliance(&two_disk_basis(cutoff, false), dof);
             assert!(res0.abs() < f64::MIN_POSITIVE, "{res0:e}");
+            let error = (kept + res - direct).abs() / direct;
             println!(
-                "cutoff {cutoff}, dof {dof}: kept {kept:e} + residual {res:e} vs K^-1 {full:e}"
+                "cutoff {cutoff}, dof {dof}: kept {kept:e} + residual {res:e} vs K^-1 {direct:e} \
+                 ({error:e}), vs every mode's sum {modal_sum:e}"
             );
             assert!(res > 0.0);
+            // Against the direct solve (independent of the eigenvectors)...
+            assert!(error < 1e-10, "{kept:e} + {res:e} vs {direct:e}: {error:e}");
+            // ...and, tighter, against the same decomposition's sum over every mode.
             assert!(
-                (kept + res - full).abs() < 1e-12 * full,
-                "{kept:e} + {res:e} vs {full:e}"
+                (kept + res - modal_sum).abs() < 1e-12 * modal_sum,
+                "{kept:e} + {res:e} vs {modal_sum:e}"
             );
         }
     }
+}
+
+/// (K^-1)_ii at `node`'s x and tilt alpha (m/N, rad/(N m)): the lateral block of the full
+/// stiffness at rest, factored and solved for unit loads there.
+fn static_compliance_from_k(rotor: &RotorDescription, node: usize) -> [f64; 2] {
+    use faer::linalg::solvers::Solve;
+    use rotorsim::fe::dof;
+    let fe = FeRotor::new(rotor.clone());
+    let k = fe.stiffness(0.0);
+    let lat: Vec<usize> = (0..fe.dofs()).filter(|&i| !fe.is_torsional(i)).collect();
+    let n = lat.len();
+    let kr = faer::Mat::<f64>::from_fn(n, n, |a, b| k[(lat[a], lat[b])]);
+    let lu = kr.partial_piv_lu();
+    [dof::X, dof::ALPHA].map(|d| {
+        let at = lat
+            .iter()
+            .position(|&j| j == dof::index(node, d))
+            .expect("lateral");
+        let f = faer::Mat::<f64>::from_fn(n, 1, |a, _| f64::from(u8::from(a == at)));
+        lu.solve(&f)[(at, 0)]
+    })
 }
 
 /// The damped two-disk rotor's basis at `cutoff_rad_s`, with or without the static correction.
