@@ -7,14 +7,18 @@
 //!
 //! The right-hand side is timed alone (median of 7 x 200 000 calls); the overhead per step is
 //! (median solve CPU time - rhs calls * rhs CPU time) / accepted steps, and per stage it is that over
-//! the rhs calls per accepted step (DOP853 takes 12 calls a step, Tsit45 6: per stage is the
-//! fairer per-unit comparison of the arithmetic, per step of the cost at equal step counts).
+//! the rhs calls per accepted step (DOP853 takes 12 calls a step, DOPRI5 and Tsit45 6, Adams
+//! PECE 2: per stage is the fairer per-unit comparison of the arithmetic, per step of the cost
+//! at equal step counts). The solvers: `ode`'s DOP853, DOPRI5 and Adams PECE,
+//! `differential-equations`' DOP853 and DOPRI5, diffsol's Tsit45; the final-state error against
+//! CPU time goes to a CSV and a work-precision diagram.
 
-use crate::common::{median, medians, Stopwatch};
+use crate::common::{max_err, median, medians, write_labelled, Row, Stopwatch};
 use differential_equations::prelude::*;
 use diffsol::{NalgebraMat, NalgebraVec, OdeBuilder, OdeSolverMethod, OdeSolverStopReason, Vector};
 use std::cell::Cell;
 use std::hint::black_box;
+use std::path::Path;
 
 const MASSES: usize = 50;
 const N: usize = 2 * MASSES;
@@ -80,15 +84,14 @@ fn atol_for(rtol: f64) -> f64 {
     rtol * 1e-5
 }
 
-fn run_ode(rtol: f64) -> ChainRun {
+fn run_ode(method: ode::Method, rtol: f64) -> ChainRun {
     let sys = Chain::new();
     let opts = ode::Options {
         rtol,
         atol: ode::AbsTol::Scalar(atol_for(rtol)),
         ..ode::Options::default()
     };
-    let mut integ =
-        ode::Integrator::new(&sys, ode::Method::Dop853, opts, 0.0, &[0.0; N]).expect("start");
+    let mut integ = ode::Integrator::new(&sys, method, opts, 0.0, &[0.0; N]).expect("start");
     // No dense output is asked for before the end.
     integ.set_next_output_time(END);
     while !matches!(
@@ -104,18 +107,24 @@ fn run_ode(rtol: f64) -> ChainRun {
     }
 }
 
-fn run_de(rtol: f64) -> ChainRun {
+/// `differential-equations` with one of its explicit pairs (`dopri5: false` is its DOP853;
+/// the two are different types, hence the macro).
+fn run_de(dopri5: bool, rtol: f64) -> ChainRun {
     let sys = Chain::new();
-    let sol = IVP::ode(&sys, 0.0, END, [0.0; N])
-        .method(
-            ExplicitRungeKutta::dop853()
-                .rtol(rtol)
-                .atol(atol_for(rtol))
-                .max_steps(100_000_000),
-        )
-        .t_eval([END])
-        .solve()
-        .expect("differential-equations solve");
+    macro_rules! solve {
+        ($pair:expr) => {
+            IVP::ode(&sys, 0.0, END, [0.0; N])
+                .method($pair.rtol(rtol).atol(atol_for(rtol)).max_steps(100_000_000))
+                .t_eval([END])
+                .solve()
+                .expect("differential-equations solve")
+        };
+    }
+    let sol = if dopri5 {
+        solve!(ExplicitRungeKutta::dopri5())
+    } else {
+        solve!(ExplicitRungeKutta::dop853())
+    };
     ChainRun {
         y: sol.y[sol.y.len() - 1].to_vec(),
         rhs_calls: sys.calls.get(),
@@ -167,9 +176,60 @@ fn rhs_seconds() -> f64 {
     median(per)
 }
 
-/// Prints the per-step overhead table, `repeats` interleaved repeats per tolerance.
-pub fn main(repeats: usize) {
-    let reference = run_ode(1e-13);
+/// The solvers compared, in the table's order.
+const SOLVERS: [&str; 6] = [
+    "ode DOP853",
+    "ode DOPRI5",
+    "ode Adams PECE",
+    "differential-equations DOP853",
+    "differential-equations DOPRI5",
+    "diffsol Tsit45",
+];
+
+fn run(solver: usize, rtol: f64) -> ChainRun {
+    match solver {
+        0 => run_ode(ode::Method::Dop853, rtol),
+        1 => run_ode(ode::Method::Dopri5, rtol),
+        2 => run_ode(ode::Method::AdamsPece, rtol),
+        3 => run_de(false, rtol),
+        4 => run_de(true, rtol),
+        _ => run_diffsol(rtol),
+    }
+}
+
+/// One solve of `ode`'s `method` ("dop853", "dopri5" or "abm") at `rtol`, untimed, for a
+/// profiler (`valgrind --tool=callgrind`): prints its steps, rhs calls and a digest of the
+/// final state's bits (to see that a change leaves the result as it was).
+pub fn once(method: &str, rtol: f64) -> Result<(), String> {
+    let m = match method {
+        "dop853" => ode::Method::Dop853,
+        "dopri5" => ode::Method::Dopri5,
+        "abm" => ode::Method::AdamsPece,
+        _ => {
+            return Err(format!(
+                "method: got {method:?}, expected dop853, dopri5 or abm"
+            ))
+        }
+    };
+    let r = run_ode(m, rtol);
+    // FNV-1a over the final state's bits: equal digests, the same result to the bit.
+    let digest =
+        r.y.iter()
+            .flat_map(|v| v.to_bits().to_le_bytes())
+            .fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+                (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+            });
+    println!(
+        "ode {method}, rtol {rtol:e}: {} steps ({} rejected), {} rhs calls, final state digest {digest:016x}",
+        r.steps, r.rejected, r.rhs_calls
+    );
+    Ok(())
+}
+
+/// Prints the per-step overhead table, `repeats` interleaved repeats per tolerance, and writes
+/// the work-precision rows (final-state error against CPU time) to `csv` and its diagram.
+pub fn main(repeats: usize, csv: &Path) {
+    let reference = run_ode(ode::Method::Dop853, 1e-13);
     let scale = reference.y.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let t_rhs = rhs_seconds();
     println!(
@@ -177,35 +237,23 @@ pub fn main(repeats: usize) {
         t_rhs * 1e9
     );
     println!("solver, rtol, median CPU ms, median wall ms, accepted steps, rejected, rhs calls, time per step us, overhead per step us, overhead per rhs call ns, final-state error / max |y|");
+    let mut rows = Vec::new();
     for rtol in [1e-6, 1e-8, 1e-10] {
-        let (mut t_ode, mut t_de, mut t_ds) = (Vec::new(), Vec::new(), Vec::new());
-        let mut last = None;
+        let mut times = vec![Vec::new(); SOLVERS.len()];
+        let mut last: Vec<Option<ChainRun>> = (0..SOLVERS.len()).map(|_| None).collect();
         for _ in 0..repeats {
-            let s = Stopwatch::start();
-            let a = run_ode(rtol);
-            t_ode.push(s.read());
-            let s = Stopwatch::start();
-            let b = run_de(rtol);
-            t_de.push(s.read());
-            let s = Stopwatch::start();
-            let c = run_diffsol(rtol);
-            t_ds.push(s.read());
-            last = Some((a, b, c));
+            for (solver, t) in times.iter_mut().enumerate() {
+                let s = Stopwatch::start();
+                let r = run(solver, rtol);
+                t.push(s.read());
+                last[solver] = Some(r);
+            }
         }
-        let Some((a, b, c)) = last else { return };
-        for (name, t, r) in [
-            ("ode DOP853", t_ode, a),
-            ("differential-equations DOP853", t_de, b),
-            ("diffsol Tsit45", t_ds, c),
-        ] {
-            let (total, wall) = medians(&t);
+        for ((name, t), r) in SOLVERS.iter().zip(&times).zip(last) {
+            let Some(r) = r else { return };
+            let (total, wall) = medians(t);
             let overhead = total - r.rhs_calls as f64 * t_rhs;
-            let err =
-                r.y.iter()
-                    .zip(&reference.y)
-                    .map(|(p, q)| (p - q).abs())
-                    .fold(0.0, f64::max)
-                    / scale;
+            let err = max_err(&r.y, &reference.y, scale);
             println!(
                 "{name}, {rtol:e}, {:.2}, {:.2}, {}, {}, {}, {:.2}, {:.2}, {:.1}, {err:.1e}",
                 total * 1e3,
@@ -217,6 +265,19 @@ pub fn main(repeats: usize) {
                 overhead / r.steps as f64 * 1e6,
                 overhead / r.rhs_calls as f64 * 1e9,
             );
+            rows.push(Row {
+                solver: name,
+                rtol,
+                ms: total * 1e3,
+                wall_ms: wall * 1e3,
+                err,
+            });
         }
     }
+    write_labelled(
+        csv,
+        &rows,
+        "chain of 50 masses, 10 s",
+        "max |y - y_ref| / max |y_ref| at the end",
+    );
 }

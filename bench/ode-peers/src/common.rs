@@ -81,6 +81,14 @@ pub fn max_err(r: &[f64], reference: &[f64], scale: f64) -> f64 {
 
 /// Writes the rows as CSV at `path` and the diagram beside it (same name, .svg).
 pub fn write(path: &Path, rows: &[Row], problem: &str) {
+    write_labelled(path, rows, problem, GRID_ERROR);
+}
+
+/// What the fig8 and rub diagrams plot against time.
+const GRID_ERROR: &str = "max |R - R_ref| / R_max on the 1 ms grid";
+
+/// [`write`] with the error axis named `error` (the CSV's column keeps its name).
+pub fn write_labelled(path: &Path, rows: &[Row], problem: &str, error: &str) {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).expect("output folder");
     }
@@ -92,7 +100,7 @@ pub fn write(path: &Path, rows: &[Row], problem: &str) {
         ));
     }
     std::fs::write(path, csv).expect("write csv");
-    std::fs::write(path.with_extension("svg"), svg(rows, problem)).expect("write svg");
+    std::fs::write(path.with_extension("svg"), svg(rows, problem, error)).expect("write svg");
     println!(
         "wrote {} and {}",
         path.display(),
@@ -101,8 +109,8 @@ pub fn write(path: &Path, rows: &[Row], problem: &str) {
 }
 
 /// A log-log work-precision diagram (error against time), one polyline per solver;
-/// `problem` names the run on the time axis.
-pub fn svg(rows: &[Row], problem: &str) -> String {
+/// `problem` names the run on the time axis, `error` the error axis.
+pub fn svg(rows: &[Row], problem: &str, error: &str) -> String {
     let (w, h, m) = (720.0, 420.0, 60.0);
     let lx = |v: f64| v.log10();
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
@@ -144,8 +152,13 @@ pub fn svg(rows: &[Row], problem: &str) -> String {
         w / 2.0,
         h - 12.0
     );
-    s += &format!("<text x='{}' y='20' text-anchor='middle'>max |R - R_ref| / R_max on the 1 ms grid</text>\n", w / 2.0);
-    let colours = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"];
+    s += &format!(
+        "<text x='{}' y='20' text-anchor='middle'>{error}</text>\n",
+        w / 2.0
+    );
+    let colours = [
+        "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+    ];
     let mut names: Vec<&str> = Vec::new();
     for r in rows {
         if !names.contains(&r.solver) {

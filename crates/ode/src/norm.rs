@@ -6,12 +6,39 @@ use crate::{AbsTol, OdeSystem, Stats};
 pub(crate) fn rms_error(err: &[f64], y0: &[f64], y1: &[f64], rtol: f64, atol: &AbsTol) -> f64 {
     let n = err.len();
     let mut sum = 0.0;
-    for i in 0..n {
-        let sc = atol.get(i) + rtol * y0[i].abs().max(y1[i].abs());
+    for_each_scale(n, y0, y1, rtol, atol, |i, sc| {
         let r = err[i] / sc;
         sum += r * r;
-    }
+    });
     (sum / n as f64).sqrt()
+}
+
+/// Calls `f(i, sc_i)` for i = 0..n in order, with the error scale
+/// `sc_i = atol_i + rtol max(|y0_i|, |y1_i|)`. The kind of `atol` is matched once, not per
+/// component, and the slices are cut to `n` once, so that the loop has no branch but `f`'s.
+#[inline(always)]
+pub(crate) fn for_each_scale<F: FnMut(usize, f64)>(
+    n: usize,
+    y0: &[f64],
+    y1: &[f64],
+    rtol: f64,
+    atol: &AbsTol,
+    mut f: F,
+) {
+    let (y0, y1) = (&y0[..n], &y1[..n]);
+    match atol {
+        AbsTol::Scalar(a) => {
+            for i in 0..n {
+                f(i, a + rtol * y0[i].abs().max(y1[i].abs()));
+            }
+        }
+        AbsTol::PerComponent(v) => {
+            let v = &v[..n];
+            for i in 0..n {
+                f(i, v[i] + rtol * y0[i].abs().max(y1[i].abs()));
+            }
+        }
+    }
 }
 
 /// Hairer's starting step: balances the first and second derivative scales so that the first

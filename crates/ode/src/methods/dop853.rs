@@ -5,6 +5,7 @@ use super::dop853_tableau::{
 };
 use super::explicit_rk::RkState;
 use super::{all_finite, Controller, StepMethod};
+use crate::norm::for_each_scale;
 use crate::{OdeError, OdeSystem, Options, Stats};
 
 const STAGES: usize = 12;
@@ -96,20 +97,21 @@ impl Dop853 {
     }
 }
 
-/// `acc = start + h * sum_j row[j] * k_j` for a tableau row `row` (a constant) and the stage
+/// The sized kernels' form of [`row_sum`] (`acc = start + h * sum_j row[j] * k_j`): blocks of
+/// four components held in registers, for a tableau row `row` (a constant) and the stage
 /// indices `j` written out, so that every zero coefficient drops out at compile time and each
 /// term is one multiply-add on a block of four components held in registers (a runtime loop
 /// over the row kept its branches and reloaded the accumulator). `from y` starts from the
 /// state `y`, `from zero` from 0. Each component is summed in stage order: the same result,
 /// to the bit, as a stage-by-stage loop.
-macro_rules! row_sum {
+macro_rules! row_sum_by4 {
     ($acc:expr, from zero, $h:expr, $row:expr, $k:expr, $stride:expr; $($j:literal)*) => {
-        row_sum!(@sum $acc, |_i: usize| 0.0, $h, $row, $k, $stride; $($j)*)
+        row_sum_by4!(@sum $acc, |_i: usize| 0.0, $h, $row, $k, $stride; $($j)*)
     };
     ($acc:expr, from $a:expr, $h:expr, $row:expr, $k:expr, $stride:expr; $($j:literal)*) => {{
         let acc: &mut [f64] = $acc;
         let a: &[f64] = &$a[..acc.len()];
-        row_sum!(@sum acc, |i: usize| a[i], $h, $row, $k, $stride; $($j)*)
+        row_sum_by4!(@sum acc, |i: usize| a[i], $h, $row, $k, $stride; $($j)*)
     }};
     (@sum $acc:expr, $start:expr, $h:expr, $row:expr, $k:expr, $stride:expr; $($j:literal)*) => {{
         let acc: &mut [f64] = $acc;
@@ -148,11 +150,27 @@ macro_rules! row_sum {
     }};
 }
 
+/// The stage sums: with the length known at compile time (`N` > 0, the sized kernels) in
+/// blocks of four ([`row_sum_by4`]), else ([`row_sum`], the general path) one component at a
+/// time, which the compiler vectorises once the block reads need no bounds check. Measured by
+/// callgrind: the plain loop cost fig8 (the sized 4-DOF path) 9% more instructions in all,
+/// the blocks of four cost the 100-state chain's trial steps 21% more than the plain loop.
+/// Both sum each component in stage order: the same results to the bit.
+macro_rules! sum {
+    ($($t:tt)*) => {
+        if N == 0 {
+            row_sum!($($t)*)
+        } else {
+            row_sum_by4!($($t)*)
+        }
+    };
+}
+
 /// One explicit stage: `ytmp = y0 + h sum_j a_sj k_j` over the coupled components, then
 /// `k_s = f(t0 + c_s h, ytmp)`. A macro so that each row is a compile-time constant.
 macro_rules! stage {
     ($rk:ident, $sys:ident, $h:ident, $n:ident, $coupled:ident, $s:literal, $row:expr; $($j:literal)*) => {{
-        row_sum!(&mut $rk.ytmp[..$coupled], from &$rk.y0, $h, $row, &$rk.k, $n; $($j)*);
+        sum!(&mut $rk.ytmp[..$coupled], from &$rk.y0, $h, $row, &$rk.k, $n; $($j)*);
         $sys.rhs(
             $rk.t0 + C[$s] * $h,
             &$rk.ytmp[..$n],
@@ -187,7 +205,7 @@ fn stages<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
     stage!(rk, sys, h, n, coupled, 9, A9; 0 1 2 3 4 5 6 7 8);
     stage!(rk, sys, h, n, coupled, 10, A10; 0 1 2 3 4 5 6 7 8 9);
     stage!(rk, sys, h, n, coupled, 11, A11; 0 1 2 3 4 5 6 7 8 9 10);
-    row_sum!(&mut rk.y1, from &rk.y0, h, B, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11);
+    sum!(&mut rk.y1, from &rk.y0, h, B, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11);
     sys.rhs(rk.t0 + h, &rk.y1, &mut rk.k[STAGES * n..(STAGES + 1) * n]);
     stats.rhs_calls += STAGES as u64;
     all_finite(&rk.y1[..n]) && all_finite(&rk.k[STAGES * n..(STAGES + 1) * n])
@@ -210,15 +228,14 @@ fn trial<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
     let n = known_or(N, rk.n);
     let (e5, e3) = (&mut e5[..n], &mut e3[..n]);
     let (y0, y1) = (&rk.y0[..n], &rk.y1[..n]);
-    row_sum!(e5, from zero, 1.0, E5, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12);
-    row_sum!(e3, from zero, 1.0, E3, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12);
+    sum!(e5, from zero, 1.0, E5, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12);
+    sum!(e3, from zero, 1.0, E3, &rk.k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12);
     let (mut err5, mut err3) = (0.0, 0.0);
-    for i in 0..n {
-        let sc = opts.atol.get(i) + opts.rtol * y0[i].abs().max(y1[i].abs());
+    for_each_scale(n, y0, y1, opts.rtol, &opts.atol, |i, sc| {
         let inv = 1.0 / sc;
         err5 += (e5[i] * inv).powi(2);
         err3 += (e3[i] * inv).powi(2);
-    }
+    });
     let deno = err5 + 0.01 * err3;
     let deno = if deno > 0.0 { deno } else { 1.0 };
     h.abs() * err5 / (n as f64 * deno).sqrt()
@@ -250,10 +267,10 @@ fn build_dense<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
         d[2 * n + i] = dy - h * k[STAGES * n + i] - bspl;
     }
     // One call per row, each row a constant (a loop over D would not fold its zeros).
-    row_sum!(&mut d[3 * n..4 * n], from zero, h, D[0], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
-    row_sum!(&mut d[4 * n..5 * n], from zero, h, D[1], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
-    row_sum!(&mut d[5 * n..6 * n], from zero, h, D[2], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
-    row_sum!(&mut d[6 * n..7 * n], from zero, h, D[3], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    sum!(&mut d[3 * n..4 * n], from zero, h, D[0], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    sum!(&mut d[4 * n..5 * n], from zero, h, D[1], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    sum!(&mut d[5 * n..6 * n], from zero, h, D[2], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    sum!(&mut d[6 * n..7 * n], from zero, h, D[3], k, n; 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
     for (i, p) in packed.iter_mut().enumerate() {
         *p = [
             y0[i],
@@ -298,7 +315,10 @@ impl StepMethod for Dop853 {
             fac_max: 6.0,
             fac_min: 0.333,
         };
-        if self.deferred {
+        // The screening (deferred dense output with switching functions) needs the step
+        // before this one; without switching functions nothing reads it.
+        self.prev_valid = false;
+        if self.deferred && sys.event_count() > 0 {
             // The step about to start from (t1, y1) follows the one from (t0, y0).
             let n = self.rk.n;
             self.prev_valid = self.rk.t1 > self.rk.t0;

@@ -1,7 +1,7 @@
 //! Dormand-Prince 5(4) with Shampine's 4th-order dense output.
 
-use super::explicit_rk::{RkState, Tableau};
-use super::{combine, Controller, StepMethod};
+use super::explicit_rk::RkState;
+use super::{all_finite, combine, Controller, StepMethod};
 use crate::norm::rms_error;
 use crate::{OdeError, OdeSystem, Options, Stats};
 
@@ -24,7 +24,6 @@ const A5: [f64; 5] = [
     49.0 / 176.0,
     -5103.0 / 18656.0,
 ];
-const A: [&[f64]; 6] = [&[], &A1, &A2, &A3, &A4, &A5];
 /// 5th-order weights (also the FSAL stage's coupling row).
 const B: [f64; 6] = [
     35.0 / 384.0,
@@ -91,12 +90,6 @@ pub(crate) struct Dopri5 {
     err: Vec<f64>,
 }
 
-const TABLEAU: Tableau<'static> = Tableau {
-    c: &C,
-    a: &A,
-    b: &B,
-};
-
 impl Dopri5 {
     pub(crate) fn new(n: usize) -> Self {
         Self {
@@ -116,7 +109,24 @@ impl Dopri5 {
     }
 }
 
-/// A trial step of size `h`; returns its error norm (NaN if non-finite).
+/// One explicit stage: `ytmp = y0 + h sum_j a_sj k_j` over the coupled components, then
+/// `k_s = f(t0 + c_s h, ytmp)`. A macro so that each row is a compile-time constant.
+macro_rules! stage {
+    ($rk:ident, $sys:ident, $h:ident, $n:ident, $coupled:ident, $s:literal, $row:expr; $($j:literal)*) => {{
+        row_sum!(&mut $rk.ytmp[..$coupled], from &$rk.y0, $h, $row, &$rk.k, $n; $($j)*);
+        $sys.rhs(
+            $rk.t0 + C[$s] * $h,
+            &$rk.ytmp[..$n],
+            &mut $rk.k[$s * $n..($s + 1) * $n],
+        );
+    }};
+}
+
+/// A trial step of size `h` from (t0, y0): the stages 1..5, the new state y1, f(t0 + h, y1)
+/// into the FSAL block 6, and the error norm (NaN if y1 or f(y1) is not finite).
+///
+/// Only the components the right-hand side reads ([`OdeSystem::coupled_dimension`]) are formed
+/// for the intermediate stages; the quadrature components after them are not read.
 fn trial<S: OdeSystem + ?Sized>(
     rk: &mut RkState,
     err: &mut [f64],
@@ -125,17 +135,20 @@ fn trial<S: OdeSystem + ?Sized>(
     opts: &Options,
     stats: &mut Stats,
 ) -> f64 {
-    if !rk.stages(sys, h, &TABLEAU, stats) {
+    let n = rk.n;
+    let coupled = sys.coupled_dimension().min(n);
+    stage!(rk, sys, h, n, coupled, 1, A1; 0);
+    stage!(rk, sys, h, n, coupled, 2, A2; 0 1);
+    stage!(rk, sys, h, n, coupled, 3, A3; 0 1 2);
+    stage!(rk, sys, h, n, coupled, 4, A4; 0 1 2 3);
+    stage!(rk, sys, h, n, coupled, 5, A5; 0 1 2 3 4);
+    row_sum!(&mut rk.y1[..n], from &rk.y0, h, B, &rk.k, n; 0 1 2 3 4 5);
+    sys.rhs(rk.t0 + h, &rk.y1, &mut rk.k[STAGES * n..(STAGES + 1) * n]);
+    stats.rhs_calls += STAGES as u64;
+    if !(all_finite(&rk.y1) && all_finite(rk.f_end())) {
         return f64::NAN;
     }
-    let n = rk.n;
-    err.fill(0.0);
-    for (j, &ej) in E.iter().enumerate() {
-        let kj = &rk.k[j * n..(j + 1) * n];
-        for (e, &kv) in err.iter_mut().zip(kj) {
-            *e += h * ej * kv;
-        }
-    }
+    row_sum!(&mut err[..n], from zero, h, E, &rk.k, n; 0 1 2 3 4 5 6);
     rms_error(err, &rk.y0, &rk.y1, opts.rtol, &opts.atol)
 }
 

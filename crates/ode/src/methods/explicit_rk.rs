@@ -1,8 +1,8 @@
 //! What the embedded explicit Runge-Kutta pairs share: the last step's end points, the stage
-//! derivatives with the first-same-as-last evaluation, the explicit stage loop, restarts and
-//! the step loop around the controller.
+//! derivatives with the first-same-as-last evaluation, restarts and the step loop around the
+//! controller (each pair writes its own stages with its rows as constants).
 
-use super::{all_finite, combine, Controller};
+use super::Controller;
 use crate::norm::InitialStep;
 use crate::{OdeError, OdeSystem, Options, Stats};
 
@@ -21,13 +21,6 @@ pub(crate) struct RkState {
     pub ytmp: Vec<f64>,
     fsal: usize,
     order: u32,
-}
-
-/// A pair's coefficients: nodes, coupling rows, and propagating weights (also the FSAL row).
-pub(crate) struct Tableau<'a> {
-    pub c: &'a [f64],
-    pub a: &'a [&'a [f64]],
-    pub b: &'a [f64],
 }
 
 impl RkState {
@@ -85,36 +78,6 @@ impl RkState {
         }
     }
 
-    /// The explicit stages 1..(b.len() - 1) of a step of size `h` from (t0, y0), the new state
-    /// y1, and f(t0 + h, y1) into the FSAL block. Returns whether y1 and f(y1) are finite.
-    ///
-    /// Only the components the right-hand side reads ([`OdeSystem::coupled_dimension`]) are
-    /// formed for the intermediate stages; the quadrature components after them are not read.
-    pub(crate) fn stages<S: OdeSystem + ?Sized>(
-        &mut self,
-        sys: &S,
-        h: f64,
-        tab: &Tableau<'_>,
-        stats: &mut Stats,
-    ) -> bool {
-        let n = self.n;
-        let coupled = sys.coupled_dimension().min(n);
-        let stages = tab.b.len();
-        for s in 1..stages {
-            combine(&mut self.ytmp[..coupled], &self.y0, h, tab.a[s], &self.k, n);
-            let (_, rest) = self.k.split_at_mut(s * n);
-            sys.rhs(self.t0 + tab.c[s] * h, &self.ytmp, &mut rest[..n]);
-        }
-        combine(&mut self.y1, &self.y0, h, tab.b, &self.k, n);
-        let fsal = self.fsal;
-        {
-            let (_, rest) = self.k.split_at_mut(fsal * n);
-            sys.rhs(self.t0 + h, &self.y1, &mut rest[..n]);
-        }
-        stats.rhs_calls += stages as u64;
-        all_finite(&self.y1) && all_finite(self.f_end())
-    }
-
     /// One accepted step ending no later than `t_limit`: `trial(state, h, stats)` takes a
     /// trial step and returns its error norm. On failure the state stays at the step's start.
     pub(crate) fn advance<F>(
@@ -129,9 +92,10 @@ impl RkState {
         F: FnMut(&mut Self, f64, &mut Stats) -> f64,
     {
         let (n, fsal) = (self.n, self.fsal);
-        // Start from the end of the last step: y0 <- y1, k0 <- f(t1, y1).
+        // Start from the end of the last step: y0 <- y1, k0 <- f(t1, y1). The old start's
+        // buffer becomes y1's, which every trial overwrites whole (and a failure restores).
         self.t0 = self.t1;
-        self.y0.copy_from_slice(&self.y1);
+        std::mem::swap(&mut self.y0, &mut self.y1);
         self.k.copy_within(fsal * n..(fsal + 1) * n, 0);
         let mut h = self.h;
         let t0 = self.t0;

@@ -1,5 +1,7 @@
 //! The integration methods and the step-size control they share.
 
+#[macro_use]
+mod row_sum;
 mod adams;
 mod dop853;
 mod dop853_tableau;
@@ -378,8 +380,9 @@ pub(crate) fn combine(acc: &mut [f64], a: &[f64], h: f64, coef: &[f64], k: &[f64
     combine_into(acc, Some(a), h, coef, k, stride);
 }
 
-/// True if every component is finite.
+/// True if every component is finite. The test runs over all components without an early
+/// exit (the values are finite but for a failing step), so that it vectorises.
 #[inline]
 pub(crate) fn all_finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
+    v.iter().fold(true, |ok, x| ok & x.is_finite())
 }
