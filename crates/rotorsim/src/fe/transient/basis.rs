@@ -63,13 +63,79 @@ pub struct Basis {
     pub residual: Vec<f64>,
     /// Number of columns of `residual`.
     pub n_dropped: usize,
+    /// Per row of Phi, the columns [start, end) outside which it is zero.
+    spans: Vec<(usize, usize)>,
 }
 
 impl Basis {
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        keep: Vec<usize>,
+        reference: usize,
+        phi: Vec<f64>,
+        m: usize,
+        frequencies_rad_s: Vec<f64>,
+        full_max_frequency_rad_s: f64,
+        residual: Vec<f64>,
+        n_dropped: usize,
+    ) -> Self {
+        let mut b = Self {
+            keep,
+            reference,
+            phi,
+            m,
+            frequencies_rad_s,
+            full_max_frequency_rad_s,
+            residual,
+            n_dropped,
+            spans: Vec::new(),
+        };
+        b.find_spans();
+        b
+    }
+    /// Replaces Phi (the same shape) and the kept modes' frequencies.
+    pub(crate) fn set_modes(&mut self, phi: Vec<f64>, frequencies_rad_s: Vec<f64>) {
+        assert_eq!(phi.len(), self.phi.len(), "Phi keeps its shape");
+        self.phi = phi;
+        self.frequencies_rad_s = frequencies_rad_s;
+        self.find_spans();
+    }
+    fn find_spans(&mut self) {
+        let m = self.m;
+        self.spans = self
+            .phi
+            .chunks(m.max(1))
+            .map(|r| match r.iter().position(|v| *v != 0.0) {
+                None => (0, 0),
+                Some(a) => (a, m - r.iter().rev().position(|v| *v != 0.0).unwrap_or(0)),
+            })
+            .collect();
+    }
     /// Row `i` (a physical DOF) of Phi.
     #[inline]
     pub fn row(&self, i: usize) -> &[f64] {
         &self.phi[i * self.m..(i + 1) * self.m]
+    }
+    /// The part of row `i` outside which it is zero, and its first column: on a basis solved
+    /// per block (blocks.rs) a DOF's row spans its own block's modes only.
+    #[inline]
+    pub fn row_span(&self, i: usize) -> (usize, &[f64]) {
+        let (a, b) = self.spans[i];
+        (a, &self.phi[i * self.m + a..i * self.m + b])
+    }
+    /// Row `i` of Phi times `v` (a vector over the modes): the physical DOF i of q = Phi v.
+    #[inline]
+    pub fn row_dot(&self, i: usize, v: &[f64]) -> f64 {
+        let (a, r) = self.row_span(i);
+        r.iter().zip(&v[a..]).map(|(p, x)| p * x).sum()
+    }
+    /// out += f times row `i` of Phi: the modal force of a physical force f on DOF i.
+    #[inline]
+    pub fn add_row(&self, i: usize, f: f64, out: &mut [f64]) {
+        let (a, r) = self.row_span(i);
+        for (o, p) in out[a..].iter_mut().zip(r) {
+            *o += p * f;
+        }
     }
     /// The residual flexibility R_ij between physical DOFs `i` and `j` (m/N or rad/(N m)):
     /// the static deflection at i per unit force at j that the dropped modes carry (0 without
@@ -187,12 +253,9 @@ pub fn build(
     for c in 0..n {
         forward_column(&l, n, &mut a, c);
     }
-    let am = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (a[i * n + j] + a[j * n + i]));
-    let evd = am
-        .self_adjoint_eigen(faer::Side::Lower)
-        .map_err(|_| BasisError::Eigen)?;
-    let s = evd.S().column_vector();
-    let u = evd.U();
+    // Per block of A's pattern (torsion and the two bending planes of a rotor on isotropic
+    // bearings): the modes are exactly zero outside their block (blocks.rs).
+    let (s, u) = super::blocks::block_eigen(&a, n).map_err(|_| BasisError::Eigen)?;
     let freqs: Vec<f64> = (0..n).map(|i| s[i].max(0.0).sqrt()).collect();
     let full_max = freqs.iter().copied().fold(0.0, f64::max);
     match reduction {
@@ -201,17 +264,22 @@ pub fn build(
             for i in 0..n {
                 phi[i * n + i] = 1.0;
             }
-            let lowest = freqs.iter().copied().find(|&w| w > 1e-6).unwrap_or(1.0);
-            Ok(Basis {
+            let lowest = freqs
+                .iter()
+                .copied()
+                .filter(|&w| w > 1e-6)
+                .fold(f64::INFINITY, f64::min);
+            let lowest = if lowest.is_finite() { lowest } else { 1.0 };
+            Ok(Basis::new(
                 keep,
                 reference,
                 phi,
-                m: n,
-                frequencies_rad_s: vec![lowest; n],
-                full_max_frequency_rad_s: full_max,
-                residual: Vec::new(),
-                n_dropped: 0,
-            })
+                n,
+                vec![lowest; n],
+                full_max,
+                Vec::new(),
+                0,
+            ))
         }
         Reduction::Modal {
             cutoff_rad_s,
@@ -244,16 +312,16 @@ pub fn build(
                 Vec::new()
             };
             let residual = modes(&dropped, &|j| 1.0 / freqs[j]);
-            Ok(Basis {
+            Ok(Basis::new(
                 keep,
                 reference,
                 phi,
                 m,
-                frequencies_rad_s: chosen.iter().map(|&j| freqs[j]).collect(),
-                full_max_frequency_rad_s: full_max,
+                chosen.iter().map(|&j| freqs[j]).collect(),
+                full_max,
                 residual,
-                n_dropped: dropped.len(),
-            })
+                dropped.len(),
+            ))
         }
     }
 }

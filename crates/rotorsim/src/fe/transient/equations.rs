@@ -30,17 +30,16 @@ impl FeTransient {
 
     pub(crate) fn node_motion(&self, y: &[f64], s: &Site) -> NodeMotion {
         let (_, eta, _, etad) = self.split(y);
-        let (rx, ry) = (self.basis.row(s.ix), self.basis.row(s.iy));
-        let (psi, psid) = s.ipsi.map_or((0.0, 0.0), |i| {
-            let r = self.basis.row(i);
-            (dot(r, eta), dot(r, etad))
-        });
+        let b = &self.basis;
+        let (psi, psid) = s
+            .ipsi
+            .map_or((0.0, 0.0), |i| (b.row_dot(i, eta), b.row_dot(i, etad)));
         NodeMotion {
-            x: dot(rx, eta),
-            y: dot(ry, eta),
+            x: b.row_dot(s.ix, eta),
+            y: b.row_dot(s.iy, eta),
             psi,
-            xd: dot(rx, etad),
-            yd: dot(ry, etad),
+            xd: b.row_dot(s.ix, etad),
+            yd: b.row_dot(s.iy, etad),
             psid,
         }
     }
@@ -112,23 +111,8 @@ impl FeTransient {
         }
         // Gyroscopic moments at each node's spin, in the skew form
         // f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) v_j, which does no work.
-        if !self.gyro.is_empty() {
-            let (v, om, f) = (&mut sc.gyro_v, &mut sc.gyro_om, &mut sc.gyro_f);
-            for (pd, &ip) in sc.gyro_psid.iter_mut().zip(&self.gyro_psi) {
-                *pd = dot(self.basis.row(ip), etad);
-            }
-            for (c, &(i, slot)) in self.gyro_dofs.iter().enumerate() {
-                v[c] = dot(self.basis.row(i), etad);
-                om[c] = w + slot.map_or(0.0, |k| sc.gyro_psid[k]);
-                f[c] = 0.0;
-            }
-            for &(ci, cj, g) in &self.gyro {
-                f[ci] -= 0.5 * g * (om[ci] + om[cj]) * v[cj];
-            }
-            for (c, &(i, _)) in self.gyro_dofs.iter().enumerate() {
-                self.add(r, i, f[c]);
-            }
-        }
+        self.gyro
+            .add_force(&self.basis, w, etad, &mut r[1..], &mut sc.gyro);
         // Speed-dependent bearings at the current speed: all of their stiffness force is
         // audited as bearing work, their damping as bearing dissipation.
         for sb in &self.speed_bearings {
@@ -194,10 +178,8 @@ impl FeTransient {
                 c.copy_from_slice(&self.coupling_r);
                 for (k, u) in self.unbalances.iter().enumerate() {
                     let (ds, dc) = sc.coef[k];
-                    let (rx, ry) = (self.basis.row(u.site.ix), self.basis.row(u.site.iy));
-                    for ((ci, px), py) in c.iter_mut().zip(rx).zip(ry) {
-                        *ci += ds * px + dc * py;
-                    }
+                    self.basis.add_row(u.site.ix, ds, c);
+                    self.basis.add_row(u.site.iy, dc, c);
                 }
                 let rq = &mut r[1..];
                 rq.iter_mut()
@@ -252,9 +234,7 @@ impl FeTransient {
     /// Adds a physical force `f` on q position `i` into the reduced rows r[1..].
     #[inline]
     fn add(&self, r: &mut [f64], i: usize, f: f64) {
-        for (rj, p) in r[1..].iter_mut().zip(self.basis.row(i)) {
-            *rj += p * f;
-        }
+        self.basis.add_row(i, f, &mut r[1..]);
     }
 
     /// Kinetic energy T = 1/2 J theta'^2 + theta' b.eta' + 1/2 eta' M eta' + the unbalance

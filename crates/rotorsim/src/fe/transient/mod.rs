@@ -11,8 +11,10 @@
 //! slots and the support dampers one last slot (`moving_stator.rs`).
 
 pub mod basis;
+mod blocks;
 mod contact;
 mod equations;
+mod gyroscopic;
 mod mass;
 mod model;
 mod moving_stator;
@@ -124,12 +126,8 @@ pub struct FeTransient {
     /// Per-call scratch vectors.
     pub(crate) scratch: RefCell<Scratch>,
     pub(crate) load: Option<LoadTorque>,
-    /// Nonzeros of G: (i, j, G_ij), i and j indexing `gyro_dofs`.
-    pub(crate) gyro: Vec<(usize, usize, f64)>,
-    /// The q positions G touches, and for each the slot in `gyro_psi` of its node's torsion.
-    pub(crate) gyro_dofs: Vec<(usize, Option<usize>)>,
-    /// The torsional q positions of the nodes G touches.
-    pub(crate) gyro_psi: Vec<usize>,
+    /// The gyroscopic moments at each node's spin.
+    pub(crate) gyro: gyroscopic::Gyroscopic,
     pub(crate) unbalances: Vec<Unbalance>,
     pub(crate) speed_bearings: Vec<SpeedBearing>,
     pub(crate) stator_sites: Vec<Site>,
@@ -162,10 +160,7 @@ pub(crate) struct Scratch {
     pub(crate) tmp: Vec<f64>,
     /// Per unbalance (-u sin a, u cos a).
     pub(crate) coef: Vec<(f64, f64)>,
-    pub(crate) gyro_v: Vec<f64>,
-    pub(crate) gyro_om: Vec<f64>,
-    pub(crate) gyro_f: Vec<f64>,
-    pub(crate) gyro_psid: Vec<f64>,
+    pub(crate) gyro: gyroscopic::GyroScratch,
     /// Per unbalance (S, sin a, cos a), and per stator (elastic normal force, n_x, n_y), for
     /// the static correction's audit slot.
     pub(crate) spins: Vec<(f64, f64, f64)>,
@@ -249,48 +244,15 @@ impl FeTransient {
             .map(|&k| (0..n_fe).map(|j| m[(k, j)] * s[j]).sum())
             .collect();
         let j_total = rigid_inertia_kg_m2(&rotor);
-        let g = rotor.gyroscopic();
-        let mut gyro = Vec::new();
-        let mut touched = Vec::new();
-        for (i, &ki) in keep.iter().enumerate() {
-            for (j, &kj) in keep.iter().enumerate() {
-                let v = g[(ki, kj)];
-                if v != 0.0 {
-                    gyro.push((i, j, v));
-                    touched.push(i);
-                    touched.push(j);
-                }
-            }
-        }
-        touched.sort_unstable();
-        touched.dedup();
         let site = |node: usize| Site {
             node,
             ix: basis.q_index(dof::index(node, dof::X)).unwrap_or(0),
             iy: basis.q_index(dof::index(node, dof::Y)).unwrap_or(0),
             ipsi: basis.q_index(dof::index(node, dof::TORSION)),
         };
-        // Each touched DOF with the slot of its node's torsion in `gyro_psi` (the distinct
-        // torsional q positions, whose rates are computed once per call).
-        let mut gyro_psi: Vec<usize> = Vec::new();
-        let gyro_dofs: Vec<(usize, Option<usize>)> = touched
-            .iter()
-            .map(|&i| {
-                let slot = site(keep[i] / dof::DOFS_PER_NODE).ipsi.map(|ip| {
-                    gyro_psi.iter().position(|&p| p == ip).unwrap_or_else(|| {
-                        gyro_psi.push(ip);
-                        gyro_psi.len() - 1
-                    })
-                });
-                (i, slot)
-            })
-            .collect();
-        // Entries of G by their place in `touched`.
-        let compact = |i: usize| touched.binary_search(&i).unwrap_or(0);
-        let gyro = gyro
-            .into_iter()
-            .map(|(i, j, v)| (compact(i), compact(j), v))
-            .collect();
+        let gq = basis::restrict(rotor.gyroscopic(), &keep);
+        let (gyro, gyro_scratch) =
+            gyroscopic::Gyroscopic::new(&basis, &gq, &|i| site(keep[i] / dof::DOFS_PER_NODE).ipsi);
         let unbalances: Vec<Unbalance> = spec
             .rotor
             .disks
@@ -356,7 +318,6 @@ impl FeTransient {
             matches!(spec.drive, Drive::PrescribedSpeed { .. }),
         )?;
         let unbalance_sites: Vec<Site> = unbalances.iter().map(|u| u.site).collect();
-        let gq = basis::restrict(g, &keep);
         let correction = StaticCorrection::new(
             &basis,
             &unbalance_sites,
@@ -375,15 +336,11 @@ impl FeTransient {
                 st.stator.stiffness_n_per_m = k / (1.0 + rho * k);
             }
         }
-        let nt = gyro_dofs.len();
         let scratch = RefCell::new(Scratch {
             r: vec![0.0; m + 1],
             tmp: vec![0.0; m],
             coef: vec![(0.0, 0.0); unbalances.len()],
-            gyro_v: vec![0.0; nt],
-            gyro_om: vec![0.0; nt],
-            gyro_f: vec![0.0; nt],
-            gyro_psid: vec![0.0; gyro_psi.len()],
+            gyro: gyro_scratch,
             spins: vec![(0.0, 0.0, 0.0); unbalances.len()],
             contact_el: vec![(0.0, 0.0, 0.0); fe_stators.len()],
             mass: MassScratch::new(unbalances.len()),
@@ -401,8 +358,6 @@ impl FeTransient {
             basis,
             j_total,
             gyro,
-            gyro_dofs,
-            gyro_psi,
             unbalances,
             speed_bearings,
             stator_sites,

@@ -268,7 +268,7 @@ impl FeTransient {
                 let psi_dd = u
                     .site
                     .ipsi
-                    .map_or(0.0, |i| super::equations::dot(self.basis.row(i), &acc[1..]));
+                    .map_or(0.0, |i| self.basis.row_dot(i, &acc[1..]));
                 let sd = acc[0] + psi_dd;
                 let a = 2.0 * s * sd;
                 let b = s * s * s;
@@ -383,16 +383,18 @@ pub(crate) fn rediagonalise(
         }
     }
     let w2: Vec<f64> = basis.frequencies_rad_s.iter().map(|w| w * w).collect();
-    let a = faer::Mat::<f64>::from_fn(m, m, |i, j| {
-        (0..m)
-            .map(|k| linv_t[k * m + i] * w2[k] * linv_t[k * m + j])
-            .sum::<f64>()
-    });
-    let a = faer::Mat::<f64>::from_fn(m, m, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
-    let evd = a
-        .self_adjoint_eigen(faer::Side::Lower)
+    let a: Vec<f64> = (0..m * m)
+        .map(|ij| {
+            let (i, j) = (ij / m, ij % m);
+            (0..m)
+                .map(|k| linv_t[k * m + i] * w2[k] * linv_t[k * m + j])
+                .sum::<f64>()
+        })
+        .collect();
+    // Per block, as the basis itself (blocks.rs): the bearing dampers couple no block with
+    // another, so the re-diagonalised modes stay zero outside their block.
+    let (s, u) = super::blocks::block_eigen(&a, m)
         .map_err(|_| super::TransientError::Basis(super::BasisError::Eigen))?;
-    let (s, u) = (evd.S().column_vector(), evd.U());
     // V = L^-T U.
     let v: Vec<f64> = (0..m * m)
         .map(|ij| {
@@ -408,7 +410,6 @@ pub(crate) fn rediagonalise(
             phi[r * m + j] = (0..m).map(|k| row[k] * v[k * m + j]).sum();
         }
     }
-    basis.phi = phi;
-    basis.frequencies_rad_s = (0..m).map(|i| s[i].max(0.0).sqrt()).collect();
+    basis.set_modes(phi, (0..m).map(|i| s[i].max(0.0).sqrt()).collect());
     Ok(())
 }
