@@ -127,7 +127,7 @@ impl Basis {
     #[inline]
     pub fn row_dot(&self, i: usize, v: &[f64]) -> f64 {
         let (a, r) = self.row_span(i);
-        r.iter().zip(&v[a..]).map(|(p, x)| p * x).sum()
+        super::equations::dot(r, &v[a..])
     }
     /// out += f times row `i` of Phi: the modal force of a physical force f on DOF i.
     #[inline]

@@ -4,9 +4,22 @@
 use super::{FeTransient, Site};
 use crate::model::{ContactForce, Drive, DriveInput};
 
+/// a . b over the shorter length, in four interleaved partial sums (independent chains that
+/// the processor overlaps; the modal rows are short, so one chain's add latency would bound it).
 #[inline]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
 }
 
 /// Motion of a node: x, y, psi and their rates (psi 0 at the reference).

@@ -130,7 +130,7 @@ mod tests {
     /// Every storage kind multiplies as the plain row-major product.
     #[test]
     fn each_kind_multiplies_as_the_dense_matrix() {
-        let n = 5;
+        let n: usize = 5;
         let v: Vec<f64> = (0..n).map(|i| 0.3 + i as f64).collect();
         let banded: Vec<f64> = (0..n * n)
             .map(|ij| {
