@@ -210,3 +210,95 @@ impl Gyroscopic {
         matches!(self, Self::Modal { .. })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{basis, Reduction};
+    use super::*;
+    use crate::fe::{dof, FeRotor};
+
+    /// The two-disk example's rotor, 12 elements.
+    fn two_disk() -> FeRotor {
+        let text = include_str!("../../../../../examples/rotors/two-disk.toml");
+        let cf = crate::case::parse_fe_case_text(text, "two-disk").expect("parses");
+        FeRotor::new(
+            crate::case::FeCase::from_file(&cf, "two-disk")
+                .expect("valid")
+                .rotor,
+        )
+    }
+
+    /// Phi^T f with f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) q_j' written out on the physical
+    /// DOFs with the full rows of Phi: the definition both evaluations must reproduce.
+    fn by_definition(
+        basis: &Basis,
+        gq: &[f64],
+        torsion: &[Option<usize>],
+        w: f64,
+        etad: &[f64],
+    ) -> Vec<f64> {
+        let nq = basis.nq();
+        let rate = |i: usize| -> f64 { basis.row(i).iter().zip(etad).map(|(p, e)| p * e).sum() };
+        let spin: Vec<f64> = (0..nq).map(|i| w + torsion[i].map_or(0.0, rate)).collect();
+        let mut out = vec![0.0; basis.m];
+        for i in 0..nq {
+            let f: f64 = (0..nq)
+                .map(|j| -0.5 * gq[i * nq + j] * (spin[i] + spin[j]) * rate(j))
+                .sum();
+            for (o, p) in out.iter_mut().zip(basis.row(i)) {
+                *o += p * f;
+            }
+        }
+        out
+    }
+
+    /// On the modal basis (where the modal operators are chosen) and on the full-order one
+    /// (where the physical DOFs are), the force is the definition's to roundoff, at a rotor
+    /// speed and modal rates whose torsional part is as large as the rest, so that leaving out
+    /// the torsional rate's operators (or the single spin's) is seen.
+    #[test]
+    fn both_evaluations_reproduce_the_definition() {
+        let rotor = two_disk();
+        let k = rotor.stiffness(0.0);
+        for (reduction, modal) in [
+            (
+                Reduction::Modal {
+                    cutoff_rad_s: 1e4,
+                    static_correction: false,
+                },
+                true,
+            ),
+            (Reduction::None, false),
+        ] {
+            let basis = basis::build(&rotor, &k, reduction).expect("basis");
+            let gq = basis::restrict(rotor.gyroscopic(), &basis.keep);
+            let torsion: Vec<Option<usize>> = basis
+                .keep
+                .iter()
+                .map(|&fe| basis.q_index(dof::index(fe / dof::DOFS_PER_NODE, dof::TORSION)))
+                .collect();
+            let (g, mut sc) = Gyroscopic::new(&basis, &gq, &|i| torsion[i]);
+            assert_eq!(g.is_modal(), modal, "the cheaper evaluation");
+            let etad: Vec<f64> = (0..basis.m)
+                .map(|i| ((i * 7 + 3) % 11) as f64 - 5.0)
+                .collect();
+            let w = 300.0;
+            let expected = by_definition(&basis, &gq, &torsion, w, &etad);
+            let mut got = vec![0.0; basis.m];
+            g.add_force(&basis, w, &etad, &mut got, &mut sc);
+            let scale = expected.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            assert!(scale > 0.0);
+            for (a, b) in got.iter().zip(&expected) {
+                assert!((a - b).abs() < 1e-12 * scale, "{a} against {b}");
+            }
+            // The torsional rates' share is not small here (else the check could not see it).
+            let single = by_definition(&basis, &gq, &vec![None; basis.nq()], w, &etad);
+            let share = single
+                .iter()
+                .zip(&expected)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(share > 1e-3 * scale, "torsional share {share} of {scale}");
+        }
+    }
+}
