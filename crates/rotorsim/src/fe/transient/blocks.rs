@@ -105,7 +105,7 @@ mod tests {
             }
             let block = if j < 2 { [1, 3] } else { [0, 2] };
             for i in block {
-                assert_eq!(vecs[(i, j)], 0.0, "mode {j} outside its block");
+                assert!(vecs[(i, j)] == 0.0, "mode {j} outside its block");
             }
         }
         let dense = Mat::<f64>::from_fn(n, n, |i, j| a[i * n + j])

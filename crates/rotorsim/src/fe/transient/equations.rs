@@ -115,7 +115,7 @@ impl FeTransient {
         for (k, u) in self.unbalances.iter().enumerate() {
             let nm = self.node_motion(y, &u.site);
             let spin = w + nm.psid;
-            let (sn, cs) = (theta + nm.psi + u.phase_rad).sin_cos();
+            let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             let c = u.u_kg_m * spin * spin;
             self.add(r, u.site.ix, c * cs);
             self.add(r, u.site.iy, c * sn);
@@ -233,6 +233,21 @@ impl FeTransient {
         motor
     }
 
+    /// sin and cos of unbalance `k`'s angle `a`, remembered for the last angle: the right-hand
+    /// side, the stators' and the probes' residual shifts and the switching functions all
+    /// ask for it at the same state.
+    #[inline]
+    pub(crate) fn unbalance_sin_cos(&self, k: usize, a: f64) -> (f64, f64) {
+        let cell = &self.unbalance_trig[k];
+        let (last, sn, cs) = cell.get();
+        if last.to_bits() == a.to_bits() {
+            return (sn, cs);
+        }
+        let (sn, cs) = a.sin_cos();
+        cell.set((a, sn, cs));
+        (sn, cs)
+    }
+
     /// The imposed theta'' of a prescribed rotation, `None` when theta is free.
     #[inline]
     fn prescribed_acceleration(&self, t: f64) -> Option<f64> {
@@ -261,9 +276,9 @@ impl FeTransient {
                 .map(|i| etad[i] * dot(&self.mass_r[i * m..(i + 1) * m], etad))
                 .sum::<f64>();
         let mut t = w * dot(&self.coupling_r, etad) + deflection;
-        for u in &self.unbalances {
+        for (k, u) in self.unbalances.iter().enumerate() {
             let nm = self.node_motion(y, &u.site);
-            let (sn, cs) = (theta + nm.psi + u.phase_rad).sin_cos();
+            let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             t += u.u_kg_m * (w + nm.psid) * (nm.yd * cs - nm.xd * sn);
         }
         (t, deflection)

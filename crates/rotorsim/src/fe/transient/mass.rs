@@ -19,6 +19,8 @@
 //! axpys, and a 2n x 2n elimination. S is well conditioned: its off-diagonal blocks are
 //! I + O(u), its D-D block O(u^2).
 
+use super::runs::Runs;
+
 /// The constant part and the precomputed products.
 #[derive(Debug, Clone)]
 pub(crate) struct MassSolver {
@@ -29,14 +31,14 @@ pub(crate) struct MassSolver {
     /// When B is the arrowhead [[J, b^T], [b, I]] (theta free, mass-normalised modes): b and
     /// the Schur complement J - b.b, for an O(n) solve.
     arrow: Option<(Vec<f64>, f64)>,
-    /// Per unbalanced disk: B^-1 E, B^-1 X, B^-1 Y (each `n` long), back to back.
-    z_e: Vec<f64>,
-    z_x: Vec<f64>,
-    z_y: Vec<f64>,
-    /// E_i, X_i, Y_i themselves (each `n` long, back to back).
-    e: Vec<f64>,
-    x: Vec<f64>,
-    y: Vec<f64>,
+    /// Per unbalanced disk: B^-1 E, B^-1 X, B^-1 Y.
+    z_e: Vec<Runs>,
+    z_x: Vec<Runs>,
+    z_y: Vec<Runs>,
+    /// E_i, X_i, Y_i themselves.
+    e: Vec<Runs>,
+    x: Vec<Runs>,
+    y: Vec<Runs>,
     /// Gram entries, row-major n_u x n_u: E_i.B^-1 E_j, E_i.B^-1 X_j, E_i.B^-1 Y_j,
     /// X_i.B^-1 X_j, X_i.B^-1 Y_j, Y_i.B^-1 Y_j.
     g_ee: Vec<f64>,
@@ -102,6 +104,7 @@ impl MassSolver {
         let (z_e, z_x, z_y) = (solve_each(&e), solve_each(&x), solve_each(&y));
         let flat = |v: Vec<Vec<f64>>| v.into_iter().flatten().collect::<Vec<f64>>();
         let (e, x, y) = (flat(e), flat(x), flat(y));
+        let runs = |v: &[f64]| -> Vec<Runs> { v.chunks(n).map(Runs::new).collect() };
         let gram = |a: &[f64], z: &[f64]| -> Vec<f64> {
             let mut g = vec![0.0; n_u * n_u];
             for i in 0..n_u {
@@ -122,12 +125,12 @@ impl MassSolver {
             n,
             chol,
             arrow,
-            z_e,
-            z_x,
-            z_y,
-            e,
-            x,
-            y,
+            z_e: runs(&z_e),
+            z_x: runs(&z_x),
+            z_y: runs(&z_y),
+            e: runs(&e),
+            x: runs(&x),
+            y: runs(&y),
             n_u,
         })
     }
@@ -144,10 +147,9 @@ impl MassSolver {
         let (s, w) = (&mut sc.s, &mut sc.w);
         for i in 0..nu {
             let (a_i, b_i) = coef[i];
-            let seg = i * n..(i + 1) * n;
-            let ez = super::equations::dot(&self.e[seg.clone()], r);
-            let xz = super::equations::dot(&self.x[seg.clone()], r);
-            let yz = super::equations::dot(&self.y[seg], r);
+            let ez = self.e[i].dot(r);
+            let xz = self.x[i].dot(r);
+            let yz = self.y[i].dot(r);
             w[i] = ez;
             w[nu + i] = a_i * xz + b_i * yz;
             for j in 0..nu {
@@ -168,15 +170,9 @@ impl MassSolver {
         for i in 0..nu {
             let (a_i, b_i) = coef[i];
             let (ye, yd) = (w[i], w[nu + i]);
-            let seg = i * n..(i + 1) * n;
-            let (ze, zx, zy) = (
-                &self.z_e[seg.clone()],
-                &self.z_x[seg.clone()],
-                &self.z_y[seg],
-            );
-            for (((ri, e), x), y) in r.iter_mut().zip(ze).zip(zx).zip(zy) {
-                *ri -= ye * e + yd * (a_i * x + b_i * y);
-            }
+            self.z_e[i].add_to(-ye, r);
+            self.z_x[i].add_to(-yd * a_i, r);
+            self.z_y[i].add_to(-yd * b_i, r);
         }
     }
 }

@@ -20,6 +20,7 @@ mod model;
 mod moving_stator;
 mod operator;
 mod residual;
+mod runs;
 
 pub use basis::{Basis, BasisError, Reduction};
 
@@ -30,7 +31,7 @@ use crate::model::{ContactDamping, Drive, DrivePhase, LoadTorque, Stator, Stator
 use mass::{MassScratch, MassSolver};
 use operator::Operator;
 use residual::StaticCorrection;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 /// A stator at a node.
 #[derive(Debug, Clone, PartialEq)]
@@ -129,6 +130,8 @@ pub struct FeTransient {
     /// The gyroscopic moments at each node's spin.
     pub(crate) gyro: gyroscopic::Gyroscopic,
     pub(crate) unbalances: Vec<Unbalance>,
+    /// Per unbalance the last angle asked for and its (sin, cos) (`unbalance_sin_cos`).
+    pub(crate) unbalance_trig: Vec<Cell<(f64, f64, f64)>>,
     pub(crate) speed_bearings: Vec<SpeedBearing>,
     pub(crate) stator_sites: Vec<Site>,
     /// Per stator, the state index of its ring's x_s if it moves (`moving_stator.rs`).
@@ -358,6 +361,7 @@ impl FeTransient {
             basis,
             j_total,
             gyro,
+            unbalance_trig: vec![Cell::new((f64::NAN, 0.0, 0.0)); unbalances.len()],
             unbalances,
             speed_bearings,
             stator_sites,

@@ -20,6 +20,7 @@
 //! - The probes' positions add the residual of every closed stator's normal force.
 
 use super::equations::NodeMotion;
+use super::runs::Runs;
 use super::{FeTransient, Site};
 use crate::model::ContactForce;
 
@@ -42,8 +43,8 @@ pub(crate) struct StaticCorrection {
     /// to the node's residual x and y under -K_a q - C q' - theta' G q', in the order
     /// [x from eta, y from eta, x from eta', y from eta', x from theta' eta', y from
     /// theta' eta'] (6 m per node).
-    pub(crate) stator_linear: Vec<f64>,
-    pub(crate) probe_linear: Vec<f64>,
+    pub(crate) stator_linear: Vec<Runs>,
+    pub(crate) probe_linear: Vec<Runs>,
 }
 
 /// The shaft's linear forces outside the modes' symmetric stiffness, on the physical DOFs
@@ -129,11 +130,21 @@ impl StaticCorrection {
             compliance_m_per_n,
             stator_linear: stators
                 .iter()
-                .flat_map(|s| linear_rows(basis, s, forces))
+                .flat_map(|s| {
+                    linear_rows(basis, s, forces)
+                        .chunks(basis.m)
+                        .map(Runs::new)
+                        .collect::<Vec<_>>()
+                })
                 .collect(),
             probe_linear: probes
                 .iter()
-                .flat_map(|s| linear_rows(basis, s, forces))
+                .flat_map(|s| {
+                    linear_rows(basis, s, forces)
+                        .chunks(basis.m)
+                        .map(Runs::new)
+                        .collect::<Vec<_>>()
+                })
                 .collect(),
         })
     }
@@ -154,10 +165,10 @@ impl FeTransient {
     pub(crate) fn unbalance_shift(&self, y: &[f64], blocks: &[Block]) -> ([f64; 2], [f64; 2]) {
         let (theta, w) = (y[0], y[self.basis.m + 1]);
         let (mut dq, mut dqd) = ([0.0; 2], [0.0; 2]);
-        for (u, b) in self.unbalances.iter().zip(blocks) {
+        for (k, (u, b)) in self.unbalances.iter().zip(blocks).enumerate() {
             let nm = self.node_motion(y, &u.site);
             let spin = w + nm.psid;
-            let (sn, cs) = (theta + nm.psi + u.phase_rad).sin_cos();
+            let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             let f = u.u_kg_m * spin * spin;
             let s = apply(b, [f * cs, f * sn]);
             let r = apply(b, [-f * spin * sn, f * spin * cs]);
@@ -171,13 +182,11 @@ impl FeTransient {
 
     /// The residual shift of a node (its six rows `rows`) under -K_a q - C q' - theta' G q'
     /// with the modes' motion.
-    fn linear_shift(&self, y: &[f64], rows: &[f64]) -> [f64; 2] {
+    fn linear_shift(&self, y: &[f64], rows: &[Runs]) -> [f64; 2] {
         let (_, eta, w, etad) = self.split(y);
-        let m = self.basis.m;
-        let d = |k: usize, v: &[f64]| super::equations::dot(&rows[k * m..(k + 1) * m], v);
         [
-            d(0, eta) + d(2, etad) + w * d(4, etad),
-            d(1, eta) + d(3, etad) + w * d(5, etad),
+            rows[0].dot(eta) + rows[2].dot(etad) + w * rows[4].dot(etad),
+            rows[1].dot(eta) + rows[3].dot(etad) + w * rows[5].dot(etad),
         ]
     }
 
@@ -191,8 +200,7 @@ impl FeTransient {
         if let Some(c) = &self.correction {
             let nu = self.unbalances.len();
             let (dq, _) = self.unbalance_shift(y, &c.stator_unbalance[k * nu..(k + 1) * nu]);
-            let m6 = 6 * self.basis.m;
-            let dl = self.linear_shift(y, &c.stator_linear[k * m6..(k + 1) * m6]);
+            let dl = self.linear_shift(y, &c.stator_linear[6 * k..6 * (k + 1)]);
             nm.x += dq[0] + dl[0];
             nm.y += dq[1] + dl[1];
         }
@@ -209,8 +217,7 @@ impl FeTransient {
         };
         let (nu, ns) = (self.unbalances.len(), self.fe_stators.len());
         let (dq, dqd) = self.unbalance_shift(y, &c.probe_unbalance[p * nu..(p + 1) * nu]);
-        let m6 = 6 * self.basis.m;
-        let dl = self.linear_shift(y, &c.probe_linear[p * m6..(p + 1) * m6]);
+        let dl = self.linear_shift(y, &c.probe_linear[6 * p..6 * (p + 1)]);
         nm.x += dq[0] + dl[0];
         nm.y += dq[1] + dl[1];
         nm.xd += dqd[0];
@@ -278,9 +285,8 @@ impl FeTransient {
                 rate[1] += r[1];
             }
             let (_, _, w, etad) = self.split(y);
-            let m = self.basis.m;
-            let rows = &c.stator_linear[k * 6 * m..(k + 1) * 6 * m];
-            let d = |i: usize, v: &[f64]| super::equations::dot(&rows[i * m..(i + 1) * m], v);
+            let rows = &c.stator_linear[6 * k..6 * (k + 1)];
+            let d = |i: usize, v: &[f64]| rows[i].dot(v);
             let eta_dd = &acc[1..];
             for (i, r) in rate.iter_mut().enumerate() {
                 *r +=
