@@ -4,9 +4,22 @@
 use super::{FeTransient, Site};
 use crate::model::{ContactForce, Drive, DriveInput};
 
+/// a . b over the shorter length, in four interleaved partial sums (independent chains that
+/// the processor overlaps; the modal rows are short, so one chain's add latency would bound it).
 #[inline]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
 }
 
 /// Motion of a node: x, y, psi and their rates (psi 0 at the reference).
@@ -30,17 +43,16 @@ impl FeTransient {
 
     pub(crate) fn node_motion(&self, y: &[f64], s: &Site) -> NodeMotion {
         let (_, eta, _, etad) = self.split(y);
-        let (rx, ry) = (self.basis.row(s.ix), self.basis.row(s.iy));
-        let (psi, psid) = s.ipsi.map_or((0.0, 0.0), |i| {
-            let r = self.basis.row(i);
-            (dot(r, eta), dot(r, etad))
-        });
+        let b = &self.basis;
+        let (psi, psid) = s
+            .ipsi
+            .map_or((0.0, 0.0), |i| (b.row_dot(i, eta), b.row_dot(i, etad)));
         NodeMotion {
-            x: dot(rx, eta),
-            y: dot(ry, eta),
+            x: b.row_dot(s.ix, eta),
+            y: b.row_dot(s.iy, eta),
             psi,
-            xd: dot(rx, etad),
-            yd: dot(ry, etad),
+            xd: b.row_dot(s.ix, etad),
+            yd: b.row_dot(s.iy, etad),
             psid,
         }
     }
@@ -103,7 +115,7 @@ impl FeTransient {
         for (k, u) in self.unbalances.iter().enumerate() {
             let nm = self.node_motion(y, &u.site);
             let spin = w + nm.psid;
-            let (sn, cs) = (theta + nm.psi + u.phase_rad).sin_cos();
+            let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             let c = u.u_kg_m * spin * spin;
             self.add(r, u.site.ix, c * cs);
             self.add(r, u.site.iy, c * sn);
@@ -112,23 +124,8 @@ impl FeTransient {
         }
         // Gyroscopic moments at each node's spin, in the skew form
         // f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) v_j, which does no work.
-        if !self.gyro.is_empty() {
-            let (v, om, f) = (&mut sc.gyro_v, &mut sc.gyro_om, &mut sc.gyro_f);
-            for (pd, &ip) in sc.gyro_psid.iter_mut().zip(&self.gyro_psi) {
-                *pd = dot(self.basis.row(ip), etad);
-            }
-            for (c, &(i, slot)) in self.gyro_dofs.iter().enumerate() {
-                v[c] = dot(self.basis.row(i), etad);
-                om[c] = w + slot.map_or(0.0, |k| sc.gyro_psid[k]);
-                f[c] = 0.0;
-            }
-            for &(ci, cj, g) in &self.gyro {
-                f[ci] -= 0.5 * g * (om[ci] + om[cj]) * v[cj];
-            }
-            for (c, &(i, _)) in self.gyro_dofs.iter().enumerate() {
-                self.add(r, i, f[c]);
-            }
-        }
+        self.gyro
+            .add_force(&self.basis, w, etad, &mut r[1..], &mut sc.gyro);
         // Speed-dependent bearings at the current speed: all of their stiffness force is
         // audited as bearing work, their damping as bearing dissipation.
         for sb in &self.speed_bearings {
@@ -194,10 +191,8 @@ impl FeTransient {
                 c.copy_from_slice(&self.coupling_r);
                 for (k, u) in self.unbalances.iter().enumerate() {
                     let (ds, dc) = sc.coef[k];
-                    let (rx, ry) = (self.basis.row(u.site.ix), self.basis.row(u.site.iy));
-                    for ((ci, px), py) in c.iter_mut().zip(rx).zip(ry) {
-                        *ci += ds * px + dc * py;
-                    }
+                    self.basis.add_row(u.site.ix, ds, c);
+                    self.basis.add_row(u.site.iy, dc, c);
                 }
                 let rq = &mut r[1..];
                 rq.iter_mut()
@@ -238,6 +233,21 @@ impl FeTransient {
         motor
     }
 
+    /// sin and cos of unbalance `k`'s angle `a`, remembered for the last angle: the right-hand
+    /// side, the stators' and the probes' residual shifts and the switching functions all
+    /// ask for it at the same state.
+    #[inline]
+    pub(crate) fn unbalance_sin_cos(&self, k: usize, a: f64) -> (f64, f64) {
+        let cell = &self.unbalance_trig[k];
+        let (last, sn, cs) = cell.get();
+        if last.to_bits() == a.to_bits() {
+            return (sn, cs);
+        }
+        let (sn, cs) = a.sin_cos();
+        cell.set((a, sn, cs));
+        (sn, cs)
+    }
+
     /// The imposed theta'' of a prescribed rotation, `None` when theta is free.
     #[inline]
     fn prescribed_acceleration(&self, t: f64) -> Option<f64> {
@@ -252,9 +262,7 @@ impl FeTransient {
     /// Adds a physical force `f` on q position `i` into the reduced rows r[1..].
     #[inline]
     fn add(&self, r: &mut [f64], i: usize, f: f64) {
-        for (rj, p) in r[1..].iter_mut().zip(self.basis.row(i)) {
-            *rj += p * f;
-        }
+        self.basis.add_row(i, f, &mut r[1..]);
     }
 
     /// Kinetic energy T = 1/2 J theta'^2 + theta' b.eta' + 1/2 eta' M eta' + the unbalance
@@ -268,9 +276,9 @@ impl FeTransient {
                 .map(|i| etad[i] * dot(&self.mass_r[i * m..(i + 1) * m], etad))
                 .sum::<f64>();
         let mut t = w * dot(&self.coupling_r, etad) + deflection;
-        for u in &self.unbalances {
+        for (k, u) in self.unbalances.iter().enumerate() {
             let nm = self.node_motion(y, &u.site);
-            let (sn, cs) = (theta + nm.psi + u.phase_rad).sin_cos();
+            let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             t += u.u_kg_m * (w + nm.psid) * (nm.yd * cs - nm.xd * sn);
         }
         (t, deflection)
