@@ -35,8 +35,9 @@ fn run_prescribed(
     reduction: Reduction,
     end_time_s: f64,
     probes: Vec<usize>,
+    gyroscopic_residual: bool,
 ) -> (RunResult, MemorySink) {
-    let mut model = FeTransient::new(TransientSpec {
+    let model = FeTransient::new(TransientSpec {
         rotor,
         stators: Vec::new(),
         probe_nodes: probes,
@@ -46,6 +47,11 @@ fn run_prescribed(
         runaway_clearance_multiple: 3.0,
     })
     .expect("model");
+    let mut model = if gyroscopic_residual {
+        model
+    } else {
+        model.without_gyroscopic_residual()
+    };
     let settings = RunSettings {
         name: "two-disk-prescribed".into(),
         method: ode::Method::Dop853,
@@ -66,6 +72,16 @@ fn run_prescribed(
 /// x(t) = Re(Q_x e^{i w t}), theta = w t, relative to each node's amplitude; and the run's
 /// steps.
 fn steady_orbit_error(rpm: f64, reduction: Reduction, nodes: &[usize]) -> (f64, u64) {
+    steady_orbit_error_with(rpm, reduction, nodes, true)
+}
+
+/// [`steady_orbit_error`] with the gyroscopic residual on or off.
+fn steady_orbit_error_with(
+    rpm: f64,
+    reduction: Reduction,
+    nodes: &[usize],
+    gyroscopic_residual: bool,
+) -> (f64, u64) {
     let rotor = damped_two_disk();
     let w = rotorsim::units::rpm_to_rad_s(rpm);
     let linear = unbalance_response(
@@ -87,6 +103,7 @@ fn steady_orbit_error(rpm: f64, reduction: Reduction, nodes: &[usize]) -> (f64, 
         reduction,
         2.0,
         nodes.to_vec(),
+        gyroscopic_residual,
     );
     assert_eq!(r.summary.outcome, "completed");
     let t = sink.column("t_s").expect("t");
@@ -151,16 +168,17 @@ fn static_correction_brings_the_reduced_steady_orbit_onto_the_unbalance_response
 fn steady_orbit_error_against_the_cutoff_table() {
     for rpm in [4000.0, 9000.0] {
         for cutoff in [2_000.0, 3_000.0, 10_000.0, 30_000.0] {
-            for static_correction in [false, true] {
-                let (e, steps) = steady_orbit_error(
+            for (static_correction, gyroscopic) in [(false, false), (true, false), (true, true)] {
+                let (e, steps) = steady_orbit_error_with(
                     rpm,
                     Reduction::Modal {
                         cutoff_rad_s: cutoff,
                         static_correction,
                     },
                     &[2, 4, 8],
+                    gyroscopic,
                 );
-                println!("{rpm} rpm cutoff {cutoff} correction {static_correction}: {e:e} ({steps} steps)");
+                println!("{rpm} rpm cutoff {cutoff} correction {static_correction} gyroscopic residual {gyroscopic}: {e:e} ({steps} steps)");
             }
         }
     }
@@ -188,6 +206,7 @@ fn prescribed_run_up_reports_the_torque_that_closes_the_energy_balance() {
         },
         2.5,
         vec![4, 8],
+        true,
     );
     let s = &r.summary;
     assert_eq!(s.outcome, "completed");

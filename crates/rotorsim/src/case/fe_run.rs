@@ -21,6 +21,9 @@ pub struct FeRun {
     pub spec: TransientSpec,
     /// The driver's settings (tolerances filled in by [`FeRun::model`]).
     pub settings: RunSettings,
+    /// Whether the static correction carries the dropped modes' gyroscopic feedback
+    /// (`solver.gyroscopic_correction`, docs/fe_transient.md "Gyroscopic residual").
+    pub gyroscopic_correction: bool,
 }
 
 impl FeRun {
@@ -176,6 +179,7 @@ impl FeRun {
                 dry_whip_contact_s: dry_whip,
                 warnings: Vec::new(),
             },
+            gyroscopic_correction: s.gyroscopic_correction,
         })
     }
 
@@ -187,6 +191,11 @@ impl FeRun {
             value: format!("{:?}", self.spec.reduction),
             allowed: e.to_string(),
         })?;
+        let model = if self.gyroscopic_correction {
+            model
+        } else {
+            model.without_gyroscopic_residual()
+        };
         let o = model.ode_options(self.settings.options.rtol);
         self.settings.options.atol = o.atol;
         Ok(model)

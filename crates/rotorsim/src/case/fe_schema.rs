@@ -160,6 +160,10 @@ pub struct FeSolverSection {
     /// Whether the modal reduction adds the dropped modes' static (residual) flexibility at
     /// the disks' unbalance and the stators; default true.
     pub static_correction: bool,
+    /// Whether the static correction also carries the dropped modes' quasi-static response
+    /// to the kept modes' gyroscopic moments and the dampers (a speed-dependent added mass);
+    /// default false (it pays at a cutoff near the forcing, docs/fe_transient.md).
+    pub gyroscopic_correction: bool,
 }
 
 impl Default for FeSolverSection {
@@ -175,6 +179,7 @@ impl Default for FeSolverSection {
             reduction: ReductionName::Modal,
             modal_cutoff_rad_s: 10_000.0,
             static_correction: true,
+            gyroscopic_correction: false,
         }
     }
 }

@@ -183,7 +183,7 @@ impl FeTransient {
             None => {
                 let motor = self.motor_torque(t, theta, w);
                 r[0] += motor;
-                self.mass.solve(&sc.coef, r, &mut sc.mass);
+                self.solve_accelerations(w, etad, None, (&sc.coef, &sc.spins), r, &mut sc.mass);
                 (r[0], motor)
             }
             Some(a) => {
@@ -203,7 +203,7 @@ impl FeTransient {
                 rq.iter_mut()
                     .zip(c.iter())
                     .for_each(|(ri, ci)| *ri -= ci * a);
-                self.mass.solve(&sc.coef, rq, &mut sc.mass);
+                self.solve_accelerations(w, etad, Some(a), (&sc.coef, &sc.spins), rq, &mut sc.mass);
                 let motor = self.j_total * a + dot(c, rq) - r[0];
                 r[0] = a;
                 (a, motor)
@@ -233,7 +233,7 @@ impl FeTransient {
         }
         if let Some(i) = self.residual_work_index() {
             let p = self.residual_work_power_w(y, &d[m + 1..2 * m + 2], &sc.contact_el, &sc.spins);
-            d[i] = p;
+            d[i] = p + self.gyro_residual_power_w();
         }
         motor
     }
@@ -267,6 +267,7 @@ impl FeTransient {
             * (0..m)
                 .map(|i| etad[i] * dot(&self.mass_r[i * m..(i + 1) * m], etad))
                 .sum::<f64>();
+        let deflection = deflection + self.gyro_residual_energy_j(w, etad);
         let mut t = w * dot(&self.coupling_r, etad) + deflection;
         for u in &self.unbalances {
             let nm = self.node_motion(y, &u.site);

@@ -214,7 +214,7 @@ fn cholesky_solve(l: &[f64], n: usize, r: &mut [f64]) {
 
 /// Gaussian elimination with partial pivoting on the k x k row-major `a`, `b` overwritten
 /// with the solution.
-fn gauss_solve(a: &mut [f64], b: &mut [f64], k: usize) {
+pub(crate) fn gauss_solve(a: &mut [f64], b: &mut [f64], k: usize) {
     for c in 0..k {
         let p = (c..k)
             .max_by(|&i, &j| a[i * k + c].abs().total_cmp(&a[j * k + c].abs()))

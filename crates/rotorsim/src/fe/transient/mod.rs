@@ -13,6 +13,7 @@
 pub mod basis;
 mod contact;
 mod equations;
+mod gyro_residual;
 mod mass;
 mod model;
 mod moving_stator;
@@ -140,6 +141,10 @@ pub struct FeTransient {
     pub(crate) fe_stators: Vec<FeStator>,
     /// The static correction's residual flexibilities, when it is on.
     pub(crate) correction: Option<StaticCorrection>,
+    /// The dropped modes' quasi-static feedback through the gyroscopic moments and the
+    /// dampers (a speed-dependent added mass), with the static correction
+    /// (`gyro_residual.rs`); `None` without it or without gyroscopic coupling.
+    pub(crate) gyro_residual: Option<gyro_residual::GyroResidual>,
     /// Where the rings and the optional audit slots sit in the state.
     pub(crate) layout: model::StateLayout,
     pub(crate) probe_sites: Vec<Site>,
@@ -347,16 +352,29 @@ impl FeTransient {
         let mut mass_r = basis.project(&mq);
         residual::damping_mass_correction(&basis, &cq, &mut mass_r);
         let coupling_r = basis.project_vector(&b);
-        let mass = mass_solver(
+        let parts = mass_parts(
             &basis,
             &mass_r,
             &coupling_r,
             j_total,
             &unbalances,
             matches!(spec.drive, Drive::PrescribedSpeed { .. }),
-        )?;
-        let unbalance_sites: Vec<Site> = unbalances.iter().map(|u| u.site).collect();
+        );
         let gq = basis::restrict(g, &keep);
+        let gyro_residual = gyro_residual::GyroResidual::new(
+            &basis,
+            &cq,
+            &gq,
+            &unbalances
+                .iter()
+                .map(|u| (u.site.ix, u.site.iy, u.u_kg_m))
+                .collect::<Vec<_>>(),
+            parts.clone(),
+        );
+        let (b_mass, n_mass, [e, x, y]) = parts;
+        let mass = MassSolver::new(&b_mass, n_mass, e, x, y)
+            .map_err(|_| TransientError::MassNotDefinite)?;
+        let unbalance_sites: Vec<Site> = unbalances.iter().map(|u| u.site).collect();
         let correction = StaticCorrection::new(
             &basis,
             &unbalance_sites,
@@ -414,10 +432,11 @@ impl FeTransient {
                 fe_stators
                     .iter()
                     .any(|s| s.stator.contact_damping != ContactDamping::None),
-                correction.is_some() && !fe_stators.is_empty(),
+                correction.is_some() && (!fe_stators.is_empty() || gyro_residual.is_some()),
             ),
             fe_stators,
             correction,
+            gyro_residual,
             probe_sites,
             drive: spec.drive,
             drive_phase,
@@ -473,16 +492,20 @@ impl FeTransient {
     }
 }
 
-/// The mass solve: B = [[J, b^T], [b, M_r]] with E_i = (1, p_i) when theta is free, B = M_r
-/// with E_i = p_i when it is prescribed; X_i, Y_i the rows of Phi at disk i's x and y.
-fn mass_solver(
+/// The constant mass of the accelerations, its dimension and the unbalances' vectors:
+/// B = [[J, b^T], [b, M_r]] with E_i = (1, p_i) when theta is free, B = M_r with E_i = p_i
+/// when it is prescribed; X_i, Y_i the rows of Phi at disk i's x and y.
+pub(crate) type MassParts = (Vec<f64>, usize, [Vec<Vec<f64>>; 3]);
+
+/// The [`MassParts`] of the model's basis and drive.
+fn mass_parts(
     basis: &Basis,
     mass_r: &[f64],
     coupling_r: &[f64],
     j_total: f64,
     unbalances: &[Unbalance],
     prescribed: bool,
-) -> Result<MassSolver, TransientError> {
+) -> MassParts {
     let m = basis.m;
     let off = usize::from(!prescribed);
     let n = m + off;
@@ -509,19 +532,19 @@ fn mass_solver(
         }
         v
     };
-    let e = unbalances
+    let e: Vec<Vec<f64>> = unbalances
         .iter()
         .map(|u| embed(u.site.ipsi.map(|i| basis.row(i)), 1.0))
         .collect();
-    let x = unbalances
+    let x: Vec<Vec<f64>> = unbalances
         .iter()
         .map(|u| embed(Some(basis.row(u.site.ix)), 0.0))
         .collect();
-    let y = unbalances
+    let y: Vec<Vec<f64>> = unbalances
         .iter()
         .map(|u| embed(Some(basis.row(u.site.iy)), 0.0))
         .collect();
-    MassSolver::new(&b, n, e, x, y).map_err(|_| TransientError::MassNotDefinite)
+    (b, n, [e, x, y])
 }
 
 /// Zeroes the off-diagonal entries below 1e-12 sqrt(a_ii a_jj): the roundoff of a projection

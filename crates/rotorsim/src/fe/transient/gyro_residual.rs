@@ -1,0 +1,316 @@
+//! The dropped modes' quasi-static response to the kept modes' gyroscopic moments, with the
+//! dampers' (docs/fe_transient.md, "Gyroscopic residual").
+//!
+//! With q = Phi eta + Phi_d zeta (Phi_d^T M Phi = Phi_d^T K Phi = 0, Phi_d mass-normalised,
+//! Omega_d its frequencies) and D = C + theta' G the velocity matrix (G skew), the dropped
+//! modes respond below their frequencies quasi-statically, z = Omega_d zeta =
+//! Psi^T f - Z eta', Z = Psi^T D Phi = X + theta' Y (X = Psi^T C Phi, Y = Psi^T G Phi, Psi =
+//! Phi_d Omega_d^-1 `Basis::residual`), and act back on the kept modes with -W^T z',
+//! W^T = Phi^T D Psi = X^T - theta' Y^T. Their eta'' term is the reduced mass's
+//! -W^T Z = -X^T X (residual.rs, item 1) - theta' S + theta'^2 N, S = X^T Y - Y^T X (skew),
+//! N = Y^T Y; their theta'' term theta'' (theta' N - X^T Y) eta' (a column of the mass matrix
+//! when theta is free); and the unbalance loads' residual rate W^T Psi^T f_u' (its S' share
+//! left out, as for the probes). The N part is conservative: eta' . (theta'^2 N eta'' +
+//! theta' theta'' N eta') = d/dt (1/2 theta'^2 eta'^T N eta'), the dropped modes' strain
+//! energy, which is counted in the kinetic energy; the rest (the dampers acting on the
+//! dropped modes' gyroscopic deflection and the gyroscopic moments on their damped one, and
+//! the loads' term) does work, whose power is booked in the static correction's audit slot.
+//! The mass matrix then depends on theta', so the accelerations are solved from the assembled
+//! (m + 1) x (m + 1) matrix by elimination on each call. The spin is theta' alone (the
+//! nodes' torsional rates left out of the correction).
+
+use super::basis::Basis;
+use super::equations::dot;
+use std::cell::{Cell, RefCell};
+
+/// The reduced matrices of the correction and what the dense solve needs.
+#[derive(Debug, Clone)]
+pub(crate) struct GyroResidual {
+    /// N = Y^T Y, S = X^T Y - Y^T X and X^T Y (each m x m, row-major).
+    pub(crate) added_mass: Vec<f64>,
+    skew_mass: Vec<f64>,
+    xty: Vec<f64>,
+    /// Per unbalanced disk: X^T Psi_x^T, X^T Psi_y^T, Y^T Psi_x^T, Y^T Psi_y^T (each m long,
+    /// Psi_x the row of Psi at the disk's x), and its u (kg m).
+    loads: Vec<[Vec<f64>; 4]>,
+    u_kg_m: Vec<f64>,
+    /// The constant mass matrix of the accelerations (n x n, row-major): [[J, c^T], [c, M_r]]
+    /// with theta free, M_r prescribed.
+    base: Vec<f64>,
+    /// Per unbalanced disk, E_i, X_i, Y_i (each n long, back to back; see mass.rs).
+    e: Vec<f64>,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Dimension of the solve, and 1 when theta is free (its row and column first).
+    n: usize,
+    off: usize,
+    m: usize,
+    /// The matrix of one call, and the non-conservative terms' power of the last solve (W).
+    scratch: RefCell<(Vec<f64>, Vec<f64>, Vec<f64>)>,
+    power_w: Cell<f64>,
+}
+
+/// Psi^T A Phi (n_dropped x m, row-major) for a matrix A on the physical DOFs.
+fn residual_projection(basis: &Basis, a: &[f64]) -> Vec<f64> {
+    let (nq, m, nd) = (basis.nq(), basis.m, basis.n_dropped);
+    let mut aphi = vec![0.0; nq * m];
+    for i in 0..nq {
+        for k in 0..nq {
+            let v = a[i * nq + k];
+            if v != 0.0 {
+                for (o, p) in aphi[i * m..(i + 1) * m].iter_mut().zip(basis.row(k)) {
+                    *o += v * p;
+                }
+            }
+        }
+    }
+    let mut out = vec![0.0; nd * m];
+    for i in 0..nq {
+        let psi = &basis.residual[i * nd..(i + 1) * nd];
+        for (r, &pr) in psi.iter().enumerate() {
+            if pr != 0.0 {
+                for (o, v) in out[r * m..(r + 1) * m]
+                    .iter_mut()
+                    .zip(&aphi[i * m..(i + 1) * m])
+                {
+                    *o += pr * v;
+                }
+            }
+        }
+    }
+    out
+}
+
+/// A^T B for A, B n_dropped x m (m x m, row-major).
+fn gram(a: &[f64], b: &[f64], nd: usize, m: usize) -> Vec<f64> {
+    let mut out = vec![0.0; m * m];
+    for i in 0..m {
+        for j in 0..m {
+            out[i * m + j] = (0..nd).map(|r| a[r * m + i] * b[r * m + j]).sum();
+        }
+    }
+    out
+}
+
+/// A^T v for A n_dropped x m and v n_dropped long.
+fn transpose_times(a: &[f64], v: &[f64], m: usize) -> Vec<f64> {
+    let mut out = vec![0.0; m];
+    for (r, &vr) in v.iter().enumerate() {
+        for (o, x) in out.iter_mut().zip(&a[r * m..(r + 1) * m]) {
+            *o += vr * x;
+        }
+    }
+    out
+}
+
+/// m x m (row-major) times v into `out`.
+fn mul(a: &[f64], v: &[f64], out: &mut [f64]) {
+    let m = v.len();
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = dot(&a[i * m..(i + 1) * m], v);
+    }
+}
+
+impl GyroResidual {
+    /// The correction from the basis (its residual Psi), the damping `c` and the gyroscopic
+    /// matrix `g` on the physical DOFs (nq x nq, row-major, the same C as the reduced mass's
+    /// X^T X), the unbalances (their x and y positions in q and u); `parts` the constant mass
+    /// of the accelerations, its dimension (m + 1 with theta free, m prescribed) and the
+    /// unbalances' E_i, X_i, Y_i (mod.rs, mass.rs). `None` without a residual, or when G
+    /// couples no dropped mode with a kept one.
+    pub(crate) fn new(
+        basis: &Basis,
+        c: &[f64],
+        g: &[f64],
+        unbalances: &[(usize, usize, f64)],
+        parts: super::MassParts,
+    ) -> Option<Self> {
+        let (m, nd) = (basis.m, basis.n_dropped);
+        if nd == 0 {
+            return None;
+        }
+        let yy = residual_projection(basis, g);
+        if yy.iter().all(|&v| v == 0.0) {
+            return None;
+        }
+        let xx = residual_projection(basis, c);
+        let added_mass = gram(&yy, &yy, nd, m);
+        let xty = gram(&xx, &yy, nd, m);
+        let skew_mass: Vec<f64> = (0..m * m)
+            .map(|ij| xty[ij] - xty[(ij % m) * m + ij / m])
+            .collect();
+        let psi_row = |i: usize| &basis.residual[i * nd..(i + 1) * nd];
+        let loads = unbalances
+            .iter()
+            .map(|&(ix, iy, _)| {
+                [
+                    transpose_times(&xx, psi_row(ix), m),
+                    transpose_times(&xx, psi_row(iy), m),
+                    transpose_times(&yy, psi_row(ix), m),
+                    transpose_times(&yy, psi_row(iy), m),
+                ]
+            })
+            .collect();
+        let (base, n, vectors) = parts;
+        let [e, x, y] = vectors.map(|v| v.into_iter().flatten().collect::<Vec<f64>>());
+        Some(Self {
+            added_mass,
+            skew_mass,
+            xty,
+            loads,
+            u_kg_m: unbalances.iter().map(|u| u.2).collect(),
+            base,
+            e,
+            x,
+            y,
+            n,
+            off: n - m,
+            m,
+            scratch: RefCell::new((vec![0.0; n * n], vec![0.0; m], vec![0.0; m])),
+            power_w: Cell::new(0.0),
+        })
+    }
+
+    /// 1/2 theta'^2 eta'^T N eta' (J): the dropped modes' strain energy under the kept
+    /// modes' gyroscopic moments.
+    pub(crate) fn energy_j(&self, w: f64, etad: &[f64]) -> f64 {
+        let m = self.m;
+        let q: f64 = (0..m)
+            .map(|i| etad[i] * dot(&self.added_mass[i * m..(i + 1) * m], etad))
+            .sum();
+        0.5 * w * w * q
+    }
+
+    /// Solves for the accelerations in place: `r` the generalized forces (theta's row first
+    /// when theta is free), `coef[i]` = (-u_i sin a_i, u_i cos a_i), `spins[i]` = (S_i,
+    /// sin a_i, cos a_i), `w` = theta', `etad` = eta'; `theta_dd` the imposed theta'' of a
+    /// prescribed rotation (its term moved to the right-hand side), `None` when theta is
+    /// free. Keeps the power of the terms that do work for [`Self::power_w`].
+    pub(crate) fn solve(
+        &self,
+        w: f64,
+        etad: &[f64],
+        theta_dd: Option<f64>,
+        coef: &[(f64, f64)],
+        spins: &[(f64, f64, f64)],
+        r: &mut [f64],
+    ) {
+        let (n, off, m) = (self.n, self.off, self.m);
+        let mut guard = self.scratch.borrow_mut();
+        let (a, rate, load) = &mut *guard;
+        a.copy_from_slice(&self.base);
+        for i in 0..m {
+            let ai = &mut a[(off + i) * n + off..(off + i + 1) * n];
+            let (nr, sr) = (
+                &self.added_mass[i * m..(i + 1) * m],
+                &self.skew_mass[i * m..(i + 1) * m],
+            );
+            for ((o, nv), sv) in ai.iter_mut().zip(nr).zip(sr) {
+                *o += w * (w * nv - sv);
+            }
+        }
+        // theta'' (theta' N - X^T Y) eta': a column with theta free, a force when prescribed.
+        mul(&self.added_mass, etad, rate);
+        mul(&self.xty, etad, load);
+        for (ri, li) in rate.iter_mut().zip(load.iter()) {
+            *ri = w * *ri - li;
+        }
+        for (i, v) in rate.iter().enumerate() {
+            match theta_dd {
+                None => a[(off + i) * n] += v,
+                Some(acc) => r[off + i] -= v * acc,
+            }
+        }
+        // The loads' residual rate, W^T Psi^T f_u' with f_u' = u S^3 (-sin a, cos a).
+        load.fill(0.0);
+        for (k, &(s, sn, cs)) in spins.iter().enumerate() {
+            let f = self.u_kg_m[k] * s * s * s;
+            let (fx, fy) = (-f * sn, f * cs);
+            let [xx, xy, yx, yy] = &self.loads[k];
+            for ((((l, a), b), c), d) in load.iter_mut().zip(xx).zip(xy).zip(yx).zip(yy) {
+                *l += (a - w * c) * fx + (b - w * d) * fy;
+            }
+        }
+        for (ri, li) in r[off..].iter_mut().zip(load.iter()) {
+            *ri -= li;
+        }
+        for (k, &(s, c)) in coef.iter().enumerate() {
+            let seg = k * n..(k + 1) * n;
+            let (e, x, y) = (&self.e[seg.clone()], &self.x[seg.clone()], &self.y[seg]);
+            for i in 0..n {
+                let di = s * x[i] + c * y[i];
+                for j in 0..n {
+                    a[i * n + j] += e[i] * (s * x[j] + c * y[j]) + di * e[j];
+                }
+            }
+        }
+        super::mass::gauss_solve(a, r, n);
+        // Power on eta' of theta' S eta'' + theta'' X^T Y eta' - W^T Psi^T f_u'.
+        let theta_dd = theta_dd.unwrap_or(r[0]);
+        let eta_dd = &r[off..];
+        let skew: f64 = (0..m)
+            .map(|i| etad[i] * dot(&self.skew_mass[i * m..(i + 1) * m], eta_dd))
+            .sum();
+        let coupled: f64 = (0..m)
+            .map(|i| etad[i] * dot(&self.xty[i * m..(i + 1) * m], etad))
+            .sum();
+        self.power_w
+            .set(w * skew + theta_dd * coupled - dot(etad, load));
+    }
+
+    /// The power of the correction's terms that do work in the last [`Self::solve`] (W).
+    pub(crate) fn power_w(&self) -> f64 {
+        self.power_w.get()
+    }
+}
+
+/// Per unbalanced disk (-u sin a, u cos a), and (S, sin a, cos a).
+type Unbalances<'a> = (&'a [(f64, f64)], &'a [(f64, f64, f64)]);
+
+impl super::FeTransient {
+    /// Solves the mass matrix of the accelerations in place (`r`: theta's row first when
+    /// theta is free, `theta_dd` the imposed theta'' of a prescribed rotation; the
+    /// unbalances' coefficients and spins as in [`GyroResidual::solve`]): with the
+    /// gyroscopic residual by its dense solve, else by the constant factorisation.
+    pub(crate) fn solve_accelerations(
+        &self,
+        w: f64,
+        etad: &[f64],
+        theta_dd: Option<f64>,
+        (coef, spins): Unbalances,
+        r: &mut [f64],
+        sc: &mut super::mass::MassScratch,
+    ) {
+        match &self.gyro_residual {
+            Some(g) => g.solve(w, etad, theta_dd, coef, spins, r),
+            None => self.mass.solve(coef, r, sc),
+        }
+    }
+
+    /// The dropped modes' strain energy under the kept modes' gyroscopic moments,
+    /// 1/2 theta'^2 eta'^T N eta' (J); 0 without the gyroscopic residual.
+    pub(crate) fn gyro_residual_energy_j(&self, w: f64, etad: &[f64]) -> f64 {
+        self.gyro_residual
+            .as_ref()
+            .map_or(0.0, |g| g.energy_j(w, etad))
+    }
+
+    /// The power of the correction's terms that do work (W), after the accelerations' solve;
+    /// 0 without the gyroscopic residual.
+    pub(crate) fn gyro_residual_power_w(&self) -> f64 {
+        self.gyro_residual
+            .as_ref()
+            .map_or(0.0, GyroResidual::power_w)
+    }
+
+    /// The same model without the gyroscopic residual (the static correction alone), for
+    /// comparison.
+    pub fn without_gyroscopic_residual(mut self) -> Self {
+        if self.gyro_residual.take().is_some() && self.fe_stators.is_empty() {
+            // The static correction's audit slot (the state's last) was there for it alone.
+            self.layout.residual_work = None;
+            self.layout.len -= 1;
+        }
+        self
+    }
+}

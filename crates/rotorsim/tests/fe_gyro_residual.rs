@@ -1,0 +1,114 @@
+//! The dropped modes' gyroscopic feedback (docs/fe_transient.md, "Gyroscopic residual"): the
+//! two-disk start-up through its 3000 rpm resonance, where the disks' tilt makes the
+//! gyroscopic moments matter, reduced at a cutoff of 1500 rad/s (8 of 65 coordinates, the
+//! highest kept mode 1102 rad/s) against the same start-up at 10 000 rad/s (20 coordinates,
+//! itself 7e-5 from the full-order model: 2.031582e-5 vs 2.031436e-5 m, 8 s, the docs' table).
+
+use rotorsim::case::{load_any_case_file, AnyCaseFile, FeCase};
+use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
+use rotorsim::model::{Drive, SpeedProfile};
+use rotorsim::simulate::{run_model, MemorySink, RunControl, RunSettings, Summary};
+use rotorsim::units::rpm_to_rad_s;
+use std::path::PathBuf;
+
+/// The two-disk example's start-up (20 s ramp to 10 000 rpm, its motor driven by the inverse
+/// dynamics of the case file) to 8 s, past the 3000 rpm peak at 6 s.
+fn start_up(cutoff_rad_s: f64, gyroscopic_residual: bool) -> Summary {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/rotors/two-disk.toml");
+    let rotor = match load_any_case_file(&path).expect("reads") {
+        AnyCaseFile::FiniteElement(f) => FeCase::from_file(&f, "two-disk").expect("valid").rotor,
+        AnyCaseFile::FourDof(_) => panic!("not a finite-element case"),
+    };
+    let spec = |j: f64| TransientSpec {
+        rotor: rotor.clone(),
+        stators: Vec::new(),
+        probe_nodes: vec![4, 8],
+        drive: Drive::InverseDynamics {
+            profile: SpeedProfile::Ramp {
+                initial_rad_s: 0.0,
+                target_rad_s: rpm_to_rad_s(10_000.0),
+                ramp_time_s: 20.0,
+            },
+            rigid_inertia_kg_m2: j,
+        },
+        load: None,
+        reduction: Reduction::Modal {
+            cutoff_rad_s,
+            static_correction: true,
+        },
+        runaway_clearance_multiple: 3.0,
+    };
+    let j = FeTransient::new(spec(1.0))
+        .expect("model")
+        .rigid_inertia_kg_m2();
+    let model = FeTransient::new(spec(j)).expect("model");
+    let mut model = if gyroscopic_residual {
+        model
+    } else {
+        model.without_gyroscopic_residual()
+    };
+    let settings = RunSettings {
+        name: "two-disk".into(),
+        method: ode::Method::Dop853,
+        options: model.ode_options(1e-9),
+        end_time_s: 8.0,
+        output_step_s: 1e-3,
+        runaway_clearance_multiple: 3.0,
+        dry_whip_contact_s: 0.02,
+        warnings: Vec::new(),
+    };
+    let mut sink = MemorySink::default();
+    run_model(&mut model, &settings, &mut sink, RunControl::default())
+        .expect("run")
+        .summary
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// At 1500 rad/s the static correction alone leaves R_max 1.2e-2 off (the dropped modes'
+/// gyroscopic coupling with the kept ones missing); with the gyroscopic residual it comes
+/// within 1e-3 of the 10 000 rad/s run (1.8e-4 from the full order), and the energy audit
+/// still closes to 1e-6 of the vibration (the added mass's energy in the kinetic energy, the
+/// rest's work in the residual-flexibility slot). The `plain` run is the mutant with the
+/// correction left out: it must be 5e-3 off, and the `corrected` assertion was seen red
+/// with the correction switched off in the model.
+#[test]
+fn gyroscopic_residual_brings_a_low_cutoff_start_up_onto_the_default() {
+    let reference = start_up(10_000.0, true);
+    let corrected = start_up(1_500.0, true);
+    let plain = start_up(1_500.0, false);
+    let r = |s: &Summary| s.probes[0].r_max_m.max(s.probes[1].r_max_m);
+    let (e_c, e_p) = (
+        rel(r(&corrected), r(&reference)),
+        rel(r(&plain), r(&reference)),
+    );
+    println!(
+        "R_max: 10 000 rad/s {:e} m ({} steps), 1500 rad/s corrected {:e} ({e_c:e}, {} steps), without the gyroscopic residual {:e} ({e_p:e}); speed at R_max {:.2} / {:.2} rpm; energy residual {:e} of {:e} J",
+        r(&reference),
+        reference.solver.steps,
+        r(&corrected),
+        corrected.solver.steps,
+        r(&plain),
+        reference.speed_at_r_max_rpm,
+        corrected.speed_at_r_max_rpm,
+        corrected.energy.residual_j,
+        corrected.energy.vibration_scale_j,
+    );
+    assert!(e_c < 1e-3, "corrected {e_c:e}");
+    assert!(e_p > 5e-3, "without the gyroscopic residual {e_p:e}");
+    assert!(
+        rel(corrected.speed_at_r_max_rpm, reference.speed_at_r_max_rpm) < 1e-3,
+        "speed at R_max"
+    );
+    for s in [&reference, &corrected] {
+        assert!(
+            s.energy.residual_j.abs() < 1e-6 * s.energy.vibration_scale_j,
+            "energy {:e} of {:e}",
+            s.energy.residual_j,
+            s.energy.vibration_scale_j
+        );
+    }
+}
