@@ -210,34 +210,37 @@ fn cholesky_solve(l: &[f64], n: usize, r: &mut [f64]) {
 
 /// Gaussian elimination with partial pivoting on the k x k row-major `a`, `b` overwritten
 /// with the solution.
-fn gauss_solve(a: &mut [f64], b: &mut [f64], k: usize) {
+pub(crate) fn gauss_solve(a: &mut [f64], b: &mut [f64], k: usize) {
     for c in 0..k {
-        let p = (c..k)
-            .max_by(|&i, &j| a[i * k + c].abs().total_cmp(&a[j * k + c].abs()))
-            .unwrap_or(c);
-        if p != c {
-            for j in 0..k {
-                a.swap(c * k + j, p * k + j);
+        let mut p = c;
+        for i in c + 1..k {
+            if a[i * k + c].abs() > a[p * k + c].abs() {
+                p = i;
             }
+        }
+        if p != c {
+            let (upper, lower) = a.split_at_mut(p * k);
+            upper[c * k..(c + 1) * k].swap_with_slice(&mut lower[..k]);
             b.swap(c, p);
         }
-        let d = a[c * k + c];
-        for i in c + 1..k {
-            let f = a[i * k + c] / d;
+        let (head, tail) = a.split_at_mut((c + 1) * k);
+        let pivot_row = &head[c * k + c..(c + 1) * k];
+        let d = pivot_row[0];
+        let bc = b[c];
+        for (row, bi) in tail.chunks_exact_mut(k).zip(b[c + 1..].iter_mut()) {
+            let f = row[c] / d;
             if f != 0.0 {
-                for j in c..k {
-                    a[i * k + j] -= f * a[c * k + j];
+                for (x, pv) in row[c..].iter_mut().zip(pivot_row) {
+                    *x -= f * pv;
                 }
-                b[i] -= f * b[c];
+                *bi -= f * bc;
             }
         }
     }
     for c in (0..k).rev() {
-        let mut s = b[c];
-        for j in c + 1..k {
-            s -= a[c * k + j] * b[j];
-        }
-        b[c] = s / a[c * k + c];
+        let row = &a[c * k..(c + 1) * k];
+        let s = b[c] - super::equations::dot(&row[c + 1..], &b[c + 1..]);
+        b[c] = s / row[c];
     }
 }
 
