@@ -23,6 +23,9 @@ use super::basis::Basis;
 use super::equations::dot;
 use std::cell::{Cell, RefCell};
 
+/// A call's matrix, the theta'' column, the loads' rate and the unbalance's D = s X + c Y.
+type SolveScratch = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+
 /// The reduced matrices of the correction and what the dense solve needs.
 #[derive(Debug, Clone)]
 pub(crate) struct GyroResidual {
@@ -46,7 +49,7 @@ pub(crate) struct GyroResidual {
     off: usize,
     m: usize,
     /// The matrix of one call, and the non-conservative terms' power of the last solve (W).
-    scratch: RefCell<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)>,
+    scratch: RefCell<SolveScratch>,
     /// Per unbalanced disk, the indices where E_i is nonzero.
     e_nonzero: Vec<Vec<usize>>,
     power_w: Cell<f64>,
