@@ -4,22 +4,17 @@
 //! highest kept mode 1102 rad/s) against the same start-up at 10 000 rad/s (20 coordinates,
 //! itself 7e-5 from the full-order model: 2.031582e-5 vs 2.031436e-5 m, 8 s, the docs' table).
 
-use rotorsim::case::{load_any_case_file, AnyCaseFile, FeCase};
 use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
 use rotorsim::model::{Drive, SpeedProfile};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunSettings, Summary};
 use rotorsim::units::rpm_to_rad_s;
-use std::path::PathBuf;
+#[path = "support/rotors.rs"]
+mod rotors;
 
 /// The two-disk example's start-up (20 s ramp to 10 000 rpm, its motor driven by the inverse
 /// dynamics of the case file) to 8 s, past the 3000 rpm peak at 6 s.
 fn start_up(cutoff_rad_s: f64, gyroscopic_residual: bool) -> Summary {
-    let path =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/rotors/two-disk.toml");
-    let rotor = match load_any_case_file(&path).expect("reads") {
-        AnyCaseFile::FiniteElement(f) => FeCase::from_file(&f, "two-disk").expect("valid").rotor,
-        AnyCaseFile::FourDof(_) => panic!("not a finite-element case"),
-    };
+    let rotor = rotors::example_rotor("two-disk.toml");
     let spec = |j: f64| TransientSpec {
         rotor: rotor.clone(),
         stators: Vec::new(),
@@ -36,18 +31,14 @@ fn start_up(cutoff_rad_s: f64, gyroscopic_residual: bool) -> Summary {
         reduction: Reduction::Modal {
             cutoff_rad_s,
             static_correction: true,
+            gyroscopic_correction: gyroscopic_residual,
         },
         runaway_clearance_multiple: 3.0,
     };
     let j = FeTransient::new(spec(1.0))
         .expect("model")
         .rigid_inertia_kg_m2();
-    let model = FeTransient::new(spec(j)).expect("model");
-    let mut model = if gyroscopic_residual {
-        model
-    } else {
-        model.without_gyroscopic_residual()
-    };
+    let mut model = FeTransient::new(spec(j)).expect("model");
     let settings = RunSettings {
         name: "two-disk".into(),
         method: ode::Method::Dop853,

@@ -3,31 +3,14 @@
 //! unbalance response (itself matched to ROSS), and the energy balance of a prescribed run-up
 //! with the torque it reports.
 
-use rotorsim::case::{load_any_case_file, AnyCaseFile, FeCase};
 use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
-use rotorsim::fe::{BearingLaw, FeRotor, RotorDescription};
+use rotorsim::fe::{FeRotor, RotorDescription};
 use rotorsim::linear::{unbalance_response, UnbalanceOptions};
 use rotorsim::model::{Drive, SpeedProfile};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult, RunSettings};
-use std::path::PathBuf;
-
-/// The two-disk example with its bearings' damping raised tenfold (5000 N s/m), so that the
-/// start transient of a run at constant speed dies out within a second.
-fn damped_two_disk() -> RotorDescription {
-    let path =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/rotors/two-disk.toml");
-    let mut rotor = match load_any_case_file(&path).expect("reads") {
-        AnyCaseFile::FiniteElement(f) => FeCase::from_file(&f, "two-disk").expect("valid").rotor,
-        AnyCaseFile::FourDof(_) => panic!("not a finite-element case"),
-    };
-    for b in &mut rotor.bearings {
-        if let BearingLaw::Constant(c) = &mut b.law {
-            c.cxx *= 10.0;
-            c.cyy *= 10.0;
-        }
-    }
-    rotor
-}
+#[path = "support/rotors.rs"]
+mod rotors;
+use rotors::damped_two_disk;
 
 fn run_prescribed(
     rotor: RotorDescription,
@@ -37,21 +20,16 @@ fn run_prescribed(
     probes: Vec<usize>,
     gyroscopic_residual: bool,
 ) -> (RunResult, MemorySink) {
-    let model = FeTransient::new(TransientSpec {
+    let mut model = FeTransient::new(TransientSpec {
         rotor,
         stators: Vec::new(),
         probe_nodes: probes,
         drive: Drive::PrescribedSpeed { profile },
         load: None,
-        reduction,
+        reduction: reduction.with_gyroscopic_correction(gyroscopic_residual),
         runaway_clearance_multiple: 3.0,
     })
     .expect("model");
-    let mut model = if gyroscopic_residual {
-        model
-    } else {
-        model.without_gyroscopic_residual()
-    };
     let settings = RunSettings {
         name: "two-disk-prescribed".into(),
         method: ode::Method::Dop853,
@@ -153,6 +131,7 @@ fn static_correction_brings_the_reduced_steady_orbit_onto_the_unbalance_response
     let reduction = |static_correction| Reduction::Modal {
         cutoff_rad_s: 10_000.0,
         static_correction,
+        gyroscopic_correction: false,
     };
     let (corrected, _) = steady_orbit_error(4000.0, reduction(true), &[2, 4, 8]);
     let (plain, _) = steady_orbit_error(4000.0, reduction(false), &[2, 4, 8]);
@@ -174,6 +153,7 @@ fn steady_orbit_error_against_the_cutoff_table() {
                     Reduction::Modal {
                         cutoff_rad_s: cutoff,
                         static_correction,
+                        gyroscopic_correction: false,
                     },
                     &[2, 4, 8],
                     gyroscopic,
@@ -203,6 +183,7 @@ fn prescribed_run_up_reports_the_torque_that_closes_the_energy_balance() {
         Reduction::Modal {
             cutoff_rad_s: 10_000.0,
             static_correction: true,
+            gyroscopic_correction: false,
         },
         2.5,
         vec![4, 8],
@@ -334,6 +315,7 @@ fn two_disk_basis(cutoff_rad_s: f64, static_correction: bool) -> rotorsim::fe::t
         reduction: Reduction::Modal {
             cutoff_rad_s,
             static_correction,
+            gyroscopic_correction: false,
         },
         runaway_clearance_multiple: 3.0,
     })

@@ -6,12 +6,12 @@
 
 use faer::linalg::solvers::Solve;
 use faer::Mat;
-use rotorsim::case::{load_any_case_file, AnyCaseFile, FeCase};
 use rotorsim::fe::transient::{FeStator, FeTransient, Reduction, TransientSpec};
-use rotorsim::fe::{dof, BearingLaw, FeRotor, RotorDescription};
+use rotorsim::fe::{dof, FeRotor, RotorDescription};
 use rotorsim::model::{ContactDamping, Drive, FrictionLaw, SpeedProfile, Stator};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult, RunSettings};
-use std::path::PathBuf;
+#[path = "support/rotors.rs"]
+mod rotors;
 
 /// The stator's node (the first disk), the other probed node (the second disk).
 const NODE: usize = 4;
@@ -25,21 +25,9 @@ const PRELOAD: f64 = 2e-5;
 /// compliance (rad/s).
 const CUTOFF: f64 = 2_000.0;
 
-/// The two-disk example with its bearings' damping raised tenfold (5000 N s/m), so that the
-/// start transient dies out within a second; unbalance scaled by `unbalance_scale`.
+/// The damped two-disk rotor (tests/support/rotors.rs), unbalance scaled by `unbalance_scale`.
 fn damped_two_disk(unbalance_scale: f64) -> RotorDescription {
-    let path =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/rotors/two-disk.toml");
-    let mut rotor = match load_any_case_file(&path).expect("reads") {
-        AnyCaseFile::FiniteElement(f) => FeCase::from_file(&f, "two-disk").expect("valid").rotor,
-        AnyCaseFile::FourDof(_) => panic!("not a finite-element case"),
-    };
-    for b in &mut rotor.bearings {
-        if let BearingLaw::Constant(c) = &mut b.law {
-            c.cxx *= 10.0;
-            c.cyy *= 10.0;
-        }
-    }
+    let mut rotor = rotors::damped_two_disk();
     for d in &mut rotor.disks {
         d.unbalance_kg_m *= unbalance_scale;
     }
@@ -133,6 +121,7 @@ fn pressed_equilibrium(static_correction: bool) -> ([f64; 3], f64) {
         Reduction::Modal {
             cutoff_rad_s: CUTOFF,
             static_correction,
+            gyroscopic_correction: static_correction,
         },
         1.5,
     );
@@ -215,6 +204,7 @@ fn residual_flexibility_work_closes_the_audit_of_a_spinning_pressed_rotor() {
         Reduction::Modal {
             cutoff_rad_s: 1000.0,
             static_correction: true,
+            gyroscopic_correction: true,
         },
         end,
     );

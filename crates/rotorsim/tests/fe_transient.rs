@@ -3,23 +3,16 @@
 //! exact-rotation formulation (fig8 without rub, fig9 with the stator), the energy balance,
 //! and the modal reduction against the full-order model.
 
-use rotorsim::case::{load_any_case_file, paper_case, AnyCaseFile, Case, FeCase, FormulationName};
+use rotorsim::case::{paper_case, Case, FeCase, FormulationName};
 use rotorsim::fe::transient::{FeStator, FeTransient, Reduction, TransientSpec};
 use rotorsim::fe::RotorDescription;
 use rotorsim::model::{Drive, FrictionLaw, SpeedProfile, Stator};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult, RunSettings};
 use rotorsim::units::rpm_to_rad_s;
 use std::path::PathBuf;
-
-fn example(name: &str) -> RotorDescription {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/rotors")
-        .join(name);
-    match load_any_case_file(&path).expect("reads") {
-        AnyCaseFile::FiniteElement(f) => FeCase::from_file(&f, name).expect("valid").rotor,
-        AnyCaseFile::FourDof(_) => panic!("not a finite-element case"),
-    }
-}
+#[path = "support/rotors.rs"]
+mod rotors;
+use rotors::example_rotor as example;
 
 /// The two-disk example on 6 elements (disks at nodes 2 and 4, bearings at 0 and 6), so that
 /// its full-order run stays a test's length.
@@ -128,6 +121,7 @@ fn jeffcott_fe_startup_reproduces_the_4dof_fig8_exact_rotation() {
         Reduction::Modal {
             cutoff_rad_s: 10_000.0,
             static_correction: true,
+            gyroscopic_correction: true,
         },
         20.0,
         1e-9,
@@ -176,6 +170,7 @@ fn jeffcott_fe_with_the_fig9_stator_first_touches_when_the_4dof_does() {
         Reduction::Modal {
             cutoff_rad_s: 10_000.0,
             static_correction: true,
+            gyroscopic_correction: true,
         },
         20.0,
         1e-9,
@@ -281,6 +276,7 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
             let (s, m) = run(Reduction::Modal {
                 cutoff_rad_s: cutoff,
                 static_correction,
+                gyroscopic_correction: static_correction,
             });
             let e_t = rel(s.first_contact_time_s.expect("contact"), t_full);
             let e_r = rel(s.probes[1].r_max_m, full.probes[1].r_max_m);

@@ -21,9 +21,6 @@ pub struct FeRun {
     pub spec: TransientSpec,
     /// The driver's settings (tolerances filled in by [`FeRun::model`]).
     pub settings: RunSettings,
-    /// Whether the static correction carries the dropped modes' gyroscopic feedback
-    /// (`solver.gyroscopic_correction`, docs/fe_transient.md "Gyroscopic residual").
-    pub gyroscopic_correction: bool,
 }
 
 impl FeRun {
@@ -142,6 +139,7 @@ impl FeRun {
                     "rad/s",
                 )?,
                 static_correction: s.static_correction,
+                gyroscopic_correction: s.gyroscopic_correction,
             },
         };
         let stop: StopSection = cf.stop.clone().unwrap_or_default();
@@ -179,7 +177,6 @@ impl FeRun {
                 dry_whip_contact_s: dry_whip,
                 warnings: Vec::new(),
             },
-            gyroscopic_correction: s.gyroscopic_correction,
         })
     }
 
@@ -191,11 +188,6 @@ impl FeRun {
             value: format!("{:?}", self.spec.reduction),
             allowed: e.to_string(),
         })?;
-        let model = if self.gyroscopic_correction {
-            model
-        } else {
-            model.without_gyroscopic_residual()
-        };
         let o = model.ode_options(self.settings.options.rtol);
         self.settings.options.atol = o.atol;
         Ok(model)

@@ -23,7 +23,39 @@ pub enum Reduction {
         /// Whether the dropped modes' static (residual) flexibility is added at the disks'
         /// unbalance and at the stators (docs/fe_transient.md, "Static correction").
         static_correction: bool,
+        /// Whether the dropped modes' quasi-static feedback through the gyroscopic moments
+        /// and the dampers is added as well (gyro_residual.rs; only with the static
+        /// correction, whose residual it uses).
+        gyroscopic_correction: bool,
     },
+}
+
+impl Reduction {
+    /// The same reduction with the gyroscopic residual on or off (no change to `None`).
+    pub fn with_gyroscopic_correction(self, on: bool) -> Self {
+        match self {
+            Self::None => Self::None,
+            Self::Modal {
+                cutoff_rad_s,
+                static_correction,
+                ..
+            } => Self::Modal {
+                cutoff_rad_s,
+                static_correction,
+                gyroscopic_correction: on,
+            },
+        }
+    }
+    /// Whether the gyroscopic residual is asked for.
+    pub fn gyroscopic_correction(&self) -> bool {
+        matches!(
+            self,
+            Self::Modal {
+                gyroscopic_correction: true,
+                ..
+            }
+        )
+    }
 }
 
 /// Why a basis could not be built.
@@ -284,6 +316,7 @@ pub fn build(
         Reduction::Modal {
             cutoff_rad_s,
             static_correction,
+            ..
         } => {
             let chosen: Vec<usize> = (0..n).filter(|&i| freqs[i] <= cutoff_rad_s).collect();
             if chosen.is_empty() {

@@ -21,6 +21,7 @@
 
 use super::basis::Basis;
 use super::equations::dot;
+use super::residual::residual_projection;
 use std::cell::{Cell, RefCell};
 
 /// A call's matrix, the theta'' column, the loads' rate and the unbalance's D = s X + c Y.
@@ -53,37 +54,6 @@ pub(crate) struct GyroResidual {
     /// Per unbalanced disk, the indices where E_i is nonzero.
     e_nonzero: Vec<Vec<usize>>,
     power_w: Cell<f64>,
-}
-
-/// Psi^T A Phi (n_dropped x m, row-major) for a matrix A on the physical DOFs.
-fn residual_projection(basis: &Basis, a: &[f64]) -> Vec<f64> {
-    let (nq, m, nd) = (basis.nq(), basis.m, basis.n_dropped);
-    let mut aphi = vec![0.0; nq * m];
-    for i in 0..nq {
-        for k in 0..nq {
-            let v = a[i * nq + k];
-            if v != 0.0 {
-                for (o, p) in aphi[i * m..(i + 1) * m].iter_mut().zip(basis.row(k)) {
-                    *o += v * p;
-                }
-            }
-        }
-    }
-    let mut out = vec![0.0; nd * m];
-    for i in 0..nq {
-        let psi = &basis.residual[i * nd..(i + 1) * nd];
-        for (r, &pr) in psi.iter().enumerate() {
-            if pr != 0.0 {
-                for (o, v) in out[r * m..(r + 1) * m]
-                    .iter_mut()
-                    .zip(&aphi[i * m..(i + 1) * m])
-                {
-                    *o += pr * v;
-                }
-            }
-        }
-    }
-    out
 }
 
 /// A^T B for A, B n_dropped x m (m x m, row-major).
@@ -319,16 +289,5 @@ impl super::FeTransient {
         self.gyro_residual
             .as_ref()
             .map_or(0.0, GyroResidual::power_w)
-    }
-
-    /// The same model without the gyroscopic residual (the static correction alone), for
-    /// comparison.
-    pub fn without_gyroscopic_residual(mut self) -> Self {
-        if self.gyro_residual.take().is_some() && self.fe_stators.is_empty() {
-            // The static correction's audit slot (the state's last) was there for it alone.
-            self.layout.residual_work = None;
-            self.layout.len -= 1;
-        }
-        self
     }
 }

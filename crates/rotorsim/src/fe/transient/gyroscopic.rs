@@ -265,6 +265,7 @@ mod tests {
                 Reduction::Modal {
                     cutoff_rad_s: 1e4,
                     static_correction: false,
+                    gyroscopic_correction: false,
                 },
                 true,
             ),

@@ -325,16 +325,20 @@ impl FeTransient {
             &unbalances,
             matches!(spec.drive, Drive::PrescribedSpeed { .. }),
         );
-        let gyro_residual = gyro_residual::GyroResidual::new(
-            &basis,
-            &cq,
-            &gq,
-            &unbalances
-                .iter()
-                .map(|u| (u.site.ix, u.site.iy, u.u_kg_m))
-                .collect::<Vec<_>>(),
-            parts.clone(),
-        );
+        let gyro_residual = if spec.reduction.gyroscopic_correction() {
+            gyro_residual::GyroResidual::new(
+                &basis,
+                &cq,
+                &gq,
+                &unbalances
+                    .iter()
+                    .map(|u| (u.site.ix, u.site.iy, u.u_kg_m))
+                    .collect::<Vec<_>>(),
+                parts.clone(),
+            )
+        } else {
+            None
+        };
         let (b_mass, n_mass, [e, x, y]) = parts;
         let mass = MassSolver::new(&b_mass, n_mass, e, x, y)
             .map_err(|_| TransientError::MassNotDefinite)?;

@@ -69,25 +69,8 @@ impl Operator {
     /// out = A v.
     #[inline]
     pub(crate) fn mul(&self, v: &[f64], out: &mut [f64]) {
-        let n = self.n;
-        match &self.kind {
-            Kind::Zero => out.fill(0.0),
-            Kind::Diagonal(d) => {
-                for ((o, di), vi) in out.iter_mut().zip(d).zip(v) {
-                    *o = di * vi;
-                }
-            }
-            Kind::Spans(spans, values) => {
-                for (o, &(start, at, len)) in out.iter_mut().zip(spans) {
-                    *o = super::equations::dot(&values[at..at + len], &v[start..start + len]);
-                }
-            }
-            Kind::Dense(a) => {
-                for (i, o) in out.iter_mut().enumerate().take(n) {
-                    *o = super::equations::dot(&a[i * n..(i + 1) * n], v);
-                }
-            }
-        }
+        out.fill(0.0);
+        self.mul_add(1.0, v, out);
     }
 
     /// out += alpha A v.

@@ -123,29 +123,25 @@ impl StaticCorrection {
                 }
             }
         }
+        // Each node's six rows, as runs of nonzeros.
+        let linear_runs = |sites: &[Site]| -> Vec<Runs> {
+            sites
+                .iter()
+                .flat_map(|s| {
+                    linear_rows(basis, s, forces)
+                        .chunks(basis.m)
+                        .map(Runs::new)
+                        .collect::<Vec<_>>()
+                })
+                .collect()
+        };
         Some(Self {
             stator_unbalance: pairs(stators, unbalances),
             probe_unbalance: pairs(probes, unbalances),
             probe_stator,
             compliance_m_per_n,
-            stator_linear: stators
-                .iter()
-                .flat_map(|s| {
-                    linear_rows(basis, s, forces)
-                        .chunks(basis.m)
-                        .map(Runs::new)
-                        .collect::<Vec<_>>()
-                })
-                .collect(),
-            probe_linear: probes
-                .iter()
-                .flat_map(|s| {
-                    linear_rows(basis, s, forces)
-                        .chunks(basis.m)
-                        .map(Runs::new)
-                        .collect::<Vec<_>>()
-                })
-                .collect(),
+            stator_linear: linear_runs(stators),
+            probe_linear: linear_runs(probes),
         })
     }
 }
@@ -309,40 +305,46 @@ pub(crate) fn damping_mass_correction(basis: &super::Basis, damping: &[f64], mas
     }
 }
 
+/// Psi^T A Phi (n_dropped x m, row-major) for a matrix A on the physical DOFs.
+pub(crate) fn residual_projection(basis: &super::Basis, a: &[f64]) -> Vec<f64> {
+    let (nq, m, nd) = (basis.nq(), basis.m, basis.n_dropped);
+    let mut aphi = vec![0.0; nq * m];
+    for i in 0..nq {
+        for k in 0..nq {
+            let v = a[i * nq + k];
+            if v != 0.0 {
+                for (o, p) in aphi[i * m..(i + 1) * m].iter_mut().zip(basis.row(k)) {
+                    *o += v * p;
+                }
+            }
+        }
+    }
+    let mut out = vec![0.0; nd * m];
+    for i in 0..nq {
+        let psi = &basis.residual[i * nd..(i + 1) * nd];
+        for (r, &pr) in psi.iter().enumerate() {
+            if pr != 0.0 {
+                for (o, v) in out[r * m..(r + 1) * m]
+                    .iter_mut()
+                    .zip(&aphi[i * m..(i + 1) * m])
+                {
+                    *o += pr * v;
+                }
+            }
+        }
+    }
+    out
+}
+
 /// X^T X of [`damping_mass_correction`] (m x m, row-major; zeros without the correction).
 fn damping_mass(basis: &super::Basis, damping: &[f64]) -> Vec<f64> {
-    let (nq, m, nd) = (basis.nq(), basis.m, basis.n_dropped);
+    let (m, nd) = (basis.m, basis.n_dropped);
     let mut out = vec![0.0; m * m];
     if nd == 0 {
         return out;
     }
-    // C Phi (nq x m).
-    let mut cphi = vec![0.0; nq * m];
-    for i in 0..nq {
-        for k in 0..nq {
-            let c = damping[i * nq + k];
-            if c != 0.0 {
-                for (o, p) in cphi[i * m..(i + 1) * m].iter_mut().zip(basis.row(k)) {
-                    *o += c * p;
-                }
-            }
-        }
-    }
     // X = Psi^T C Phi (nd x m).
-    let mut x = vec![0.0; nd * m];
-    for i in 0..nq {
-        let psi = &basis.residual[i * nd..(i + 1) * nd];
-        for (a, &pa) in psi.iter().enumerate() {
-            if pa != 0.0 {
-                for (o, c) in x[a * m..(a + 1) * m]
-                    .iter_mut()
-                    .zip(&cphi[i * m..(i + 1) * m])
-                {
-                    *o += pa * c;
-                }
-            }
-        }
-    }
+    let x = residual_projection(basis, damping);
     for i in 0..m {
         for j in 0..m {
             out[i * m + j] = (0..nd).map(|a| x[a * m + i] * x[a * m + j]).sum();
