@@ -4,6 +4,7 @@
 //! dissipation is integrated (a slot after the audit slots, `model::StateLayout`, only when some stator has
 //! contact damping, so that a run without keeps its layout).
 
+use super::equations::DiskMotions;
 use super::FeTransient;
 use crate::model::ContactKinematics;
 
@@ -11,8 +12,13 @@ impl FeTransient {
     /// The kinematics at stator `k`'s node relative to the stator's centre (its offset, and
     /// for a moving stator its ring's displacement).
     #[inline]
-    pub(crate) fn stator_kinematics(&self, y: &[f64], k: usize) -> ContactKinematics {
-        let nm = self.stator_node_motion(y, k);
+    pub(crate) fn stator_kinematics(
+        &self,
+        y: &[f64],
+        k: usize,
+        disks: &DiskMotions,
+    ) -> ContactKinematics {
+        let nm = self.stator_node_motion(y, k, disks);
         let w = y[self.basis.m + 1];
         let st = &self.fe_stators[k].stator;
         match self.ring_motion(y, k) {
@@ -28,9 +34,10 @@ impl FeTransient {
     /// Stator `k`'s switching function: its penetration, or the Kelvin-Voigt force's zero.
     #[inline]
     pub(crate) fn stator_switching(&self, y: &[f64], k: usize) -> f64 {
+        let disks = self.disk_motions(y);
         self.fe_stators[k]
             .stator
-            .contact_switching(&self.stator_kinematics(y, k))
+            .contact_switching(&self.stator_kinematics(y, k, &disks))
     }
 
     /// Index of the contact damping's dissipation integral, if any stator has damping.

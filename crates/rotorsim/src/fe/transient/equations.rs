@@ -33,7 +33,67 @@ pub(crate) struct NodeMotion {
     pub(crate) psid: f64,
 }
 
+/// The unbalanced disks' node motions at one state (the modes' motion), computed once and
+/// read by every residual shift, contact kinematics and probe of that state: a probe or a
+/// stator at a disk's node takes that disk's motion instead of recomputing it.
+#[derive(Debug, Clone)]
+pub(crate) struct DiskMotions {
+    inline: [NodeMotion; Self::INLINE],
+    heap: Vec<NodeMotion>,
+    len: usize,
+}
+
+impl DiskMotions {
+    /// Disks held without allocating.
+    const INLINE: usize = 4;
+
+    /// The motions, one per unbalanced disk.
+    #[inline]
+    pub(crate) fn as_slice(&self) -> &[NodeMotion] {
+        if self.len <= Self::INLINE {
+            &self.inline[..self.len]
+        } else {
+            &self.heap
+        }
+    }
+}
+
 impl FeTransient {
+    /// The unbalanced disks' node motions at state `y`.
+    #[inline]
+    pub(crate) fn disk_motions(&self, y: &[f64]) -> DiskMotions {
+        let len = self.unbalances.len();
+        let mut d = DiskMotions {
+            inline: [NodeMotion::default(); DiskMotions::INLINE],
+            heap: Vec::new(),
+            len,
+        };
+        if len <= DiskMotions::INLINE {
+            for (o, u) in d.inline.iter_mut().zip(&self.unbalances) {
+                *o = self.node_motion(y, &u.site);
+            }
+        } else {
+            d.heap = self
+                .unbalances
+                .iter()
+                .map(|u| self.node_motion(y, &u.site))
+                .collect();
+        }
+        d
+    }
+
+    /// The modes' motion of `site`, taken from `disks` when the site is disk `disk`'s node.
+    #[inline]
+    pub(crate) fn site_motion(
+        &self,
+        y: &[f64],
+        site: &Site,
+        disk: Option<usize>,
+        disks: &DiskMotions,
+    ) -> NodeMotion {
+        disk.map_or_else(|| self.node_motion(y, site), |d| disks.as_slice()[d])
+    }
+
     /// Splits the state into (theta, eta, theta', eta').
     #[inline]
     pub(crate) fn split<'a>(&self, y: &'a [f64]) -> (f64, &'a [f64], f64, &'a [f64]) {
@@ -112,8 +172,8 @@ impl FeTransient {
         // Unbalance: exact rotation at a = theta + psi + phase, spin S = theta' + psi'; the
         // mass coupling D_i = u (-sin a e_x + cos a e_y) goes to the mass solve as its two
         // coefficients.
-        for (k, u) in self.unbalances.iter().enumerate() {
-            let nm = self.node_motion(y, &u.site);
+        let disks = self.disk_motions(y);
+        for (k, (u, nm)) in self.unbalances.iter().zip(disks.as_slice()).enumerate() {
             let spin = w + nm.psid;
             let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             let c = u.u_kg_m * spin * spin;
@@ -154,7 +214,7 @@ impl FeTransient {
             sc.contact_el[k] = (0.0, 0.0, 0.0);
             let site = &self.stator_sites[k];
             if self.closed[k] {
-                let kin = self.stator_kinematics(y, k);
+                let kin = self.stator_kinematics(y, k, &disks);
                 if kin.r > 0.0 {
                     cf = ContactForce::closed(&st.stator, st.contact_radius_m, &kin);
                     self.add(r, site.ix, cf.fx_n);
@@ -277,8 +337,8 @@ impl FeTransient {
                 .sum::<f64>();
         let deflection = deflection + self.gyro_residual_energy_j(w, etad);
         let mut t = w * dot(&self.coupling_r, etad) + deflection;
-        for (k, u) in self.unbalances.iter().enumerate() {
-            let nm = self.node_motion(y, &u.site);
+        let disks = self.disk_motions(y);
+        for (k, (u, nm)) in self.unbalances.iter().zip(disks.as_slice()).enumerate() {
             let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             t += u.u_kg_m * (w + nm.psid) * (nm.yd * cs - nm.xd * sn);
         }
@@ -289,9 +349,11 @@ impl FeTransient {
     pub(crate) fn strain_energy_j(&self, y: &[f64]) -> f64 {
         let (_, eta, _, _) = self.split(y);
         let mut v = 0.5 * self.stiff_r.quad(eta, eta);
+        let disks = self.disk_motions(y);
         for (k, st) in self.fe_stators.iter().enumerate() {
             if self.closed[k] {
-                v += ContactForce::strain_energy_j(&st.stator, self.stator_kinematics(y, k).r);
+                let r = self.stator_kinematics(y, k, &disks).r;
+                v += ContactForce::strain_energy_j(&st.stator, r);
             }
         }
         v

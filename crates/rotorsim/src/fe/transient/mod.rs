@@ -148,7 +148,12 @@ pub struct FeTransient {
     pub(crate) gyro_residual: Option<gyro_residual::GyroResidual>,
     /// Where the rings and the optional audit slots sit in the state.
     pub(crate) layout: model::StateLayout,
+    /// The state components the switching functions read: all but the audit integrals.
+    pub(crate) switching_reads: Vec<usize>,
     pub(crate) probe_sites: Vec<Site>,
+    /// Per probe and per stator, the unbalanced disk at its node, whose motion it shares.
+    pub(crate) probe_disk: Vec<Option<usize>>,
+    pub(crate) stator_disk: Vec<Option<usize>>,
     pub(crate) drive: Drive,
     pub(crate) drive_phase: DrivePhase,
     pub(crate) closed: Vec<bool>,
@@ -361,6 +366,17 @@ impl FeTransient {
                 st.stator.stiffness_n_per_m = k / (1.0 + rho * k);
             }
         }
+        let disk_at = |s: &Site| unbalances.iter().position(|u| u.site == *s);
+        let probe_disk = probe_sites.iter().map(disk_at).collect();
+        let stator_disk = stator_sites.iter().map(disk_at).collect();
+        let layout = model::StateLayout::new(
+            m,
+            fe_stators.iter().filter(|s| s.support.is_some()).count(),
+            fe_stators
+                .iter()
+                .any(|s| s.stator.contact_damping != ContactDamping::None),
+            correction.is_some() && (!fe_stators.is_empty() || gyro_residual.is_some()),
+        );
         let scratch = RefCell::new(Scratch {
             r: vec![0.0; m + 1],
             tmp: vec![0.0; m],
@@ -389,17 +405,13 @@ impl FeTransient {
             stator_sites,
             ring_slots: moving_stator::ring_slots(&fe_stators, 2 * m + 2),
             closed: vec![false; fe_stators.len()],
-            layout: model::StateLayout::new(
-                m,
-                fe_stators.iter().filter(|s| s.support.is_some()).count(),
-                fe_stators
-                    .iter()
-                    .any(|s| s.stator.contact_damping != ContactDamping::None),
-                correction.is_some() && (!fe_stators.is_empty() || gyro_residual.is_some()),
-            ),
+            layout,
+            switching_reads: (0..layout.audit).collect(),
             fe_stators,
             correction,
             gyro_residual,
+            probe_disk,
+            stator_disk,
             probe_sites,
             drive: spec.drive,
             drive_phase,

@@ -76,23 +76,36 @@ impl OdeSystem for FeTransient {
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
         let ns = self.fe_stators.len();
         let np = self.probe_sites.len();
+        let disks = self.disk_motions(y);
         for (k, st) in self.fe_stators.iter().enumerate() {
-            let kin = self.stator_kinematics(y, k);
+            let kin = self.stator_kinematics(y, k, &disks);
             g[k] = st.stator.contact_switching(&kin);
             g[ns + k] = kin.r - self.runaway_clearance_multiple * st.stator.clearance_m;
         }
         for p in 0..np {
-            let nm = self.probe_motion(y, p);
+            let nm = self.probe_motion(y, p, &disks);
             g[2 * ns + p] = nm.x * nm.xd + nm.y * nm.yd;
             g[2 * ns + np + p] = nm.psid;
         }
         g[2 * ns + 2 * np] = self.poincare_section_rad.map_or(-1.0, |s| (y[0] - s).sin());
         if self.ring_count() > 0 {
-            self.ring_switching(y, &mut g[2 * ns + 2 * np + 1..]);
+            self.ring_switching(y, &mut g[2 * ns + 2 * np + 1..], &disks);
         }
     }
     fn coupled_dimension(&self) -> usize {
         self.audit_index()
+    }
+    /// The switching functions read the coordinates, the rotor's speed (the residual shifts'
+    /// unbalance load) and the rings, never the audit integrals.
+    fn switching_reads(&self) -> Option<&[usize]> {
+        Some(&self.switching_reads)
+    }
+    /// As in the 4-DOF model: a contact or runaway that opens and closes between two samples,
+    /// or a section crossed twice, is physics that must not be lost; a pair of extrema of a
+    /// probe's radius or torsion hidden between samples is only a wiggle.
+    fn search_hidden_crossings(&self, index: usize) -> bool {
+        let ns = self.fe_stators.len();
+        index < 2 * ns || index == 2 * ns + 2 * self.probe_sites.len()
     }
 }
 
@@ -115,7 +128,7 @@ impl Model for FeTransient {
         &self.probes
     }
     fn probe(&self, y: &[f64], probe: usize) -> ProbeState {
-        let nm = self.probe_motion(y, probe);
+        let nm = self.probe_motion(y, probe, &self.disk_motions(y));
         ProbeState {
             x_m: nm.x,
             y_m: nm.y,
@@ -144,7 +157,7 @@ impl Model for FeTransient {
     fn contact_switched(&mut self, stator: usize, y: &mut [f64]) {
         if let (Some(i), false) = (self.contact_dissipation_index(), self.closed[stator]) {
             let st = &self.fe_stators[stator].stator;
-            let r = self.stator_kinematics(y, stator).r;
+            let r = self.stator_kinematics(y, stator, &self.disk_motions(y)).r;
             if r > st.clearance_m {
                 y[i] += crate::model::ContactForce::strain_energy_j(st, r);
             }
@@ -153,8 +166,8 @@ impl Model for FeTransient {
     /// The true penetration: with the static correction, the contact law's less the node's
     /// residual deflection under the normal force, rho F_N.
     fn penetration_m(&self, y: &[f64], stator: usize) -> f64 {
-        let delta =
-            self.stator_kinematics(y, stator).r - self.fe_stators[stator].stator.clearance_m;
+        let r = self.stator_kinematics(y, stator, &self.disk_motions(y)).r;
+        let delta = r - self.fe_stators[stator].stator.clearance_m;
         match &self.correction {
             Some(c) => delta - c.compliance_m_per_n[stator] * self.normal_force_n(y, stator),
             None => delta,
@@ -165,7 +178,7 @@ impl Model for FeTransient {
             return 0.0;
         }
         let st = &self.fe_stators[stator];
-        let kin = self.stator_kinematics(y, stator);
+        let kin = self.stator_kinematics(y, stator, &self.disk_motions(y));
         crate::model::ContactForce::closed(&st.stator, st.contact_radius_m, &kin).normal_n
     }
     fn event_role(&self, index: usize) -> EventRole {
@@ -319,8 +332,9 @@ impl Model for FeTransient {
         row[2] = rad_s_to_rpm(self.speed_rad_s(y));
         row[3] = motor;
         let mut k = 4;
+        let disks = self.disk_motions(y);
         for p in 0..self.probe_sites.len() {
-            let nm = self.probe_motion(y, p);
+            let nm = self.probe_motion(y, p, &disks);
             row[k..k + 4].copy_from_slice(&[nm.x, nm.y, nm.x.hypot(nm.y), nm.psi]);
             k += 4;
         }

@@ -18,6 +18,7 @@
 //! stators together) is the last audit slot. A model without moving stators has none of
 //! these slots and does none of this arithmetic.
 
+use super::equations::DiskMotions;
 use super::FeTransient;
 use crate::interface::StatorEnergy;
 use crate::model::ContactForce;
@@ -116,14 +117,14 @@ impl FeTransient {
     /// The switching functions of the moving stators, one each into `g`: the rate r r' of the
     /// node's radius relative to the ring's centre, which falls through zero at its deepest
     /// penetration (the node's own R R' does not, once the ring moves).
-    pub(crate) fn ring_switching(&self, y: &[f64], g: &mut [f64]) {
+    pub(crate) fn ring_switching(&self, y: &[f64], g: &mut [f64], disks: &DiskMotions) {
         let moving = self
             .ring_slots
             .iter()
             .enumerate()
             .filter(|(_, s)| s.is_some());
         for (gi, (k, _)) in g.iter_mut().zip(moving) {
-            let kin = self.stator_kinematics(y, k);
+            let kin = self.stator_kinematics(y, k, disks);
             *gi = kin.x * kin.x_dot + kin.y * kin.y_dot;
         }
     }

@@ -19,6 +19,7 @@
 //!   see that shift too, and the contact force's work on its rate enters the same slot.
 //! - The probes' positions add the residual of every closed stator's normal force.
 
+use super::equations::DiskMotions;
 use super::equations::NodeMotion;
 use super::runs::Runs;
 use super::{FeTransient, Site};
@@ -158,11 +159,16 @@ impl FeTransient {
     /// The shift R f_u of a node by the disks' centrifugal loads f_u = u S^2 (cos a, sin a)
     /// (`blocks` its R against each unbalanced disk), and its rate u S^3 (-sin a, cos a)
     /// through R with the disks' angular acceleration left out (of relative size S'/S^2).
-    pub(crate) fn unbalance_shift(&self, y: &[f64], blocks: &[Block]) -> ([f64; 2], [f64; 2]) {
+    pub(crate) fn unbalance_shift(
+        &self,
+        y: &[f64],
+        blocks: &[Block],
+        disks: &DiskMotions,
+    ) -> ([f64; 2], [f64; 2]) {
         let (theta, w) = (y[0], y[self.basis.m + 1]);
         let (mut dq, mut dqd) = ([0.0; 2], [0.0; 2]);
-        for (k, (u, b)) in self.unbalances.iter().zip(blocks).enumerate() {
-            let nm = self.node_motion(y, &u.site);
+        let motions = disks.as_slice();
+        for (k, ((u, b), nm)) in self.unbalances.iter().zip(blocks).zip(motions).enumerate() {
             let spin = w + nm.psid;
             let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             let f = u.u_kg_m * spin * spin;
@@ -191,11 +197,17 @@ impl FeTransient {
     /// alone, so that the friction's and the contact damping's power computed from it is the
     /// power they deliver to the modes (the shift's rate enters only the audit slot of
     /// [`Self::residual_work_power_w`]).
-    pub(crate) fn stator_node_motion(&self, y: &[f64], k: usize) -> NodeMotion {
-        let mut nm = self.node_motion(y, &self.stator_sites[k]);
+    pub(crate) fn stator_node_motion(
+        &self,
+        y: &[f64],
+        k: usize,
+        disks: &DiskMotions,
+    ) -> NodeMotion {
+        let mut nm = self.site_motion(y, &self.stator_sites[k], self.stator_disk[k], disks);
         if let Some(c) = &self.correction {
             let nu = self.unbalances.len();
-            let (dq, _) = self.unbalance_shift(y, &c.stator_unbalance[k * nu..(k + 1) * nu]);
+            let blocks = &c.stator_unbalance[k * nu..(k + 1) * nu];
+            let (dq, _) = self.unbalance_shift(y, blocks, disks);
             let dl = self.linear_shift(y, &c.stator_linear[6 * k..6 * (k + 1)]);
             nm.x += dq[0] + dl[0];
             nm.y += dq[1] + dl[1];
@@ -206,13 +218,14 @@ impl FeTransient {
     /// Probe `p`'s motion: the modes' motion, and with the static correction the unbalance
     /// loads' residual shift (and its rate) and the residual of each closed stator's normal
     /// force (its rate left out).
-    pub(crate) fn probe_motion(&self, y: &[f64], p: usize) -> NodeMotion {
-        let mut nm = self.node_motion(y, &self.probe_sites[p]);
+    pub(crate) fn probe_motion(&self, y: &[f64], p: usize, disks: &DiskMotions) -> NodeMotion {
+        let mut nm = self.site_motion(y, &self.probe_sites[p], self.probe_disk[p], disks);
         let Some(c) = &self.correction else {
             return nm;
         };
         let (nu, ns) = (self.unbalances.len(), self.fe_stators.len());
-        let (dq, dqd) = self.unbalance_shift(y, &c.probe_unbalance[p * nu..(p + 1) * nu]);
+        let blocks = &c.probe_unbalance[p * nu..(p + 1) * nu];
+        let (dq, dqd) = self.unbalance_shift(y, blocks, disks);
         let dl = self.linear_shift(y, &c.probe_linear[6 * p..6 * (p + 1)]);
         nm.x += dq[0] + dl[0];
         nm.y += dq[1] + dl[1];
@@ -222,7 +235,7 @@ impl FeTransient {
             if !self.closed[s] {
                 continue;
             }
-            let kin = self.stator_kinematics(y, s);
+            let kin = self.stator_kinematics(y, s, disks);
             if kin.r > 0.0 {
                 let f = ContactForce::closed(&st.stator, st.contact_radius_m, &kin).normal_n;
                 let d = apply(
