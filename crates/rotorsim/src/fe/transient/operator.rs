@@ -1,7 +1,8 @@
 //! A constant square matrix of the reduced equations (stiffness, damping, gyroscopic), stored
-//! by its structure: zero, diagonal (the stiffness in modal coordinates), rows of spans (the
-//! banded finite-element matrices of the full-order model, and the modal matrices of a basis
-//! solved per block, whose rows are nonzero on their block's modes only) or dense.
+//! by its structure: zero, diagonal (the stiffness in modal coordinates), dense blocks (the
+//! modal matrices of a basis solved per block: a run of rows, one block's modes, share their
+//! columns, another block's modes), rows of spans (the banded finite-element matrices of the
+//! full-order model) or dense.
 
 /// n x n matrix for products with vectors.
 #[derive(Debug, Clone)]
@@ -17,8 +18,26 @@ enum Kind {
     /// Per row its first and last nonzero column: (start, offset of its values in `values`,
     /// length), the values of each span contiguous (zeros inside a span kept).
     Spans(Vec<(usize, usize, usize)>, Vec<f64>),
+    /// Runs of consecutive rows with one span: (first row, rows, first column, columns,
+    /// offset of the block in `values`), each block's values column by column, so that a
+    /// product is a sum of columns (axpy over the rows, which vectorises) rather than a dot
+    /// product per short row.
+    Blocks(Vec<DenseBlock>, Vec<f64>),
     Dense(Vec<f64>),
 }
+
+/// A run of rows sharing one span of columns, of [`Kind::Blocks`].
+#[derive(Debug, Clone, Copy)]
+struct DenseBlock {
+    row: usize,
+    rows: usize,
+    col: usize,
+    cols: usize,
+    at: usize,
+}
+
+/// Rows a block's product accumulates at once on the stack.
+const BLOCK_ROWS: usize = 16;
 
 impl Operator {
     /// From a row-major n x n matrix.
@@ -41,11 +60,15 @@ impl Operator {
                 values.extend_from_slice(&row[start..start + len]);
             }
             // Dense products vectorise without the spans' bookkeeping: spans only where they
-            // skip a quarter of the entries.
-            if 4 * values.len() <= 3 * n * n {
-                Kind::Spans(spans, values)
-            } else {
+            // skip a quarter of the entries; blocks where rows share their spans in runs
+            // (a few runs, not one per row as in a band).
+            let blocks = blocks_of(&spans, &a, n);
+            if 4 * values.len() > 3 * n * n {
                 Kind::Dense(a)
+            } else if 3 * blocks.0.len() <= n {
+                Kind::Blocks(blocks.0, blocks.1)
+            } else {
+                Kind::Spans(spans, values)
             }
         };
         Self { n, kind }
@@ -61,7 +84,7 @@ impl Operator {
         match &self.kind {
             Kind::Zero => 0,
             Kind::Diagonal(d) => d.len(),
-            Kind::Spans(_, v) => v.len(),
+            Kind::Spans(_, v) | Kind::Blocks(_, v) => v.len(),
             Kind::Dense(a) => a.len(),
         }
     }
@@ -90,6 +113,28 @@ impl Operator {
                         * super::equations::dot(&values[at..at + len], &v[start..start + len]);
                 }
             }
+            Kind::Blocks(blocks, values) => {
+                for b in blocks {
+                    let v = &v[b.col..b.col + b.cols];
+                    let a = &values[b.at..b.at + b.rows * b.cols];
+                    let mut r0 = 0;
+                    while r0 < b.rows {
+                        let nr = BLOCK_ROWS.min(b.rows - r0);
+                        let mut acc = [0.0; BLOCK_ROWS];
+                        for (j, &vj) in v.iter().enumerate() {
+                            let col = &a[j * b.rows + r0..j * b.rows + r0 + nr];
+                            for (s, c) in acc.iter_mut().zip(col) {
+                                *s += c * vj;
+                            }
+                        }
+                        let o = &mut out[b.row + r0..b.row + r0 + nr];
+                        for (oi, s) in o.iter_mut().zip(&acc) {
+                            *oi += alpha * s;
+                        }
+                        r0 += nr;
+                    }
+                }
+            }
             Kind::Dense(a) => {
                 for (i, o) in out.iter_mut().enumerate().take(n) {
                     *o += alpha * super::equations::dot(&a[i * n..(i + 1) * n], v);
@@ -98,12 +143,47 @@ impl Operator {
         }
     }
 
+    /// Whether the rows are stored as dense blocks (for the tests).
+    #[cfg(test)]
+    fn is_blocks(&self) -> bool {
+        matches!(self.kind, Kind::Blocks(..))
+    }
+
     /// u^T A v.
     pub(crate) fn quad(&self, u: &[f64], v: &[f64]) -> f64 {
         let mut tmp = vec![0.0; self.n];
         self.mul(v, &mut tmp);
         super::equations::dot(u, &tmp)
     }
+}
+
+/// The runs of consecutive rows with one span (empty rows skipped), and their values column
+/// by column.
+fn blocks_of(spans: &[(usize, usize, usize)], a: &[f64], n: usize) -> (Vec<DenseBlock>, Vec<f64>) {
+    let (mut blocks, mut values): (Vec<DenseBlock>, Vec<f64>) = (Vec::new(), Vec::new());
+    let mut i = 0;
+    while i < n {
+        let (col, _, cols) = spans[i];
+        let mut rows = 1;
+        while i + rows < n && (spans[i + rows].0, spans[i + rows].2) == (col, cols) {
+            rows += 1;
+        }
+        if cols > 0 {
+            let at = values.len();
+            for j in col..col + cols {
+                values.extend((i..i + rows).map(|r| a[r * n + j]));
+            }
+            blocks.push(DenseBlock {
+                row: i,
+                rows,
+                col,
+                cols,
+                at,
+            });
+        }
+        i += rows;
+    }
+    (blocks, values)
 }
 
 #[cfg(test)]
@@ -135,6 +215,38 @@ mod tests {
                 }
             })
             .collect();
+        // Two coupled blocks (rows 0..k on columns k..2k+1, rows k..2k+1 on columns 0..k) and
+        // an empty last row: the modal gyroscopic matrices' shape; with k = 20 a block is
+        // taller than the rows accumulated at once.
+        for k in [2, 20] {
+            let nb = 2 * k + 2;
+            let coupled: Vec<f64> = (0..nb * nb)
+                .map(|ij| {
+                    let (i, j) = (ij / nb, ij % nb);
+                    let on =
+                        (i < k && (k..=2 * k).contains(&j)) || ((k..=2 * k).contains(&i) && j < k);
+                    if on {
+                        0.5 + ij as f64
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
+            let op = Operator::new(coupled.clone(), nb);
+            assert!(op.is_blocks());
+            let vb: Vec<f64> = (0..nb).map(|i| 0.3 + i as f64).collect();
+            let mut out = vec![1.0; nb];
+            op.mul_add(-2.0, &vb, &mut out);
+            for i in 0..nb {
+                let e: f64 = (0..nb).map(|j| coupled[i * nb + j] * vb[j]).sum();
+                let want = 1.0 - 2.0 * e;
+                assert!(
+                    (out[i] - want).abs() <= 1e-12 * want.abs().max(1.0),
+                    "k {k}, row {i}"
+                );
+            }
+        }
+        assert!(!Operator::new(banded.clone(), n).is_blocks());
         for a in [banded, dense, diagonal, vec![0.0; n * n]] {
             let op = Operator::new(a.clone(), n);
             let mut out = vec![0.0; n];
