@@ -4,7 +4,7 @@
 //! dissipation is integrated (a slot after the audit slots, `model::StateLayout`, only when some stator has
 //! contact damping, so that a run without keeps its layout).
 
-use super::equations::DiskMotions;
+use super::equations::SharedMotions;
 use super::FeTransient;
 use crate::model::ContactKinematics;
 
@@ -16,25 +16,27 @@ impl FeTransient {
         &self,
         y: &[f64],
         k: usize,
-        disks: &DiskMotions,
+        disks: &SharedMotions,
     ) -> ContactKinematics {
-        let nm = self.stator_node_motion(y, k, disks);
-        let w = y[self.basis.m + 1];
-        let st = &self.fe_stators[k].stator;
-        match self.ring_motion(y, k) {
-            None => st.relative_kinematics([nm.x, nm.y], [nm.xd, nm.yd], w + nm.psid),
-            Some(s) => st.relative_kinematics(
-                [nm.x - s.x, nm.y - s.y],
-                [nm.xd - s.xd, nm.yd - s.yd],
-                w + nm.psid,
-            ),
-        }
+        disks.stator(k, || {
+            let nm = self.stator_node_motion(y, k, disks);
+            let w = y[self.basis.m + 1];
+            let st = &self.fe_stators[k].stator;
+            match self.ring_motion(y, k) {
+                None => st.relative_kinematics([nm.x, nm.y], [nm.xd, nm.yd], w + nm.psid),
+                Some(s) => st.relative_kinematics(
+                    [nm.x - s.x, nm.y - s.y],
+                    [nm.xd - s.xd, nm.yd - s.yd],
+                    w + nm.psid,
+                ),
+            }
+        })
     }
 
     /// Stator `k`'s switching function: its penetration, or the Kelvin-Voigt force's zero.
     #[inline]
     pub(crate) fn stator_switching(&self, y: &[f64], k: usize) -> f64 {
-        let disks = self.disk_motions(y);
+        let disks = self.shared_motions(y);
         self.fe_stators[k]
             .stator
             .contact_switching(&self.stator_kinematics(y, k, &disks))

@@ -2,7 +2,8 @@
 //! coordinates, solved for the accelerations with the state-dependent mass matrix.
 
 use super::{FeTransient, Site};
-use crate::model::{ContactForce, Drive, DriveInput};
+use crate::model::{ContactForce, ContactKinematics, Drive, DriveInput};
+use std::cell::Cell;
 
 /// a . b over the shorter length, in four interleaved partial sums (independent chains that
 /// the processor overlaps; the modal rows are short, so one chain's add latency would bound it).
@@ -33,19 +34,42 @@ pub(crate) struct NodeMotion {
     pub(crate) psid: f64,
 }
 
-/// The unbalanced disks' node motions at one state (the modes' motion), computed once and
-/// read by every residual shift, contact kinematics and probe of that state: a probe or a
-/// stator at a disk's node takes that disk's motion instead of recomputing it.
+/// What the functions of one state share, computed once: the unbalanced disks' node motions
+/// (the modes' motion), read by every residual shift, contact kinematics and probe of that
+/// state (a probe or a stator at a disk's node takes that disk's motion instead of
+/// recomputing it), and each stator's contact kinematics once asked for (the probes' contact
+/// residual and the switching functions ask again). Made by [`FeTransient::shared_motions`] for
+/// one state and used with that state only.
 #[derive(Debug, Clone)]
-pub(crate) struct DiskMotions {
+pub(crate) struct SharedMotions {
     inline: [NodeMotion; Self::INLINE],
     heap: Vec<NodeMotion>,
     len: usize,
+    stators: [Cell<Option<ContactKinematics>>; Self::INLINE],
 }
 
-impl DiskMotions {
-    /// Disks held without allocating.
+impl SharedMotions {
+    /// Disks, and stators, held without allocating.
     const INLINE: usize = 4;
+
+    /// Stator `k`'s kinematics at this state: remembered after the first call of `compute`
+    /// (the first `INLINE` stators), else computed each time.
+    #[inline]
+    pub(crate) fn stator(
+        &self,
+        k: usize,
+        compute: impl FnOnce() -> ContactKinematics,
+    ) -> ContactKinematics {
+        let Some(cell) = self.stators.get(k) else {
+            return compute();
+        };
+        if let Some(kin) = cell.get() {
+            return kin;
+        }
+        let kin = compute();
+        cell.set(Some(kin));
+        kin
+    }
 
     /// The motions, one per unbalanced disk.
     #[inline]
@@ -61,14 +85,15 @@ impl DiskMotions {
 impl FeTransient {
     /// The unbalanced disks' node motions at state `y`.
     #[inline]
-    pub(crate) fn disk_motions(&self, y: &[f64]) -> DiskMotions {
+    pub(crate) fn shared_motions(&self, y: &[f64]) -> SharedMotions {
         let len = self.unbalances.len();
-        let mut d = DiskMotions {
-            inline: [NodeMotion::default(); DiskMotions::INLINE],
+        let mut d = SharedMotions {
+            inline: [NodeMotion::default(); SharedMotions::INLINE],
             heap: Vec::new(),
             len,
+            stators: Default::default(),
         };
-        if len <= DiskMotions::INLINE {
+        if len <= SharedMotions::INLINE {
             for (o, u) in d.inline.iter_mut().zip(&self.unbalances) {
                 *o = self.node_motion(y, &u.site);
             }
@@ -89,7 +114,7 @@ impl FeTransient {
         y: &[f64],
         site: &Site,
         disk: Option<usize>,
-        disks: &DiskMotions,
+        disks: &SharedMotions,
     ) -> NodeMotion {
         disk.map_or_else(|| self.node_motion(y, site), |d| disks.as_slice()[d])
     }
@@ -172,7 +197,7 @@ impl FeTransient {
         // Unbalance: exact rotation at a = theta + psi + phase, spin S = theta' + psi'; the
         // mass coupling D_i = u (-sin a e_x + cos a e_y) goes to the mass solve as its two
         // coefficients.
-        let disks = self.disk_motions(y);
+        let disks = self.shared_motions(y);
         for (k, (u, nm)) in self.unbalances.iter().zip(disks.as_slice()).enumerate() {
             let spin = w + nm.psid;
             let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
@@ -337,7 +362,7 @@ impl FeTransient {
                 .sum::<f64>();
         let deflection = deflection + self.gyro_residual_energy_j(w, etad);
         let mut t = w * dot(&self.coupling_r, etad) + deflection;
-        let disks = self.disk_motions(y);
+        let disks = self.shared_motions(y);
         for (k, (u, nm)) in self.unbalances.iter().zip(disks.as_slice()).enumerate() {
             let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             t += u.u_kg_m * (w + nm.psid) * (nm.yd * cs - nm.xd * sn);
@@ -349,7 +374,7 @@ impl FeTransient {
     pub(crate) fn strain_energy_j(&self, y: &[f64]) -> f64 {
         let (_, eta, _, _) = self.split(y);
         let mut v = 0.5 * self.stiff_r.quad(eta, eta);
-        let disks = self.disk_motions(y);
+        let disks = self.shared_motions(y);
         for (k, st) in self.fe_stators.iter().enumerate() {
             if self.closed[k] {
                 let r = self.stator_kinematics(y, k, &disks).r;

@@ -76,7 +76,7 @@ impl OdeSystem for FeTransient {
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
         let ns = self.fe_stators.len();
         let np = self.probe_sites.len();
-        let disks = self.disk_motions(y);
+        let disks = self.shared_motions(y);
         for (k, st) in self.fe_stators.iter().enumerate() {
             let kin = self.stator_kinematics(y, k, &disks);
             g[k] = st.stator.contact_switching(&kin);
@@ -128,7 +128,7 @@ impl Model for FeTransient {
         &self.probes
     }
     fn probe(&self, y: &[f64], probe: usize) -> ProbeState {
-        let nm = self.probe_motion(y, probe, &self.disk_motions(y));
+        let nm = self.probe_motion(y, probe, &self.shared_motions(y));
         ProbeState {
             x_m: nm.x,
             y_m: nm.y,
@@ -157,7 +157,7 @@ impl Model for FeTransient {
     fn contact_switched(&mut self, stator: usize, y: &mut [f64]) {
         if let (Some(i), false) = (self.contact_dissipation_index(), self.closed[stator]) {
             let st = &self.fe_stators[stator].stator;
-            let r = self.stator_kinematics(y, stator, &self.disk_motions(y)).r;
+            let r = self.stator_kinematics(y, stator, &self.shared_motions(y)).r;
             if r > st.clearance_m {
                 y[i] += crate::model::ContactForce::strain_energy_j(st, r);
             }
@@ -166,7 +166,7 @@ impl Model for FeTransient {
     /// The true penetration: with the static correction, the contact law's less the node's
     /// residual deflection under the normal force, rho F_N.
     fn penetration_m(&self, y: &[f64], stator: usize) -> f64 {
-        let r = self.stator_kinematics(y, stator, &self.disk_motions(y)).r;
+        let r = self.stator_kinematics(y, stator, &self.shared_motions(y)).r;
         let delta = r - self.fe_stators[stator].stator.clearance_m;
         match &self.correction {
             Some(c) => delta - c.compliance_m_per_n[stator] * self.normal_force_n(y, stator),
@@ -178,7 +178,7 @@ impl Model for FeTransient {
             return 0.0;
         }
         let st = &self.fe_stators[stator];
-        let kin = self.stator_kinematics(y, stator, &self.disk_motions(y));
+        let kin = self.stator_kinematics(y, stator, &self.shared_motions(y));
         crate::model::ContactForce::closed(&st.stator, st.contact_radius_m, &kin).normal_n
     }
     fn event_role(&self, index: usize) -> EventRole {
@@ -332,7 +332,7 @@ impl Model for FeTransient {
         row[2] = rad_s_to_rpm(self.speed_rad_s(y));
         row[3] = motor;
         let mut k = 4;
-        let disks = self.disk_motions(y);
+        let disks = self.shared_motions(y);
         for p in 0..self.probe_sites.len() {
             let nm = self.probe_motion(y, p, &disks);
             row[k..k + 4].copy_from_slice(&[nm.x, nm.y, nm.x.hypot(nm.y), nm.psi]);

@@ -18,7 +18,7 @@
 //! stators together) is the last audit slot. A model without moving stators has none of
 //! these slots and does none of this arithmetic.
 
-use super::equations::DiskMotions;
+use super::equations::SharedMotions;
 use super::FeTransient;
 use crate::interface::StatorEnergy;
 use crate::model::ContactForce;
@@ -117,7 +117,7 @@ impl FeTransient {
     /// The switching functions of the moving stators, one each into `g`: the rate r r' of the
     /// node's radius relative to the ring's centre, which falls through zero at its deepest
     /// penetration (the node's own R R' does not, once the ring moves).
-    pub(crate) fn ring_switching(&self, y: &[f64], g: &mut [f64], disks: &DiskMotions) {
+    pub(crate) fn ring_switching(&self, y: &[f64], g: &mut [f64], disks: &SharedMotions) {
         let moving = self
             .ring_slots
             .iter()

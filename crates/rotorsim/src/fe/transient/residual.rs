@@ -19,8 +19,8 @@
 //!   see that shift too, and the contact force's work on its rate enters the same slot.
 //! - The probes' positions add the residual of every closed stator's normal force.
 
-use super::equations::DiskMotions;
 use super::equations::NodeMotion;
+use super::equations::SharedMotions;
 use super::runs::Runs;
 use super::{FeTransient, Site};
 use crate::model::ContactForce;
@@ -163,7 +163,7 @@ impl FeTransient {
         &self,
         y: &[f64],
         blocks: &[Block],
-        disks: &DiskMotions,
+        disks: &SharedMotions,
     ) -> ([f64; 2], [f64; 2]) {
         let (theta, w) = (y[0], y[self.basis.m + 1]);
         let (mut dq, mut dqd) = ([0.0; 2], [0.0; 2]);
@@ -201,7 +201,7 @@ impl FeTransient {
         &self,
         y: &[f64],
         k: usize,
-        disks: &DiskMotions,
+        disks: &SharedMotions,
     ) -> NodeMotion {
         let mut nm = self.site_motion(y, &self.stator_sites[k], self.stator_disk[k], disks);
         if let Some(c) = &self.correction {
@@ -218,7 +218,7 @@ impl FeTransient {
     /// Probe `p`'s motion: the modes' motion, and with the static correction the unbalance
     /// loads' residual shift (and its rate) and the residual of each closed stator's normal
     /// force (its rate left out).
-    pub(crate) fn probe_motion(&self, y: &[f64], p: usize, disks: &DiskMotions) -> NodeMotion {
+    pub(crate) fn probe_motion(&self, y: &[f64], p: usize, disks: &SharedMotions) -> NodeMotion {
         let mut nm = self.site_motion(y, &self.probe_sites[p], self.probe_disk[p], disks);
         let Some(c) = &self.correction else {
             return nm;
