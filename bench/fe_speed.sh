@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # The finite-element start-up's cost, two binaries side by side in one run: the two-disk
 # example (12 elements) 20 s ramp to 10 000 rpm without rub and with the light rub of
-# two-disk-rub.toml, 1 ms output, DOP853 rtol 1e-9. User CPU time of `rotorsim run` (median
-# of REPEATS), interleaved so that both binaries see the same machine load.
+# two-disk-rub.toml, 1 ms output, DOP853 at the case files' rtol (1e-6) unless overridden.
+# User CPU time of `rotorsim run` (median of REPEATS), interleaved so that both binaries see
+# the same machine load. Further arguments are overrides for both (solver.rtol=1e-9).
 #
-#   bench/fe_speed.sh OLD_BINARY NEW_BINARY [REPEATS]
+#   bench/fe_speed.sh OLD_BINARY NEW_BINARY [REPEATS] [KEY=VALUE ...]
 set -euo pipefail
 old=$1; new=$2; repeats=${3:-3}
+shift $(( $# < 3 ? $# : 3 ))
+sets=()
+for kv in "$@"; do sets+=(--set "$kv"); done
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 for case in two-disk two-disk-rub; do
@@ -14,7 +18,7 @@ for case in two-disk two-disk-rub; do
   for r in $(seq "$repeats"); do
     for b in old new; do
       bin=$old; [ $b = new ] && bin=$new
-      /usr/bin/time -f %U -o "$dir/cpu" "$bin" run "examples/rotors/$case.toml" -q --force -o "$dir/out-$b" > /dev/null
+      /usr/bin/time -f %U -o "$dir/cpu" "$bin" run "examples/rotors/$case.toml" -q --force -o "$dir/out-$b" ${sets[@]+"${sets[@]}"} > /dev/null
       cpu[$b]="${cpu[$b]:-} $(cat "$dir/cpu")"
     done
   done
