@@ -281,15 +281,27 @@ pub fn run_model<M: Model>(
             }
             sink.row(&row)?;
         }
-        if let (Some(g), Some(d)) = (dense_grid.as_mut(), control.dense_record.as_mut()) {
+        // The second grid's rows likewise: a row it cannot form, or a non-finite one, stops
+        // the run as a solver failure instead of leaving a gap in its file.
+        if let (Some(g), Some(d), None) = (
+            dense_grid.as_mut(),
+            control.dense_record.as_mut(),
+            bad_row.as_ref(),
+        ) {
             while let Some(tg) = g.next_up_to(integ.t()) {
-                if integ.dense(tg, &mut buf).is_err() {
+                if let Err(e) = integ.dense(tg, &mut buf) {
+                    bad_row = Some((tg, e.to_string()));
                     break;
                 }
                 model.record(tg, &buf, &mut row);
-                if row.iter().all(|v| v.is_finite()) {
-                    d.sink.row(&row)?;
+                if !row.iter().all(|v| v.is_finite()) {
+                    bad_row = Some((
+                        tg,
+                        format!("the solution became non-finite near t = {tg} s"),
+                    ));
+                    break;
                 }
+                d.sink.row(&row)?;
             }
         }
         if let Some((time_s, reason)) = bad_row {
