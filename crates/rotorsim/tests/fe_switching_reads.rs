@@ -79,3 +79,25 @@ fn switching_functions_read_only_the_components_they_name() {
         "the speed moves the functions"
     );
 }
+
+/// Hidden pairs of sign changes are searched for in the functions whose pairs are physics (a
+/// contact that opens and closes between samples, a runaway, a section crossed twice), as in
+/// the 4-DOF model, and not in the probes' radius and torsion rates or the ring's rate.
+#[test]
+fn hidden_crossings_are_searched_in_the_contact_runaway_and_section_functions_only() {
+    use rotorsim::interface::EventRole;
+    let mut run = two_disk_rub_with_a_ring();
+    let mut model = run.model().expect("model");
+    model.set_section(Some(0.0));
+    let mut roles = Vec::new();
+    for i in 0..model.event_count() {
+        let role = model.event_role(i);
+        let physics = matches!(
+            role,
+            EventRole::Contact { .. } | EventRole::Runaway { .. } | EventRole::Section
+        );
+        assert_eq!(model.search_hidden_crossings(i), physics, "function {i}: {role:?}");
+        roles.push(physics);
+    }
+    assert!(roles.iter().any(|p| *p) && roles.iter().any(|p| !*p), "both kinds are present");
+}
