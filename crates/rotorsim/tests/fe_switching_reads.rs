@@ -96,8 +96,15 @@ fn hidden_crossings_are_searched_in_the_contact_runaway_and_section_functions_on
             role,
             EventRole::Contact { .. } | EventRole::Runaway { .. } | EventRole::Section
         );
-        assert_eq!(model.search_hidden_crossings(i), physics, "function {i}: {role:?}");
+        assert_eq!(
+            model.search_hidden_crossings(i),
+            physics,
+            "function {i}: {role:?}"
+        );
         roles.push(physics);
     }
-    assert!(roles.iter().any(|p| *p) && roles.iter().any(|p| !*p), "both kinds are present");
+    assert!(
+        roles.iter().any(|p| *p) && roles.iter().any(|p| !*p),
+        "both kinds are present"
+    );
 }
