@@ -16,10 +16,10 @@ impl FeTransient {
         &self,
         y: &[f64],
         k: usize,
-        disks: &SharedMotions,
+        shared: &SharedMotions,
     ) -> ContactKinematics {
-        disks.stator(k, || {
-            let nm = self.stator_node_motion(y, k, disks);
+        shared.stator(k, || {
+            let nm = self.stator_node_motion(y, k, shared);
             let w = y[self.basis.m + 1];
             let st = &self.fe_stators[k].stator;
             match self.ring_motion(y, k) {
@@ -36,10 +36,10 @@ impl FeTransient {
     /// Stator `k`'s switching function: its penetration, or the Kelvin-Voigt force's zero.
     #[inline]
     pub(crate) fn stator_switching(&self, y: &[f64], k: usize) -> f64 {
-        let disks = self.shared_motions(y);
+        let shared = self.shared_motions(y);
         self.fe_stators[k]
             .stator
-            .contact_switching(&self.stator_kinematics(y, k, &disks))
+            .contact_switching(&self.stator_kinematics(y, k, &shared))
     }
 
     /// Index of the contact damping's dissipation integral, if any stator has damping.

@@ -83,7 +83,8 @@ impl SharedMotions {
 }
 
 impl FeTransient {
-    /// The unbalanced disks' node motions at state `y`.
+    /// What the functions of state `y` share: its disks' node motions now, its stators'
+    /// kinematics when first asked for.
     #[inline]
     pub(crate) fn shared_motions(&self, y: &[f64]) -> SharedMotions {
         let len = self.unbalances.len();
@@ -107,16 +108,16 @@ impl FeTransient {
         d
     }
 
-    /// The modes' motion of `site`, taken from `disks` when the site is disk `disk`'s node.
+    /// The modes' motion of `site`, taken from `shared` when the site is disk `disk`'s node.
     #[inline]
     pub(crate) fn site_motion(
         &self,
         y: &[f64],
         site: &Site,
         disk: Option<usize>,
-        disks: &SharedMotions,
+        shared: &SharedMotions,
     ) -> NodeMotion {
-        disk.map_or_else(|| self.node_motion(y, site), |d| disks.as_slice()[d])
+        disk.map_or_else(|| self.node_motion(y, site), |d| shared.as_slice()[d])
     }
 
     /// Splits the state into (theta, eta, theta', eta').
@@ -197,8 +198,8 @@ impl FeTransient {
         // Unbalance: exact rotation at a = theta + psi + phase, spin S = theta' + psi'; the
         // mass coupling D_i = u (-sin a e_x + cos a e_y) goes to the mass solve as its two
         // coefficients.
-        let disks = self.shared_motions(y);
-        for (k, (u, nm)) in self.unbalances.iter().zip(disks.as_slice()).enumerate() {
+        let shared = self.shared_motions(y);
+        for (k, (u, nm)) in self.unbalances.iter().zip(shared.as_slice()).enumerate() {
             let spin = w + nm.psid;
             let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             let c = u.u_kg_m * spin * spin;
@@ -239,7 +240,7 @@ impl FeTransient {
             sc.contact_el[k] = (0.0, 0.0, 0.0);
             let site = &self.stator_sites[k];
             if self.closed[k] {
-                let kin = self.stator_kinematics(y, k, &disks);
+                let kin = self.stator_kinematics(y, k, &shared);
                 if kin.r > 0.0 {
                     cf = ContactForce::closed(&st.stator, st.contact_radius_m, &kin);
                     self.add(r, site.ix, cf.fx_n);
@@ -362,8 +363,8 @@ impl FeTransient {
                 .sum::<f64>();
         let deflection = deflection + self.gyro_residual_energy_j(w, etad);
         let mut t = w * dot(&self.coupling_r, etad) + deflection;
-        let disks = self.shared_motions(y);
-        for (k, (u, nm)) in self.unbalances.iter().zip(disks.as_slice()).enumerate() {
+        let shared = self.shared_motions(y);
+        for (k, (u, nm)) in self.unbalances.iter().zip(shared.as_slice()).enumerate() {
             let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
             t += u.u_kg_m * (w + nm.psid) * (nm.yd * cs - nm.xd * sn);
         }
@@ -374,10 +375,10 @@ impl FeTransient {
     pub(crate) fn strain_energy_j(&self, y: &[f64]) -> f64 {
         let (_, eta, _, _) = self.split(y);
         let mut v = 0.5 * self.stiff_r.quad(eta, eta);
-        let disks = self.shared_motions(y);
+        let shared = self.shared_motions(y);
         for (k, st) in self.fe_stators.iter().enumerate() {
             if self.closed[k] {
-                let r = self.stator_kinematics(y, k, &disks).r;
+                let r = self.stator_kinematics(y, k, &shared).r;
                 v += ContactForce::strain_energy_j(&st.stator, r);
             }
         }

@@ -76,20 +76,20 @@ impl OdeSystem for FeTransient {
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
         let ns = self.fe_stators.len();
         let np = self.probe_sites.len();
-        let disks = self.shared_motions(y);
+        let shared = self.shared_motions(y);
         for (k, st) in self.fe_stators.iter().enumerate() {
-            let kin = self.stator_kinematics(y, k, &disks);
+            let kin = self.stator_kinematics(y, k, &shared);
             g[k] = st.stator.contact_switching(&kin);
             g[ns + k] = kin.r - self.runaway_clearance_multiple * st.stator.clearance_m;
         }
         for p in 0..np {
-            let nm = self.probe_motion(y, p, &disks);
+            let nm = self.probe_motion(y, p, &shared);
             g[2 * ns + p] = nm.x * nm.xd + nm.y * nm.yd;
             g[2 * ns + np + p] = nm.psid;
         }
         g[2 * ns + 2 * np] = self.poincare_section_rad.map_or(-1.0, |s| (y[0] - s).sin());
         if self.ring_count() > 0 {
-            self.ring_switching(y, &mut g[2 * ns + 2 * np + 1..], &disks);
+            self.ring_switching(y, &mut g[2 * ns + 2 * np + 1..], &shared);
         }
     }
     fn coupled_dimension(&self) -> usize {
@@ -332,9 +332,9 @@ impl Model for FeTransient {
         row[2] = rad_s_to_rpm(self.speed_rad_s(y));
         row[3] = motor;
         let mut k = 4;
-        let disks = self.shared_motions(y);
+        let shared = self.shared_motions(y);
         for p in 0..self.probe_sites.len() {
-            let nm = self.probe_motion(y, p, &disks);
+            let nm = self.probe_motion(y, p, &shared);
             row[k..k + 4].copy_from_slice(&[nm.x, nm.y, nm.x.hypot(nm.y), nm.psi]);
             k += 4;
         }

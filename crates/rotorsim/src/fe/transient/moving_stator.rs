@@ -117,14 +117,14 @@ impl FeTransient {
     /// The switching functions of the moving stators, one each into `g`: the rate r r' of the
     /// node's radius relative to the ring's centre, which falls through zero at its deepest
     /// penetration (the node's own R R' does not, once the ring moves).
-    pub(crate) fn ring_switching(&self, y: &[f64], g: &mut [f64], disks: &SharedMotions) {
+    pub(crate) fn ring_switching(&self, y: &[f64], g: &mut [f64], shared: &SharedMotions) {
         let moving = self
             .ring_slots
             .iter()
             .enumerate()
             .filter(|(_, s)| s.is_some());
         for (gi, (k, _)) in g.iter_mut().zip(moving) {
-            let kin = self.stator_kinematics(y, k, disks);
+            let kin = self.stator_kinematics(y, k, shared);
             *gi = kin.x * kin.x_dot + kin.y * kin.y_dot;
         }
     }

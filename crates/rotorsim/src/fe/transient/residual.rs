@@ -163,11 +163,11 @@ impl FeTransient {
         &self,
         y: &[f64],
         blocks: &[Block],
-        disks: &SharedMotions,
+        shared: &SharedMotions,
     ) -> ([f64; 2], [f64; 2]) {
         let (theta, w) = (y[0], y[self.basis.m + 1]);
         let (mut dq, mut dqd) = ([0.0; 2], [0.0; 2]);
-        let motions = disks.as_slice();
+        let motions = shared.as_slice();
         for (k, ((u, b), nm)) in self.unbalances.iter().zip(blocks).zip(motions).enumerate() {
             let spin = w + nm.psid;
             let (sn, cs) = self.unbalance_sin_cos(k, theta + nm.psi + u.phase_rad);
@@ -201,13 +201,13 @@ impl FeTransient {
         &self,
         y: &[f64],
         k: usize,
-        disks: &SharedMotions,
+        shared: &SharedMotions,
     ) -> NodeMotion {
-        let mut nm = self.site_motion(y, &self.stator_sites[k], self.stator_disk[k], disks);
+        let mut nm = self.site_motion(y, &self.stator_sites[k], self.stator_disk[k], shared);
         if let Some(c) = &self.correction {
             let nu = self.unbalances.len();
             let blocks = &c.stator_unbalance[k * nu..(k + 1) * nu];
-            let (dq, _) = self.unbalance_shift(y, blocks, disks);
+            let (dq, _) = self.unbalance_shift(y, blocks, shared);
             let dl = self.linear_shift(y, &c.stator_linear[6 * k..6 * (k + 1)]);
             nm.x += dq[0] + dl[0];
             nm.y += dq[1] + dl[1];
@@ -218,14 +218,14 @@ impl FeTransient {
     /// Probe `p`'s motion: the modes' motion, and with the static correction the unbalance
     /// loads' residual shift (and its rate) and the residual of each closed stator's normal
     /// force (its rate left out).
-    pub(crate) fn probe_motion(&self, y: &[f64], p: usize, disks: &SharedMotions) -> NodeMotion {
-        let mut nm = self.site_motion(y, &self.probe_sites[p], self.probe_disk[p], disks);
+    pub(crate) fn probe_motion(&self, y: &[f64], p: usize, shared: &SharedMotions) -> NodeMotion {
+        let mut nm = self.site_motion(y, &self.probe_sites[p], self.probe_disk[p], shared);
         let Some(c) = &self.correction else {
             return nm;
         };
         let (nu, ns) = (self.unbalances.len(), self.fe_stators.len());
         let blocks = &c.probe_unbalance[p * nu..(p + 1) * nu];
-        let (dq, dqd) = self.unbalance_shift(y, blocks, disks);
+        let (dq, dqd) = self.unbalance_shift(y, blocks, shared);
         let dl = self.linear_shift(y, &c.probe_linear[6 * p..6 * (p + 1)]);
         nm.x += dq[0] + dl[0];
         nm.y += dq[1] + dl[1];
@@ -235,7 +235,7 @@ impl FeTransient {
             if !self.closed[s] {
                 continue;
             }
-            let kin = self.stator_kinematics(y, s, disks);
+            let kin = self.stator_kinematics(y, s, shared);
             if kin.r > 0.0 {
                 let f = ContactForce::closed(&st.stator, st.contact_radius_m, &kin).normal_n;
                 let d = apply(
