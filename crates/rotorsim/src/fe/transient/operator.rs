@@ -36,8 +36,29 @@ struct DenseBlock {
     at: usize,
 }
 
-/// Rows a block's product accumulates at once on the stack.
-const BLOCK_ROWS: usize = 16;
+/// o[r0..r0 + R] += alpha (A v)[r0..r0 + R] for a block `a` stored column by column with
+/// `rows` rows: the R sums over the columns in order, held in registers.
+#[inline(always)]
+fn add_rows<const R: usize>(
+    a: &[f64],
+    rows: usize,
+    r0: usize,
+    v: &[f64],
+    alpha: f64,
+    o: &mut [f64],
+) {
+    let mut acc = [0.0; R];
+    for (j, &vj) in v.iter().enumerate() {
+        let at = j * rows + r0;
+        let col: &[f64; R] = a[at..at + R].try_into().expect("R rows of column j");
+        for k in 0..R {
+            acc[k] += col[k] * vj;
+        }
+    }
+    for (oi, s) in o[r0..r0 + R].iter_mut().zip(&acc) {
+        *oi += alpha * s;
+    }
+}
 
 impl Operator {
     /// From a row-major n x n matrix.
@@ -117,21 +138,22 @@ impl Operator {
                 for b in blocks {
                     let v = &v[b.col..b.col + b.cols];
                     let a = &values[b.at..b.at + b.rows * b.cols];
+                    let o = &mut out[b.row..b.row + b.rows];
+                    // Rows 8 and then 4 at a time, their sums in registers, the rest one by
+                    // one; every row sums its columns in order, so the chunking does not
+                    // change a bit.
                     let mut r0 = 0;
+                    while r0 + 8 <= b.rows {
+                        add_rows::<8>(a, b.rows, r0, v, alpha, o);
+                        r0 += 8;
+                    }
+                    if r0 + 4 <= b.rows {
+                        add_rows::<4>(a, b.rows, r0, v, alpha, o);
+                        r0 += 4;
+                    }
                     while r0 < b.rows {
-                        let nr = BLOCK_ROWS.min(b.rows - r0);
-                        let mut acc = [0.0; BLOCK_ROWS];
-                        for (j, &vj) in v.iter().enumerate() {
-                            let col = &a[j * b.rows + r0..j * b.rows + r0 + nr];
-                            for (s, c) in acc.iter_mut().zip(col) {
-                                *s += c * vj;
-                            }
-                        }
-                        let o = &mut out[b.row + r0..b.row + r0 + nr];
-                        for (oi, s) in o.iter_mut().zip(&acc) {
-                            *oi += alpha * s;
-                        }
-                        r0 += nr;
+                        add_rows::<1>(a, b.rows, r0, v, alpha, o);
+                        r0 += 1;
                     }
                 }
             }
@@ -216,9 +238,9 @@ mod tests {
             })
             .collect();
         // Two coupled blocks (rows 0..k on columns k..2k+1, rows k..2k+1 on columns 0..k) and
-        // an empty last row: the modal gyroscopic matrices' shape; with k = 20 a block is
-        // taller than the rows accumulated at once.
-        for k in [2, 20] {
+        // an empty last row: the modal gyroscopic matrices' shape; k = 13 takes the rows 8, 4
+        // and 1 at a time.
+        for k in [2, 13] {
             let nb = 2 * k + 2;
             let coupled: Vec<f64> = (0..nb * nb)
                 .map(|ij| {
