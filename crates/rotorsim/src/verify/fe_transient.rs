@@ -5,7 +5,9 @@
 
 use super::energy::balance_tolerance;
 use super::CheckRow;
-use crate::case::{paper_case, parse_fe_case_text, Case, FeCase, FeRun, FormulationName};
+use crate::case::{
+    paper_case, parse_fe_case_text, Case, FeCase, FeRun, FeSolverSection, FormulationName,
+};
 use crate::simulate::{self, run_model, MemorySink, RunControl, Summary};
 
 /// The example rotors, embedded at build time, with the time each is run to here (s): the
@@ -39,14 +41,26 @@ const EXAMPLES: [(&str, &str, Option<f64>); 5] = [
     ),
 ];
 
-/// Runs an embedded finite-element example as `rotorsim run` would.
-fn run_example(name: &str, text: &str, end_time_s: Option<f64>) -> Result<Summary, String> {
+/// The tolerance the examples that set a looser one are checked against.
+const REFERENCE_RTOL: f64 = 1e-11;
+
+/// Runs an embedded finite-element example as `rotorsim run` would (at `rtol` instead of the
+/// case's, if given).
+fn run_example(
+    name: &str,
+    text: &str,
+    end_time_s: Option<f64>,
+    rtol: Option<f64>,
+) -> Result<Summary, String> {
     let case = parse_fe_case_text(text, name)
         .and_then(|cf| FeCase::from_file(&cf, name))
         .map_err(|e| e.to_string())?;
     let mut run = FeRun::from_case(&case).map_err(|e| e.to_string())?;
     if let Some(t) = end_time_s {
         run.settings.end_time_s = t;
+    }
+    if let Some(r) = rtol {
+        run.settings.options.rtol = r;
     }
     let mut model = run.model().map_err(|e| e.to_string())?;
     let mut sink = MemorySink::default();
@@ -80,7 +94,7 @@ pub fn rows() -> Vec<CheckRow> {
     let mut rows = Vec::new();
     let runs: Vec<(&str, Result<Summary, String>)> = EXAMPLES
         .iter()
-        .map(|(n, text, end)| (*n, run_example(n, text, *end)))
+        .map(|(n, text, end)| (*n, run_example(n, text, *end, None)))
         .collect();
     let summary = |name: &str| runs.iter().find(|(n, _)| *n == name).map(|(_, s)| s);
     match (
@@ -132,6 +146,7 @@ pub fn rows() -> Vec<CheckRow> {
         (_, Err(e)) => rows.push(failed("jeffcott-fe-rub", &e)),
         (None, _) => rows.push(failed("jeffcott-fe-rub", "not run")),
     }
+    rows.extend(tolerance_rows(&runs));
     for (name, s) in &runs {
         let check = format!("{name}: energy residual / largest audited vibration term");
         match s {
@@ -149,6 +164,62 @@ pub fn rows() -> Vec<CheckRow> {
                 s.energy.residual_j.abs() / s.energy.vibration_scale_j,
             )),
             Err(e) => rows.push(failed(&check, e)),
+        }
+    }
+    rows
+}
+
+/// The examples that set another rtol than the default (the two-disk ones, whose step the
+/// kept modes bound by stability) against the same run at [`REFERENCE_RTOL`]: R_max, psi_max
+/// and the first contact, each within 1e-7 relative (the case files say 1e-8; a tolerance that
+/// stopped being enough, say after a change to the model, fails here).
+fn tolerance_rows(runs: &[(&str, Result<Summary, String>)]) -> Vec<CheckRow> {
+    let mut rows = Vec::new();
+    for (name, text, end) in EXAMPLES {
+        let Some((_, Ok(s))) = runs.iter().find(|(n, _)| *n == name) else {
+            continue;
+        };
+        if s.solver.rtol.to_bits() == FeSolverSection::default().rtol.to_bits() {
+            continue;
+        }
+        let check = |what: &str| {
+            format!(
+                "{name}: {what} at the case's rtol {:.0e}, relative",
+                s.solver.rtol
+            )
+        };
+        let reference = match run_example(name, text, end, Some(REFERENCE_RTOL)) {
+            Ok(r) => r,
+            Err(e) => {
+                rows.push(failed(&check("R_max"), &e));
+                continue;
+            }
+        };
+        let against = |v: f64| format!("rtol {REFERENCE_RTOL:.0e}: {v:.9e}");
+        rows.push(CheckRow::new(
+            check("R_max"),
+            against(reference.r_max_m),
+            1e-7,
+            rel(s.r_max_m, reference.r_max_m),
+        ));
+        rows.push(CheckRow::new(
+            check("psi_max"),
+            against(reference.psi_max_abs_rad),
+            1e-7,
+            rel(s.psi_max_abs_rad, reference.psi_max_abs_rad),
+        ));
+        if let (Some(t), Some(t_ref)) = (s.first_contact_time_s, reference.first_contact_time_s) {
+            rows.push(CheckRow::new(
+                check("first contact time"),
+                against(t_ref),
+                1e-7,
+                rel(t, t_ref),
+            ));
+        } else if s.first_contact_time_s.is_some() != reference.first_contact_time_s.is_some() {
+            rows.push(failed(
+                &check("first contact time"),
+                "a contact in one run only",
+            ));
         }
     }
     rows
