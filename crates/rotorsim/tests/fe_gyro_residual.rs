@@ -6,7 +6,7 @@
 
 use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
 use rotorsim::model::{Drive, SpeedProfile};
-use rotorsim::simulate::{run_model, MemorySink, RunControl, RunSettings, Summary};
+use rotorsim::simulate::{run_model, MemorySink, RunControl, Summary};
 use rotorsim::units::rpm_to_rad_s;
 #[path = "support/rotors.rs"]
 mod rotors;
@@ -39,16 +39,7 @@ fn start_up(cutoff_rad_s: f64, gyroscopic_residual: bool) -> Summary {
         .expect("model")
         .rigid_inertia_kg_m2();
     let mut model = FeTransient::new(spec(j)).expect("model");
-    let settings = RunSettings {
-        name: "two-disk".into(),
-        method: ode::Method::Dop853,
-        options: model.ode_options(1e-9),
-        end_time_s: 8.0,
-        output_step_s: 1e-3,
-        runaway_clearance_multiple: 3.0,
-        dry_whip_contact_s: 0.02,
-        warnings: Vec::new(),
-    };
+    let settings = rotors::settings(&model, "two-disk", 1e-9, 8.0);
     let mut sink = MemorySink::default();
     run_model(&mut model, &settings, &mut sink, RunControl::default())
         .expect("run")

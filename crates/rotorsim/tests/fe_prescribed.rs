@@ -7,7 +7,7 @@ use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
 use rotorsim::fe::{FeRotor, RotorDescription};
 use rotorsim::linear::{unbalance_response, UnbalanceOptions};
 use rotorsim::model::{Drive, SpeedProfile};
-use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult, RunSettings};
+use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
 #[path = "support/rotors.rs"]
 mod rotors;
 use rotors::damped_two_disk;
@@ -30,16 +30,7 @@ fn run_prescribed(
         runaway_clearance_multiple: 3.0,
     })
     .expect("model");
-    let settings = RunSettings {
-        name: "two-disk-prescribed".into(),
-        method: ode::Method::Dop853,
-        options: model.ode_options(1e-10),
-        end_time_s,
-        output_step_s: 1e-3,
-        runaway_clearance_multiple: 3.0,
-        dry_whip_contact_s: 0.02,
-        warnings: Vec::new(),
-    };
+    let settings = rotors::settings(&model, "two-disk-prescribed", 1e-10, end_time_s);
     let mut sink = MemorySink::default();
     let r = run_model(&mut model, &settings, &mut sink, RunControl::default()).expect("run");
     (r, sink)

@@ -75,14 +75,10 @@ fn run_pressed(
     })
     .expect("model");
     let settings = RunSettings {
-        name: "two-disk-pressed".into(),
-        method: ode::Method::Dop853,
-        options: model.ode_options(1e-10),
-        end_time_s,
-        output_step_s: 1e-3,
+        // The contact stays closed by design: neither stop rule may end the run.
         runaway_clearance_multiple: 1e3,
         dry_whip_contact_s: 1e3,
-        warnings: Vec::new(),
+        ..rotors::settings(&model, "two-disk-pressed", 1e-10, end_time_s)
     };
     let mut sink = MemorySink::default();
     // Started from rest as a given state, so that the driver closes the contact it starts in.

@@ -7,7 +7,7 @@ use rotorsim::case::{paper_case, Case, FeCase, FormulationName};
 use rotorsim::fe::transient::{FeStator, FeTransient, Reduction, TransientSpec};
 use rotorsim::fe::RotorDescription;
 use rotorsim::model::{Drive, FrictionLaw, SpeedProfile, Stator};
-use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult, RunSettings};
+use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
 use rotorsim::units::rpm_to_rad_s;
 use std::path::PathBuf;
 #[path = "support/rotors.rs"]
@@ -84,16 +84,7 @@ fn run_fe(
         runaway_clearance_multiple: 3.0,
     })
     .expect("model");
-    let settings = RunSettings {
-        name: "jeffcott-fe".into(),
-        method: ode::Method::Dop853,
-        options: model.ode_options(rtol),
-        end_time_s,
-        output_step_s: 1e-3,
-        runaway_clearance_multiple: 3.0,
-        dry_whip_contact_s: 0.02,
-        warnings: Vec::new(),
-    };
+    let settings = rotors::settings(&model, "jeffcott-fe", rtol, end_time_s);
     let mut sink = MemorySink::default();
     let m = model.coordinates();
     let r = run_model(&mut model, &settings, &mut sink, RunControl::default()).expect("run");
@@ -253,16 +244,7 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
             runaway_clearance_multiple: 3.0,
         })
         .expect("model");
-        let settings = RunSettings {
-            name: "two-disk-rub".into(),
-            method: ode::Method::Dop853,
-            options: model.ode_options(1e-9),
-            end_time_s: 0.93,
-            output_step_s: 1e-3,
-            runaway_clearance_multiple: 3.0,
-            dry_whip_contact_s: 0.02,
-            warnings: Vec::new(),
-        };
+        let settings = rotors::settings(&model, "two-disk-rub", 1e-9, 0.93);
         let mut sink = MemorySink::default();
         let r = run_model(&mut model, &settings, &mut sink, RunControl::default()).expect("run");
         (r.summary, model.coordinates())

@@ -1,10 +1,28 @@
-//! The example rotors the finite-element tests start from.
+//! The example rotors the finite-element tests start from, and the run settings they use.
 
 #![allow(dead_code)]
 
 use rotorsim::case::{load_any_case_file, AnyCaseFile, FeCase};
+use rotorsim::fe::transient::FeTransient;
 use rotorsim::fe::{BearingLaw, RotorDescription};
+use rotorsim::simulate::RunSettings;
 use std::path::PathBuf;
+
+/// DOP853 at `rtol` with the model's absolute tolerances, 1 ms output, to `end_time_s`, and
+/// the case files' stop rules (runaway at 3 clearances, dry whip after 0.02 s of backward
+/// whirl in contact).
+pub fn settings(model: &FeTransient, name: &str, rtol: f64, end_time_s: f64) -> RunSettings {
+    RunSettings {
+        name: name.into(),
+        method: ode::Method::Dop853,
+        options: model.ode_options(rtol),
+        end_time_s,
+        output_step_s: 1e-3,
+        runaway_clearance_multiple: 3.0,
+        dry_whip_contact_s: 0.02,
+        warnings: Vec::new(),
+    }
+}
 
 /// The rotor of `examples/rotors/<name>` (a finite-element case file).
 pub fn example_rotor(name: &str) -> RotorDescription {
