@@ -39,6 +39,20 @@ pub enum EventRole {
     Other,
 }
 
+impl EventRole {
+    /// Whether a pair of sign changes hidden between two samples of a function in this role
+    /// must be searched for ([`ode::OdeSystem::search_hidden_crossings`]): a contact that opens
+    /// and closes, a runaway, a section crossed twice are physics that must not be lost; a
+    /// pair of extrema of a radius or a torsion is only a wiggle. Every model's functions
+    /// follow this one rule through their roles.
+    pub fn hidden_pairs_matter(self) -> bool {
+        matches!(
+            self,
+            Self::Contact { .. } | Self::Runaway { .. } | Self::Section
+        )
+    }
+}
+
 /// A place on the rotor whose lateral motion is recorded and summarised.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ProbeInfo {

@@ -374,17 +374,9 @@ impl OdeSystem for RotorSystem {
         ])
     }
 
-    /// A contact that opens and closes between two samples is physics that must not be
-    /// lost; a pair of extrema of R or psi hidden between samples is only a wiggle.
+    /// By the function's role ([`EventRole::hidden_pairs_matter`]).
     fn search_hidden_crossings(&self, index: usize) -> bool {
-        matches!(
-            SwitchingFunction::from_index(index),
-            Some(
-                SwitchingFunction::Contact
-                    | SwitchingFunction::Runaway
-                    | SwitchingFunction::PoincareSection
-            )
-        )
+        crate::interface::Model::event_role(self, index).hidden_pairs_matter()
     }
 
     #[inline]

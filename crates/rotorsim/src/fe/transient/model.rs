@@ -56,6 +56,15 @@ impl StateLayout {
 }
 
 impl FeTransient {
+    /// Stator `stator`'s normal force at the kinematics `kin` (N): 0 while it is open.
+    fn closed_normal_force_n(&self, kin: &crate::model::ContactKinematics, stator: usize) -> f64 {
+        if !self.closed[stator] {
+            return 0.0;
+        }
+        let st = &self.fe_stators[stator];
+        crate::model::ContactForce::closed(&st.stator, st.contact_radius_m, kin).normal_n
+    }
+
     /// The first audit slot: after theta, eta, theta', eta' and the moving stators' rings.
     #[inline]
     pub(crate) fn audit_index(&self) -> usize {
@@ -100,12 +109,9 @@ impl OdeSystem for FeTransient {
     fn switching_reads(&self) -> Option<&[usize]> {
         Some(&self.switching_reads)
     }
-    /// As in the 4-DOF model: a contact or runaway that opens and closes between two samples,
-    /// or a section crossed twice, is physics that must not be lost; a pair of extrema of a
-    /// probe's radius or torsion hidden between samples is only a wiggle.
+    /// By the function's role ([`EventRole::hidden_pairs_matter`]), as in the 4-DOF model.
     fn search_hidden_crossings(&self, index: usize) -> bool {
-        let ns = self.fe_stators.len();
-        index < 2 * ns || index == 2 * ns + 2 * self.probe_sites.len()
+        self.event_role(index).hidden_pairs_matter()
     }
 }
 
@@ -166,20 +172,18 @@ impl Model for FeTransient {
     /// The true penetration: with the static correction, the contact law's less the node's
     /// residual deflection under the normal force, rho F_N.
     fn penetration_m(&self, y: &[f64], stator: usize) -> f64 {
-        let r = self.stator_kinematics(y, stator, &self.shared_motions(y)).r;
-        let delta = r - self.fe_stators[stator].stator.clearance_m;
+        let kin = self.stator_kinematics(y, stator, &self.shared_motions(y));
+        let delta = kin.r - self.fe_stators[stator].stator.clearance_m;
         match &self.correction {
-            Some(c) => delta - c.compliance_m_per_n[stator] * self.normal_force_n(y, stator),
+            Some(c) => {
+                delta - c.compliance_m_per_n[stator] * self.closed_normal_force_n(&kin, stator)
+            }
             None => delta,
         }
     }
     fn normal_force_n(&self, y: &[f64], stator: usize) -> f64 {
-        if !self.closed[stator] {
-            return 0.0;
-        }
-        let st = &self.fe_stators[stator];
         let kin = self.stator_kinematics(y, stator, &self.shared_motions(y));
-        crate::model::ContactForce::closed(&st.stator, st.contact_radius_m, &kin).normal_n
+        self.closed_normal_force_n(&kin, stator)
     }
     fn event_role(&self, index: usize) -> EventRole {
         let ns = self.fe_stators.len();
