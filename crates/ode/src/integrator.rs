@@ -616,8 +616,7 @@ impl Integrator {
                     Some(w) => method.interpolate_some(t, w, y_tmp),
                     None => method.interpolate(t, y_tmp),
                 }
-                sys.switching(t, y_tmp, g_tmp);
-                g_tmp[i]
+                sys.switching_one(t, y_tmp, i, g_tmp)
             },
             ta,
             ga,

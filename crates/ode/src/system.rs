@@ -19,6 +19,15 @@ pub trait OdeSystem {
     /// A change of sign of `g_i` along the solution is an event.
     fn switching(&self, _t: f64, _y: &[f64], _g: &mut [f64]) {}
 
+    /// Switching function `i` alone at (t, y), as [`OdeSystem::switching`] writes it to
+    /// `g[i]`, to the bit; `g` (length [`OdeSystem::event_count`]) is scratch. The event
+    /// refinement asks for one function on each iteration; the default evaluates them all,
+    /// and a system whose functions are dear to evaluate may compute only the one asked for.
+    fn switching_one(&self, t: f64, y: &[f64], i: usize, g: &mut [f64]) -> f64 {
+        self.switching(t, y, g);
+        g[i]
+    }
+
     /// Number of leading components the right-hand side reads (default: all). The components
     /// after them are quadratures, integrals of functions of the others that nothing reads
     /// back (an energy audit, say); the Runge-Kutta methods skip them when forming the

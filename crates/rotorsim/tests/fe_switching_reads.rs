@@ -108,3 +108,40 @@ fn hidden_crossings_are_searched_in_the_contact_runaway_and_section_functions_on
         "both kinds are present"
     );
 }
+
+/// The event refinement's one-function evaluation gives each function exactly as the full
+/// evaluation does: every stator, runaway, probe, section and ring function, the contact open
+/// and closed, with and without a moving stator.
+#[test]
+fn one_switching_function_alone_is_the_same_to_the_bit() {
+    let plain = {
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/rotors/two-disk-rub.toml");
+        let f = match load_any_case_file(&path).expect("reads") {
+            AnyCaseFile::FiniteElement(f) => *f,
+            AnyCaseFile::FourDof(_) => panic!("not a finite-element case"),
+        };
+        FeRun::from_case(&FeCase::from_file(&f, "plain").expect("valid")).expect("transient")
+    };
+    for mut run in [plain, two_disk_rub_with_a_ring()] {
+        let mut model = run.model().expect("model");
+        model.set_section(Some(0.3));
+        let (n, ne) = (model.dimension(), model.event_count());
+        let speed = model.basis().m + 1;
+        let y = state(n, speed);
+        for closed in [false, true] {
+            model.set_contact(0, closed);
+            let mut all = vec![0.0; ne];
+            model.switching(0.25, &y, &mut all);
+            for (i, gi) in all.iter().enumerate() {
+                let mut scratch = vec![f64::NAN; ne];
+                let one = model.switching_one(0.25, &y, i, &mut scratch);
+                assert_eq!(
+                    one.to_bits(),
+                    gi.to_bits(),
+                    "function {i} of {ne} (contact closed: {closed}): {one} alone, {gi} in all"
+                );
+            }
+        }
+    }
+}

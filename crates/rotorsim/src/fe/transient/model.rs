@@ -101,6 +101,37 @@ impl OdeSystem for FeTransient {
             self.ring_switching(y, &mut g[2 * ns + 2 * np + 1..], &shared);
         }
     }
+    /// A stator's or a probe's function forms the shared motions and that one site's
+    /// kinematics only (the event refinement's iterations); the section's needs none, and the
+    /// moving stators' rings are all formed together.
+    fn switching_one(&self, t: f64, y: &[f64], i: usize, g: &mut [f64]) -> f64 {
+        let ns = self.fe_stators.len();
+        let np = self.probe_sites.len();
+        if i < 2 * ns {
+            let k = i % ns;
+            let st = &self.fe_stators[k];
+            let kin = self.stator_kinematics(y, k, &self.shared_motions(y));
+            return if i < ns {
+                st.stator.contact_switching(&kin)
+            } else {
+                kin.r - self.runaway_clearance_multiple * st.stator.clearance_m
+            };
+        }
+        if i < 2 * ns + 2 * np {
+            let p = (i - 2 * ns) % np;
+            let nm = self.probe_motion(y, p, &self.shared_motions(y));
+            return if i < 2 * ns + np {
+                nm.x * nm.xd + nm.y * nm.yd
+            } else {
+                nm.psid
+            };
+        }
+        if i == 2 * ns + 2 * np {
+            return self.poincare_section_rad.map_or(-1.0, |s| (y[0] - s).sin());
+        }
+        self.switching(t, y, g);
+        g[i]
+    }
     fn coupled_dimension(&self) -> usize {
         self.audit_index()
     }
