@@ -14,7 +14,7 @@ mod parameters;
 mod rotor_model;
 mod rub;
 mod system;
-mod trig;
+pub(crate) mod trig;
 
 pub use bearing::CrossCoupling;
 pub use drive::{

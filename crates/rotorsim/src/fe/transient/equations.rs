@@ -319,9 +319,10 @@ impl FeTransient {
         motor
     }
 
-    /// sin and cos of unbalance `k`'s angle `a`, remembered for the last angle: the right-hand
-    /// side, the stators' and the probes' residual shifts and the switching functions all
-    /// ask for it at the same state.
+    /// sin and cos of unbalance `k`'s angle `a` (the 4-DOF model's fast kernel, a few ulp from
+    /// the library's), remembered for the last angle: the right-hand side, the stators' and
+    /// the probes' residual shifts and the switching functions all ask for it at the same
+    /// state.
     #[inline]
     pub(crate) fn unbalance_sin_cos(&self, k: usize, a: f64) -> (f64, f64) {
         let cell = &self.unbalance_trig[k];
@@ -329,7 +330,7 @@ impl FeTransient {
         if last.to_bits() == a.to_bits() {
             return (sn, cs);
         }
-        let (sn, cs) = a.sin_cos();
+        let (sn, cs) = crate::model::trig::sin_cos(a);
         cell.set((a, sn, cs));
         (sn, cs)
     }
