@@ -18,6 +18,15 @@
 //! are computed once, so a call costs one triangular solve pair with B, 3n dot products and
 //! axpys, and a 2n x 2n elimination. S is well conditioned: its off-diagonal blocks are
 //! I + O(u), its D-D block O(u^2).
+//!
+//! S's E-E block P = E^T B^-1 E is constant. When it is well conditioned (the disks' E_i
+//! independent: theta free, or torsional modes enough to tell the disks apart), P^-1 is
+//! formed once and S is eliminated by blocks, the n x n Schur complement
+//! T = R - Q^T P^-1 Q (Q the E-D block, R the D-D block; T = -P^-1 + O(u)) solved in closed
+//! form for one or two disks: no pivot search and one division on the call's path, where the
+//! elimination of S with partial pivoting takes 2n dependent divisions. Otherwise (a
+//! prescribed rotation with one torsional mode, say, where the E_i are parallel) S is
+//! eliminated whole.
 
 use super::runs::Runs;
 
@@ -49,6 +58,8 @@ pub(crate) struct MassSolver {
     g_yy: Vec<f64>,
     /// Number of unbalanced disks.
     n_u: usize,
+    /// P^-1 (n_u x n_u, row-major) when P = E^T B^-1 E is well conditioned.
+    p_inv: Option<Vec<f64>>,
 }
 
 /// Per-call scratch of [`MassSolver::solve`].
@@ -115,8 +126,11 @@ impl MassSolver {
             }
             g
         };
+        let g_ee = gram(&e, &z_e);
+        let p_inv = inverse_if_well_conditioned(&g_ee, n_u);
         Ok(Self {
-            g_ee: gram(&e, &z_e),
+            p_inv,
+            g_ee,
             g_ex: gram(&e, &z_x),
             g_ey: gram(&e, &z_y),
             g_xx: gram(&x, &z_x),
@@ -166,7 +180,10 @@ impl MassSolver {
                     + b_i * b_j * self.g_yy[ij];
             }
         }
-        gauss_solve(s, w, k);
+        match &self.p_inv {
+            Some(p_inv) => block_solve(p_inv, s, w, nu),
+            None => gauss_solve(s, w, k),
+        }
         for i in 0..nu {
             let (a_i, b_i) = coef[i];
             let (ye, yd) = (w[i], w[nu + i]);
@@ -175,6 +192,73 @@ impl MassSolver {
             self.z_y[i].add_to(-yd * b_i, r);
         }
     }
+}
+
+/// P^-1 of the symmetric n x n `p` when it is positive definite with every Cholesky pivot
+/// above 1e-10 of its largest diagonal entry (a condition number below about 1e10).
+fn inverse_if_well_conditioned(p: &[f64], n: usize) -> Option<Vec<f64>> {
+    let l = super::basis::cholesky(p, n)?;
+    let largest = (0..n).map(|i| p[i * n + i]).fold(0.0, f64::max);
+    if (0..n).any(|i| l[i * n + i] * l[i * n + i] <= 1e-10 * largest) {
+        return None;
+    }
+    let mut inv = vec![0.0; n * n];
+    for c in 0..n {
+        let mut col: Vec<f64> = (0..n).map(|i| f64::from(u8::from(i == c))).collect();
+        cholesky_solve(&l, n, &mut col);
+        for i in 0..n {
+            inv[i * n + c] = col[i];
+        }
+    }
+    Some(inv)
+}
+
+/// Solves S y = w in place for S = [[P, Q], [Q^T, R]] (2 nu x 2 nu, row-major in `s`, its P
+/// block unused) by blocks with the constant P^-1: with Y = P^-1 Q, the Schur complement
+/// T = R - Q^T Y gives T y2 = w2 - Y^T w1, then y1 = P^-1 w1 - Y y2.
+fn block_solve(p_inv: &[f64], s: &mut [f64], w: &mut [f64], nu: usize) {
+    const INLINE: usize = 4;
+    let k = 2 * nu;
+    if nu > INLINE {
+        return gauss_solve(s, w, k);
+    }
+    let q = |i: usize, j: usize| s[i * k + nu + j];
+    let mut y = [[0.0; INLINE]; INLINE];
+    for i in 0..nu {
+        for j in 0..nu {
+            y[i][j] = (0..nu).map(|l| p_inv[i * nu + l] * q(l, j)).sum();
+        }
+    }
+    let mut t = [[0.0; INLINE]; INLINE];
+    let mut rhs = [0.0; INLINE];
+    for i in 0..nu {
+        for j in 0..nu {
+            let qty: f64 = (0..nu).map(|l| q(l, i) * y[l][j]).sum();
+            t[i][j] = s[(nu + i) * k + nu + j] - qty;
+        }
+        rhs[i] = w[nu + i] - (0..nu).map(|l| y[l][i] * w[l]).sum::<f64>();
+    }
+    let mut y2 = [0.0; INLINE];
+    match nu {
+        1 => y2[0] = rhs[0] / t[0][0],
+        2 => {
+            let inv_det = 1.0 / (t[0][0] * t[1][1] - t[0][1] * t[1][0]);
+            y2[0] = (t[1][1] * rhs[0] - t[0][1] * rhs[1]) * inv_det;
+            y2[1] = (t[0][0] * rhs[1] - t[1][0] * rhs[0]) * inv_det;
+        }
+        _ => {
+            let mut flat: Vec<f64> = (0..nu * nu).map(|ij| t[ij / nu][ij % nu]).collect();
+            y2[..nu].copy_from_slice(&rhs[..nu]);
+            gauss_solve(&mut flat, &mut y2[..nu], nu);
+        }
+    }
+    let mut y1 = [0.0; INLINE];
+    for i in 0..nu {
+        let pw: f64 = (0..nu).map(|l| p_inv[i * nu + l] * w[l]).sum();
+        y1[i] = pw - (0..nu).map(|l| y[i][l] * y2[l]).sum::<f64>();
+    }
+    w[..nu].copy_from_slice(&y1[..nu]);
+    w[nu..k].copy_from_slice(&y2[..nu]);
 }
 
 /// Solves B x = r in place: by the arrowhead's closed form x0 = (r0 - b.r_q) / (J - b.b),
@@ -252,11 +336,17 @@ mod tests {
     #[test]
     fn woodbury_solve_matches_the_assembled_matrix() {
         for arrowhead in [false, true] {
-            check_woodbury(arrowhead);
+            for nu in [1, 2, 3] {
+                check_woodbury(arrowhead, nu, false);
+            }
+            check_woodbury(arrowhead, 2, true);
         }
     }
 
-    fn check_woodbury(arrowhead: bool) {
+    /// `nu` unbalanced disks; `parallel_e`: the two disks' E_i equal, so that P is singular
+    /// and S is eliminated whole; else P is well conditioned and S is eliminated by blocks
+    /// (in closed form for one and two disks, by elimination of T for three).
+    fn check_woodbury(arrowhead: bool, nu: usize, parallel_e: bool) {
         let n = 6;
         let mut b = vec![0.0; n * n];
         for i in 0..n {
@@ -278,14 +368,15 @@ mod tests {
         }
         let vecs =
             |seed: f64| -> Vec<f64> { (0..n).map(|k| (seed * (k as f64 + 1.0)).sin()).collect() };
-        let (e, x, y) = (
-            vec![vecs(0.7), vecs(1.9)],
-            vec![vecs(2.3), vecs(0.4)],
-            vec![vecs(3.1), vecs(1.3)],
+        let seeds_e = [0.7, if parallel_e { 0.7 } else { 1.9 }, 2.9];
+        let (e, x, y): (Vec<_>, Vec<_>, Vec<_>) = (
+            seeds_e[..nu].iter().map(|&s| vecs(s)).collect(),
+            [2.3, 0.4, 1.1][..nu].iter().map(|&s| vecs(s)).collect(),
+            [3.1, 1.3, 2.6][..nu].iter().map(|&s| vecs(s)).collect(),
         );
-        let coef = [(-0.2_f64, 0.5_f64), (0.35, -0.1)];
+        let coef = &[(-0.2_f64, 0.5_f64), (0.35, -0.1), (0.15, 0.25)][..nu];
         let mut a = b.clone();
-        for i in 0..2 {
+        for i in 0..nu {
             let d: Vec<f64> = (0..n)
                 .map(|k| coef[i].0 * x[i][k] + coef[i].1 * y[i][k])
                 .collect();
@@ -297,9 +388,10 @@ mod tests {
         }
         let solver = MassSolver::new(&b, n, e, x, y).expect("definite");
         assert_eq!(solver.arrow.is_some(), arrowhead);
+        assert_eq!(solver.p_inv.is_some(), !parallel_e);
         let r: Vec<f64> = (0..n).map(|k| 1.0 + k as f64).collect();
         let mut xw = r.clone();
-        solver.solve(&coef, &mut xw, &mut MassScratch::new(2));
+        solver.solve(coef, &mut xw, &mut MassScratch::new(nu));
         let mut aa = a.clone();
         let mut xd = r.clone();
         gauss_solve(&mut aa, &mut xd, n);
