@@ -36,6 +36,36 @@ struct DenseBlock {
     at: usize,
 }
 
+/// o += alpha A v for a block `a` stored column by column with `rows` rows: up to 12 rows in
+/// one sweep of the columns (the sums of a per-plane block of the modal matrices, 9 rows for
+/// a 12-element shaft, all in registers), more 8 and then 4 at a time and the rest one by
+/// one. Every row sums its columns in order, so the grouping does not change a bit.
+#[inline(always)]
+fn add_block(a: &[f64], rows: usize, v: &[f64], alpha: f64, o: &mut [f64]) {
+    macro_rules! whole {
+        ($($r:literal)*) => {
+            match rows {
+                $($r => return add_rows::<$r>(a, rows, 0, v, alpha, o),)*
+                _ => {}
+            }
+        };
+    }
+    whole!(1 2 3 4 5 6 7 8 9 10 11 12);
+    let mut r0 = 0;
+    while r0 + 8 <= rows {
+        add_rows::<8>(a, rows, r0, v, alpha, o);
+        r0 += 8;
+    }
+    if r0 + 4 <= rows {
+        add_rows::<4>(a, rows, r0, v, alpha, o);
+        r0 += 4;
+    }
+    while r0 < rows {
+        add_rows::<1>(a, rows, r0, v, alpha, o);
+        r0 += 1;
+    }
+}
+
 /// o[r0..r0 + R] += alpha (A v)[r0..r0 + R] for a block `a` stored column by column with
 /// `rows` rows: the R sums over the columns in order, held in registers.
 #[inline(always)]
@@ -139,22 +169,7 @@ impl Operator {
                     let v = &v[b.col..b.col + b.cols];
                     let a = &values[b.at..b.at + b.rows * b.cols];
                     let o = &mut out[b.row..b.row + b.rows];
-                    // Rows 8 and then 4 at a time, their sums in registers, the rest one by
-                    // one; every row sums its columns in order, so the chunking does not
-                    // change a bit.
-                    let mut r0 = 0;
-                    while r0 + 8 <= b.rows {
-                        add_rows::<8>(a, b.rows, r0, v, alpha, o);
-                        r0 += 8;
-                    }
-                    if r0 + 4 <= b.rows {
-                        add_rows::<4>(a, b.rows, r0, v, alpha, o);
-                        r0 += 4;
-                    }
-                    while r0 < b.rows {
-                        add_rows::<1>(a, b.rows, r0, v, alpha, o);
-                        r0 += 1;
-                    }
+                    add_block(a, b.rows, v, alpha, o);
                 }
             }
             Kind::Dense(a) => {
@@ -238,9 +253,9 @@ mod tests {
             })
             .collect();
         // Two coupled blocks (rows 0..k on columns k..2k+1, rows k..2k+1 on columns 0..k) and
-        // an empty last row: the modal gyroscopic matrices' shape; k = 13 takes the rows 8, 4
-        // and 1 at a time.
-        for k in [2, 13] {
+        // an empty last row: the modal gyroscopic matrices' shape; k = 2 and 9 sweep
+        // the rows whole, k = 13 takes them 8, 4 and 1 at a time.
+        for k in [2, 9, 13] {
             let nb = 2 * k + 2;
             let coupled: Vec<f64> = (0..nb * nb)
                 .map(|ij| {
