@@ -15,9 +15,17 @@ its own unbalance_force_over_time (m e (w^2 cos phi + alpha sin phi), ...) at ev
 an unbalance, integrated by run_time_response (Newmark, average acceleration, since the speed is
 an array). Its step starts at `--dt0` and is halved until R_max (the largest |(x, y)| of the
 disk nodes over the run) changes by under 1e-3 relative; that converged step is then timed
-(median of `--repeats`). rotorsim runs the same case and ramp (`rotorsim run`, DOP853 with the
-case's solver settings, 1 ms output), timed as summary.json's wall_time_s (median of repeats),
+(median of `--repeats` rounds). rotorsim runs the same case and ramp (`rotorsim run`, DOP853
+with the case's solver settings, 1 ms output), timed as summary.json's wall_time_s (median of
+`--rotorsim-repeats` runs in each round, the rounds interleaved with ROSS's runs),
 R_max per disk node from timeseries.csv. Prints one JSON document.
+
+rotorsim's counterpart of ROSS's step ladder is its modal cutoff (`--cutoff-ladder`, on by
+default): the run at full order (`solver.reduction = "none"`) is the reference, and the cutoff
+is halved from the case's own (10 000 rad/s by default) with the gyroscopic residual on, as long
+as R_max stays within 1e-3 of the full order; the lowest such cutoff is timed beside the case's
+own settings. Both ratios are reported; the target is read at the converged cutoff, as ROSS's
+is at its converged step.
 
 Usage (from the repository root, after `cargo build --release` and bench/setup_ross_venv.sh):
     OPENBLAS_NUM_THREADS=1 bench/.venv-ross/bin/python bench/fe_transient_vs_ross.py
@@ -140,8 +148,11 @@ def main():
     ap.add_argument("--to-rpm", type=float, default=1500.0)
     ap.add_argument("--ramp-s", type=float, default=3.0)
     ap.add_argument("--dt0", type=float, default=2e-3, help="ROSS's first step (s)")
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=5, help="timing rounds (one ROSS run each)")
+    ap.add_argument("--rotorsim-repeats", type=int, default=3, help="rotorsim runs per round")
     ap.add_argument("--cli", default=str(ROOT / "target" / "release" / "rotorsim"))
+    ap.add_argument("--cutoff-ladder", action=argparse.BooleanOptionalAction, default=True,
+                    help="also time rotorsim at the lowest modal cutoff within 1e-3 of its full order")
     args = ap.parse_args()
     sets = args.set if args.set is not None else ["disk[1].unbalance_phase_rad=0.0"]
     case_path = (ROOT / args.case).resolve()
@@ -168,38 +179,92 @@ def main():
         if dt < 1e-6:
             raise SystemExit("ROSS's R_max did not settle down to dt = 1e-6 s")
         previous, dt = r_all, dt / 2
-    walls = [ladder[-1]["wall_s"]]
-    for _ in range(args.repeats - 1):
-        walls.append(ross_run(rotor, unb, speed_of_t, T, dt)[1])
     ross = {"converged_dt_s": dt, "r_max_m": ladder[-1]["r_max_m"],
-            "r_max_m_by_node": ladder[-1]["r_max_m_by_node"], "wall_s": walls,
-            "median_wall_s": statistics.median(walls),
-            "per_simulated_s": statistics.median(walls) / T, "ladder": ladder}
+            "r_max_m_by_node": ladder[-1]["r_max_m_by_node"], "ladder": ladder}
 
     out = ROOT / "out" / "bench-fe-transient-vs-ross"
-    rs_result, refused, cmd = rotorsim_run(args.cli, case_path, sets, args, out)
-    report = {"case": args.case, "rotorsim_profile": args.rotorsim_profile, "overrides_both": sets, "run_up_rpm": [args.from_rpm, args.to_rpm],
-              "ramp_s": T, "ross": ross, "rotorsim_command": " ".join(cmd)}
-    if rs_result is None:
-        report["rotorsim"] = {"refused": refused}
-        emit(report, out)
-        sys.exit(3)
-    med = statistics.median(rs_result["wall_s"])
-    rs_result["median_wall_s"] = med
-    rs_result["per_simulated_s"] = med / T
-    report["rotorsim"] = rs_result
-    rel = {n: abs(rs_result["r_max_m_by_node"][n] - ross["r_max_m_by_node"][n]) / ross["r_max_m_by_node"][n]
-           for n in ross["r_max_m_by_node"]}
-    ratio = ross["per_simulated_s"] / rs_result["per_simulated_s"]
-    report["comparison"] = {
-        "r_max_relative_difference_by_node": rel,
-        "r_max_within_1_percent": all(v < AGREEMENT for v in rel.values()),
-        "ross_over_rotorsim_per_simulated_s": ratio,
-        "rotorsim_at_least_100x_faster": ratio >= TARGET_RATIO,
-    }
+    report = {"case": args.case, "rotorsim_profile": args.rotorsim_profile, "overrides_both": sets,
+              "run_up_rpm": [args.from_rpm, args.to_rpm], "ramp_s": T, "ross": ross}
+    runs = {"case_settings": []}
+    if args.cutoff_ladder:
+        cut_ladder, chosen = cutoff_ladder(args, case_path, case, sets, out)
+        report["rotorsim_cutoff_ladder"] = cut_ladder
+        runs["converged_cutoff"] = chosen
+    # The timing, in rounds so that both codes see the same load: per round one ROSS run at
+    # its converged step, then each rotorsim setting `--rotorsim-repeats` times.
+    ross_walls = []
+    results = {name: None for name in runs}
+    for _ in range(args.repeats):
+        ross_walls.append(ross_run(rotor, unb, speed_of_t, T, dt)[1])
+        for name, extra in runs.items():
+            one = argparse.Namespace(**{**vars(args), "repeats": args.rotorsim_repeats})
+            rs_result, refused, cmd = rotorsim_run(args.cli, case_path, sets + extra, one, out)
+            if rs_result is None:
+                report[f"rotorsim_{name}"] = {"refused": refused, "command": " ".join(cmd)}
+                emit(report, out)
+                sys.exit(3)
+            round_median = statistics.median(rs_result["wall_s"])
+            if results[name] is None:
+                rs_result["round_median_wall_s"] = []
+                results[name] = (rs_result, cmd)
+            else:
+                results[name][0]["wall_s"] += rs_result["wall_s"]
+            results[name][0]["round_median_wall_s"].append(round_median)
+    ross.update({"wall_s": ross_walls, "median_wall_s": statistics.median(ross_walls),
+                 "per_simulated_s": statistics.median(ross_walls) / T})
+    for name, (rs_result, cmd) in results.items():
+        med = statistics.median(rs_result["wall_s"])
+        rs_result["median_wall_s"] = med
+        rs_result["per_simulated_s"] = med / T
+        rs_result["command"] = " ".join(cmd)
+        rel = {n: abs(rs_result["r_max_m_by_node"][n] - ross["r_max_m_by_node"][n]) / ross["r_max_m_by_node"][n]
+               for n in ross["r_max_m_by_node"]}
+        ratio = ross["per_simulated_s"] / rs_result["per_simulated_s"]
+        rs_result["ratio_by_round"] = [r / m for r, m in zip(ross_walls, rs_result["round_median_wall_s"])]
+        rs_result["comparison"] = {
+            "r_max_relative_difference_by_node": rel,
+            "r_max_within_1_percent": all(v < AGREEMENT for v in rel.values()),
+            "ross_over_rotorsim_per_simulated_s": ratio,
+            "rotorsim_at_least_100x_faster": ratio >= TARGET_RATIO,
+        }
+        report[f"rotorsim_{name}"] = rs_result
+    judged = report["rotorsim_converged_cutoff" if args.cutoff_ladder else "rotorsim_case_settings"]
+    report["comparison"] = judged["comparison"]
     emit(report, out)
     ok = report["comparison"]["r_max_within_1_percent"] and report["comparison"]["rotorsim_at_least_100x_faster"]
     sys.exit(0 if ok else 1)
+
+
+def cutoff_ladder(args, case_path, case, sets, out):
+    """rotorsim's modal cutoff halved from the case's own, with the gyroscopic residual, while
+    R_max (the largest over the disk nodes) stays within CONVERGED of the full-order run: the
+    ladder, and the --set list of the lowest cutoff that does."""
+    one = argparse.Namespace(**{**vars(args), "repeats": 1})
+    full, refused, cmd = rotorsim_run(args.cli, case_path, sets + ['solver.reduction="none"'], one, out)
+    if full is None:
+        raise SystemExit(f"the full-order rotorsim run was refused: {refused}")
+    reference = max(full["r_max_m_by_node"].values())
+    ladder = [{"reduction": "none", "r_max_m": reference, "wall_s": full["wall_s"][0],
+               "steps": full["solver"]["steps"]}]
+    cutoff = case.get("solver", {}).get("modal_cutoff_rad_s", 10_000.0)
+    chosen = None
+    while cutoff > 1.0:
+        extra = [f"solver.modal_cutoff_rad_s={cutoff}", "solver.gyroscopic_correction=true"]
+        r, refused, _ = rotorsim_run(args.cli, case_path, sets + extra, one, out)
+        if r is None:
+            ladder.append({"modal_cutoff_rad_s": cutoff, "refused": refused})
+            break
+        r_all = max(r["r_max_m_by_node"].values())
+        error = abs(r_all - reference) / reference
+        ladder.append({"modal_cutoff_rad_s": cutoff, "r_max_m": r_all, "error_against_full_order": error,
+                       "wall_s": r["wall_s"][0], "steps": r["solver"]["steps"]})
+        print(json.dumps(ladder[-1]), file=sys.stderr)
+        if error >= CONVERGED:
+            break
+        chosen, cutoff = extra, cutoff / 2
+    if chosen is None:
+        raise SystemExit("even the case's own cutoff is not within 1e-3 of the full order")
+    return ladder, chosen
 
 
 if __name__ == "__main__":
