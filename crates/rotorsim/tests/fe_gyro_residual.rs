@@ -94,3 +94,65 @@ fn gyroscopic_residual_brings_a_low_cutoff_start_up_onto_the_default() {
         );
     }
 }
+
+/// The prescribed run-up of the ROSS comparison (BENCHMARKS.md; disks' unbalance in phase,
+/// 0 to 1500 rpm in 3 s, through the 96 rad/s first critical speed), to the end of the ramp.
+fn prescribed_run_up(cutoff_rad_s: f64, gyroscopic_residual: bool, rtol: f64) -> Summary {
+    let mut rotor = rotors::example_rotor("two-disk.toml");
+    for d in &mut rotor.disks {
+        d.unbalance_phase_rad = 0.0;
+    }
+    let mut model = FeTransient::new(TransientSpec {
+        rotor,
+        stators: Vec::new(),
+        probe_nodes: vec![4, 8],
+        drive: Drive::PrescribedSpeed {
+            profile: SpeedProfile::Ramp {
+                initial_rad_s: 0.0,
+                target_rad_s: rpm_to_rad_s(1500.0),
+                ramp_time_s: 3.0,
+            },
+        },
+        load: None,
+        reduction: Reduction::Modal {
+            cutoff_rad_s,
+            static_correction: true,
+            gyroscopic_correction: gyroscopic_residual,
+        },
+        runaway_clearance_multiple: 3.0,
+    })
+    .expect("model");
+    let settings = rotors::settings(&model, "two-disk run-up", rtol, 3.0);
+    let mut sink = MemorySink::default();
+    run_model(&mut model, &settings, &mut sink, RunControl::default())
+        .expect("run")
+        .summary
+}
+
+/// At a cutoff of 156 rad/s the run-up keeps the first bending pair alone (a solve of 3
+/// coordinates, the dimension the solve instantiates as a constant); with the gyroscopic
+/// residual R_max comes within 1e-3 of the 10 000 rad/s run (measured 2.0e-4) and the audit
+/// closes to 1e-6 of the vibration at rtol 1e-8 (measured 1.5e-7). Without the residual the
+/// same low cutoff is 1.7e-3 off, so the check can fail.
+#[test]
+fn gyroscopic_residual_of_a_three_coordinate_run_up() {
+    let reference = prescribed_run_up(10_000.0, false, 1e-8);
+    let corrected = prescribed_run_up(156.25, true, 1e-8);
+    let plain = prescribed_run_up(156.25, false, 1e-8);
+    let r = |s: &Summary| s.probes[0].r_max_m.max(s.probes[1].r_max_m);
+    let (e_c, e_p) = (
+        rel(r(&corrected), r(&reference)),
+        rel(r(&plain), r(&reference)),
+    );
+    let audit = corrected.energy.residual_j.abs() / corrected.energy.vibration_scale_j;
+    println!(
+        "R_max {:e} m; corrected {e_c:e}, without the residual {e_p:e}; audit {audit:e}",
+        r(&reference)
+    );
+    assert!(e_c < 1e-3, "corrected R_max {e_c:e} off");
+    assert!(
+        e_p > 1e-3,
+        "without the residual only {e_p:e} off: the check cannot fail"
+    );
+    assert!(audit < 1e-6, "audit {audit:e} of the vibration scale");
+}

@@ -156,7 +156,7 @@ impl Basis {
         (a, &self.phi[i * self.m + a..i * self.m + b])
     }
     /// Row `i` of Phi times `v` (a vector over the modes): the physical DOF i of q = Phi v.
-    #[inline]
+    #[inline(always)]
     pub fn row_dot(&self, i: usize, v: &[f64]) -> f64 {
         let (a, r) = self.row_span(i);
         super::equations::dot(r, &v[a..])

@@ -166,6 +166,10 @@ impl GyroResidual {
     /// sin a_i, cos a_i), `w` = theta', `etad` = eta'; `theta_dd` the imposed theta'' of a
     /// prescribed rotation (its term moved to the right-hand side), `None` when theta is
     /// free. Keeps the power of the terms that do work for [`Self::power_w`].
+    ///
+    /// The dimension is often a handful of modes (a cutoff near the forcing), where loops of
+    /// a run-time length cost more than their arithmetic: up to 6 coordinates the body is
+    /// instantiated with the dimension as a constant, so that its loops unroll.
     pub(crate) fn solve(
         &self,
         w: f64,
@@ -175,7 +179,44 @@ impl GyroResidual {
         spins: &[(f64, f64, f64)],
         r: &mut [f64],
     ) {
-        let (n, off, m) = (self.n, self.off, self.m);
+        macro_rules! sized {
+            ($(($n:literal, $off:literal)),*) => {
+                match (self.n, self.off) {
+                    $(($n, $off) => self.solve_sized($n, $off, w, etad, theta_dd, coef, spins, r),)*
+                    (n, off) => self.solve_sized(n, off, w, etad, theta_dd, coef, spins, r),
+                }
+            };
+        }
+        sized!(
+            (1, 0),
+            (2, 0),
+            (3, 0),
+            (4, 0),
+            (5, 0),
+            (6, 0),
+            (2, 1),
+            (3, 1),
+            (4, 1),
+            (5, 1),
+            (6, 1)
+        );
+    }
+
+    /// [`Self::solve`] for dimension `n` (theta's row first when `off` = 1).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn solve_sized(
+        &self,
+        n: usize,
+        off: usize,
+        w: f64,
+        etad: &[f64],
+        theta_dd: Option<f64>,
+        coef: &[(f64, f64)],
+        spins: &[(f64, f64, f64)],
+        r: &mut [f64],
+    ) {
+        let m = n - off;
         let mut guard = self.scratch.borrow_mut();
         let (a, rate, load, d) = &mut *guard;
         a.copy_from_slice(&self.base);
@@ -232,7 +273,7 @@ impl GyroResidual {
                 }
             }
         }
-        super::mass::gauss_solve(a, r, n);
+        super::mass::gauss_solve_sized(a, r, n);
         // Power on eta' of theta' S eta'' + theta'' X^T Y eta' - W^T Psi^T f_u'.
         let theta_dd = theta_dd.unwrap_or(r[0]);
         let eta_dd = &r[off..];
@@ -289,5 +330,72 @@ impl super::FeTransient {
         self.gyro_residual
             .as_ref()
             .map_or(0.0, GyroResidual::power_w)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::case::{load_any_case_file, AnyCaseFile, DriveProfile, FeCase, FeRun};
+    use std::hint::black_box;
+
+    /// The dimension-specialised solve gives the general one's accelerations and power to the
+    /// bit, with theta free (4 coordinates, theta's row first) and prescribed (3): two-disk at
+    /// a 156 rad/s cutoff, the gyroscopic residual on, at an arbitrary state.
+    #[test]
+    fn the_sized_solve_is_the_general_one() {
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/rotors/two-disk.toml");
+        for prescribed in [false, true] {
+            let AnyCaseFile::FiniteElement(mut f) = load_any_case_file(&path).expect("reads")
+            else {
+                panic!("a finite-element case");
+            };
+            let solver = f.solver.get_or_insert_with(Default::default);
+            solver.modal_cutoff_rad_s = 156.25;
+            solver.gyroscopic_correction = true;
+            if prescribed {
+                f.drive.get_or_insert_with(Default::default).profile =
+                    DriveProfile::PrescribedSpeed;
+            }
+            let case = FeCase::from_file(&f, "sized").expect("valid");
+            let model = FeRun::from_case(&case)
+                .expect("run")
+                .model()
+                .expect("model");
+            let g = model.gyro_residual.as_ref().expect("the residual is on");
+            assert!(
+                g.n <= 6 && g.off == usize::from(!prescribed),
+                "n {} off {}",
+                g.n,
+                g.off
+            );
+            let etad: Vec<f64> = (0..g.m).map(|i| 1e-3 * (1.0 + i as f64)).collect();
+            let coef = [(-2e-5, 3e-5), (1e-5, -4e-5)];
+            let spins = [(150.0, 0.6, 0.8), (151.0, -0.28, 0.96)];
+            let theta_dd = prescribed.then_some(52.0);
+            let r0: Vec<f64> = (0..g.n).map(|i| 0.5 - 0.1 * i as f64).collect();
+            let (mut r_sized, mut r_general) = (r0.clone(), r0);
+            g.solve(140.0, &etad, theta_dd, &coef, &spins, &mut r_sized);
+            let p_sized = g.power_w();
+            let (n, off) = (black_box(g.n), black_box(g.off));
+            g.solve_sized(
+                n,
+                off,
+                140.0,
+                &etad,
+                theta_dd,
+                &coef,
+                &spins,
+                &mut r_general,
+            );
+            for (a, b) in r_sized.iter().zip(&r_general) {
+                assert_eq!(
+                    a.to_bits(),
+                    b.to_bits(),
+                    "{r_sized:?} against {r_general:?}"
+                );
+            }
+            assert_eq!(p_sized.to_bits(), g.power_w().to_bits());
+        }
     }
 }

@@ -295,6 +295,13 @@ fn cholesky_solve(l: &[f64], n: usize, r: &mut [f64]) {
 /// Gaussian elimination with partial pivoting on the k x k row-major `a`, `b` overwritten
 /// with the solution.
 pub(crate) fn gauss_solve(a: &mut [f64], b: &mut [f64], k: usize) {
+    gauss_solve_sized(a, b, k);
+}
+
+/// [`gauss_solve`], inlined into its caller so that a dimension known there as a constant
+/// unrolls its loops.
+#[inline(always)]
+pub(crate) fn gauss_solve_sized(a: &mut [f64], b: &mut [f64], k: usize) {
     for c in 0..k {
         let mut p = c;
         for i in c + 1..k {

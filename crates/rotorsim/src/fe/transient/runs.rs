@@ -30,7 +30,7 @@ impl Runs {
         Self { runs, values }
     }
     /// self . r
-    #[inline]
+    #[inline(always)]
     pub(crate) fn dot(&self, r: &[f64]) -> f64 {
         let mut at = 0;
         let mut s = 0.0;
