@@ -5,6 +5,7 @@
 //! (torsional extrema), the Poincare section sin(theta - theta_section), and per moving
 //! stator the rate of the node's radius about the ring (`moving_stator.rs`).
 
+use super::equations::SharedMotions;
 use super::FeTransient;
 use crate::interface::{Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeState, StatorInfo};
 use crate::units::rad_s_to_rpm;
@@ -65,6 +66,30 @@ impl FeTransient {
         crate::model::ContactForce::closed(&st.stator, st.contact_radius_m, kin).normal_n
     }
 
+    /// Stator `k`'s contact and runaway switching functions.
+    #[inline]
+    fn stator_functions(&self, y: &[f64], k: usize, shared: &SharedMotions) -> (f64, f64) {
+        let st = &self.fe_stators[k];
+        let kin = self.stator_kinematics(y, k, shared);
+        (
+            st.stator.contact_switching(&kin),
+            kin.r - self.runaway_clearance_multiple * st.stator.clearance_m,
+        )
+    }
+
+    /// Probe `p`'s functions: R R' (zero at R's extrema) and psi' (at psi's).
+    #[inline]
+    fn probe_functions(&self, y: &[f64], p: usize, shared: &SharedMotions) -> (f64, f64) {
+        let nm = self.probe_motion(y, p, shared);
+        (nm.x * nm.xd + nm.y * nm.yd, nm.psid)
+    }
+
+    /// The Poincare section's function sin(theta - angle), -1 without a section.
+    #[inline]
+    fn section_function(&self, y: &[f64]) -> f64 {
+        self.poincare_section_rad.map_or(-1.0, |s| (y[0] - s).sin())
+    }
+
     /// The first audit slot: after theta, eta, theta', eta' and the moving stators' rings.
     #[inline]
     pub(crate) fn audit_index(&self) -> usize {
@@ -86,17 +111,13 @@ impl OdeSystem for FeTransient {
         let ns = self.fe_stators.len();
         let np = self.probe_sites.len();
         let shared = self.shared_motions(y);
-        for (k, st) in self.fe_stators.iter().enumerate() {
-            let kin = self.stator_kinematics(y, k, &shared);
-            g[k] = st.stator.contact_switching(&kin);
-            g[ns + k] = kin.r - self.runaway_clearance_multiple * st.stator.clearance_m;
+        for k in 0..ns {
+            (g[k], g[ns + k]) = self.stator_functions(y, k, &shared);
         }
         for p in 0..np {
-            let nm = self.probe_motion(y, p, &shared);
-            g[2 * ns + p] = nm.x * nm.xd + nm.y * nm.yd;
-            g[2 * ns + np + p] = nm.psid;
+            (g[2 * ns + p], g[2 * ns + np + p]) = self.probe_functions(y, p, &shared);
         }
-        g[2 * ns + 2 * np] = self.poincare_section_rad.map_or(-1.0, |s| (y[0] - s).sin());
+        g[2 * ns + 2 * np] = self.section_function(y);
         if self.ring_count() > 0 {
             self.ring_switching(y, &mut g[2 * ns + 2 * np + 1..], &shared);
         }
@@ -108,26 +129,20 @@ impl OdeSystem for FeTransient {
         let ns = self.fe_stators.len();
         let np = self.probe_sites.len();
         if i < 2 * ns {
-            let k = i % ns;
-            let st = &self.fe_stators[k];
-            let kin = self.stator_kinematics(y, k, &self.shared_motions(y));
-            return if i < ns {
-                st.stator.contact_switching(&kin)
-            } else {
-                kin.r - self.runaway_clearance_multiple * st.stator.clearance_m
-            };
+            let (contact, runaway) = self.stator_functions(y, i % ns, &self.shared_motions(y));
+            return if i < ns { contact } else { runaway };
         }
         if i < 2 * ns + 2 * np {
             let p = (i - 2 * ns) % np;
-            let nm = self.probe_motion(y, p, &self.shared_motions(y));
+            let (radius_rate, psi_rate) = self.probe_functions(y, p, &self.shared_motions(y));
             return if i < 2 * ns + np {
-                nm.x * nm.xd + nm.y * nm.yd
+                radius_rate
             } else {
-                nm.psid
+                psi_rate
             };
         }
         if i == 2 * ns + 2 * np {
-            return self.poincare_section_rad.map_or(-1.0, |s| (y[0] - s).sin());
+            return self.section_function(y);
         }
         self.switching(t, y, g);
         g[i]
