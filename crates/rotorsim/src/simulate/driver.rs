@@ -179,18 +179,37 @@ pub fn run_model<M: Model>(
     };
     let mut poincare = Vec::new();
     let end = settings.end_time_s;
-    let y0 = match control.initial_state.take() {
-        Some(y) => {
-            // A continued state may start in contact.
-            model.set_contacts_from_state(&y);
-            y
-        }
-        None => model.initial_state(),
-    };
+    let y0 = control
+        .initial_state
+        .take()
+        .unwrap_or_else(|| model.initial_state());
+    // A continued state, or the steady orbit of a run-down, may start in contact: the contact
+    // mode follows the state, and a contact closed at t = 0 is a contact from t = 0.
+    model.set_contacts_from_state(&y0);
     let e0 = model.mechanical_energy_j(&y0);
     let mut ext = Extremes::new(&*model, &y0);
     let stators = model.stators().to_vec();
     let mut contacts: Vec<Contacts> = stators.iter().map(|_| Contacts::default()).collect();
+    for (stator, c) in contacts.iter_mut().enumerate() {
+        if model.contact_closed(stator) {
+            let speed = rad_s_to_rpm(model.speed_rad_s(&y0));
+            c.count = 1;
+            c.first = Some((0.0, speed));
+            c.open = Some(ContactRecord {
+                stator,
+                start_s: 0.0,
+                end_s: 0.0,
+                speed_rpm: speed,
+                max_penetration_m: 0.0,
+                max_normal_force_n: 0.0,
+                whirl: whirl(&model.probe(&y0, stators[stator].probe)),
+            });
+            // The start may be its deepest point (a run-down begun inside the clearance).
+            let st = &stators[stator];
+            let pen = model.penetration_m(&y0, stator);
+            c.deepest(&model.probe(&y0, st.probe), pen, st.stiffness_n_per_m);
+        }
+    }
     let mut breakpoints: Vec<f64> = model
         .breakpoints_s()
         .into_iter()
