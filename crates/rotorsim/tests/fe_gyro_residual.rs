@@ -5,45 +5,63 @@
 //! itself 7e-5 from the full-order model: 2.031582e-5 vs 2.031436e-5 m, 8 s, the docs' table).
 
 use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
+use rotorsim::fe::RotorDescription;
 use rotorsim::model::{Drive, SpeedProfile};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, Summary};
 use rotorsim::units::rpm_to_rad_s;
 #[path = "support/rotors.rs"]
 mod rotors;
 
-/// The two-disk example's start-up (20 s ramp to 10 000 rpm, its motor driven by the inverse
-/// dynamics of the case file) to 8 s, past the 3000 rpm peak at 6 s.
-fn start_up(cutoff_rad_s: f64, gyroscopic_residual: bool) -> Summary {
-    let rotor = rotors::example_rotor("two-disk.toml");
-    let spec = |j: f64| TransientSpec {
-        rotor: rotor.clone(),
+/// The two-disk rotor `rotor` with probes at its disks, driven by `drive`, reduced at
+/// `cutoff_rad_s` with the static correction and, if asked, the gyroscopic residual.
+fn spec(rotor: RotorDescription, drive: Drive, cutoff_rad_s: f64, gyro: bool) -> TransientSpec {
+    TransientSpec {
+        rotor,
         stators: Vec::new(),
         probe_nodes: vec![4, 8],
-        drive: Drive::InverseDynamics {
-            profile: SpeedProfile::Ramp {
-                initial_rad_s: 0.0,
-                target_rad_s: rpm_to_rad_s(10_000.0),
-                ramp_time_s: 20.0,
-            },
-            rigid_inertia_kg_m2: j,
-        },
+        drive,
         load: None,
         reduction: Reduction::Modal {
             cutoff_rad_s,
             static_correction: true,
-            gyroscopic_correction: gyroscopic_residual,
+            gyroscopic_correction: gyro,
         },
         runaway_clearance_multiple: 3.0,
-    };
-    let j = FeTransient::new(spec(1.0))
-        .expect("model")
-        .rigid_inertia_kg_m2();
-    let mut model = FeTransient::new(spec(j)).expect("model");
-    let settings = rotors::settings(&model, "two-disk", 1e-9, 8.0);
+    }
+}
+
+/// Runs `model` at `rtol` to `end_s`.
+fn run(mut model: FeTransient, rtol: f64, end_s: f64) -> Summary {
+    let settings = rotors::settings(&model, "two-disk", rtol, end_s);
     let mut sink = MemorySink::default();
     run_model(&mut model, &settings, &mut sink, RunControl::default())
         .expect("run")
         .summary
+}
+
+/// The two-disk example's start-up (20 s ramp to 10 000 rpm, its motor driven by the inverse
+/// dynamics of the case file) to 8 s, past the 3000 rpm peak at 6 s.
+fn start_up(cutoff_rad_s: f64, gyroscopic_residual: bool) -> Summary {
+    let rotor = rotors::example_rotor("two-disk.toml");
+    let ramp = |j: f64| Drive::InverseDynamics {
+        profile: SpeedProfile::Ramp {
+            initial_rad_s: 0.0,
+            target_rad_s: rpm_to_rad_s(10_000.0),
+            ramp_time_s: 20.0,
+        },
+        rigid_inertia_kg_m2: j,
+    };
+    let model = |j: f64| {
+        FeTransient::new(spec(
+            rotor.clone(),
+            ramp(j),
+            cutoff_rad_s,
+            gyroscopic_residual,
+        ))
+        .expect("model")
+    };
+    let j = model(1.0).rigid_inertia_kg_m2();
+    run(model(j), 1e-9, 8.0)
 }
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -102,38 +120,22 @@ fn prescribed_run_up(cutoff_rad_s: f64, gyroscopic_residual: bool, rtol: f64) ->
     for d in &mut rotor.disks {
         d.unbalance_phase_rad = 0.0;
     }
-    let mut model = FeTransient::new(TransientSpec {
-        rotor,
-        stators: Vec::new(),
-        probe_nodes: vec![4, 8],
-        drive: Drive::PrescribedSpeed {
-            profile: SpeedProfile::Ramp {
-                initial_rad_s: 0.0,
-                target_rad_s: rpm_to_rad_s(1500.0),
-                ramp_time_s: 3.0,
-            },
+    let drive = Drive::PrescribedSpeed {
+        profile: SpeedProfile::Ramp {
+            initial_rad_s: 0.0,
+            target_rad_s: rpm_to_rad_s(1500.0),
+            ramp_time_s: 3.0,
         },
-        load: None,
-        reduction: Reduction::Modal {
-            cutoff_rad_s,
-            static_correction: true,
-            gyroscopic_correction: gyroscopic_residual,
-        },
-        runaway_clearance_multiple: 3.0,
-    })
-    .expect("model");
-    let settings = rotors::settings(&model, "two-disk run-up", rtol, 3.0);
-    let mut sink = MemorySink::default();
-    run_model(&mut model, &settings, &mut sink, RunControl::default())
-        .expect("run")
-        .summary
+    };
+    let model = FeTransient::new(spec(rotor, drive, cutoff_rad_s, gyroscopic_residual));
+    run(model.expect("model"), rtol, 3.0)
 }
 
-/// At a cutoff of 156 rad/s the run-up keeps the first bending pair alone (a solve of 3
-/// coordinates, the dimension the solve instantiates as a constant); with the gyroscopic
-/// residual R_max comes within 1e-3 of the 10 000 rad/s run (measured 2.0e-4) and the audit
-/// closes to 1e-6 of the vibration at rtol 1e-8 (measured 1.5e-7). Without the residual the
-/// same low cutoff is 1.7e-3 off, so the check can fail.
+/// At a cutoff of 156 rad/s the run-up keeps the first bending pair and one torsional
+/// coordinate (a solve of 3, a dimension the solve instantiates as a constant); with the
+/// gyroscopic residual R_max comes within 1e-3 of the 10 000 rad/s run (measured 2.3e-4) and
+/// the audit closes to 1e-6 of the vibration at rtol 1e-8 (measured 1.5e-7). Without the
+/// residual the same low cutoff is 1.7e-3 off, so the check can fail.
 #[test]
 fn gyroscopic_residual_of_a_three_coordinate_run_up() {
     let reference = prescribed_run_up(10_000.0, false, 1e-8);

@@ -71,6 +71,22 @@ pub(crate) struct Contacts {
 }
 
 impl Contacts {
+    /// A contact at `stator` begins at time `t`, speed `speed_rpm`, the rotor at probe state
+    /// `p`: counted, the first if none was, and its record opened.
+    pub(crate) fn begin(&mut self, stator: usize, t: f64, speed_rpm: f64, p: &ProbeState) {
+        self.count += 1;
+        self.first.get_or_insert((t, speed_rpm));
+        self.open = Some(ContactRecord {
+            stator,
+            start_s: t,
+            end_s: t,
+            speed_rpm,
+            max_penetration_m: 0.0,
+            max_normal_force_n: 0.0,
+            whirl: whirl(p),
+        });
+    }
+
     /// Takes the state at probe `p`, of penetration `pen`, into account as a candidate
     /// deepest penetration (the elastic force k_s pen is recorded with it).
     pub(crate) fn deepest(&mut self, p: &ProbeState, pen: f64, stiffness: f64) {

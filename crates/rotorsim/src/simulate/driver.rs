@@ -4,7 +4,7 @@
 
 use super::bookkeeping::{finish, whirl, Contacts, Extremes, SummaryContext};
 use super::outcome::Outcome;
-use super::record::{ContactRecord, RecordSink, Whirl};
+use super::record::{RecordSink, Whirl};
 use super::summary::Summary;
 use crate::case::Case;
 use crate::interface::{EventRole, Model};
@@ -190,24 +190,12 @@ pub fn run_model<M: Model>(
     let mut ext = Extremes::new(&*model, &y0);
     let stators = model.stators().to_vec();
     let mut contacts: Vec<Contacts> = stators.iter().map(|_| Contacts::default()).collect();
-    for (stator, c) in contacts.iter_mut().enumerate() {
-        if model.contact_closed(stator) {
-            let speed = rad_s_to_rpm(model.speed_rad_s(&y0));
-            c.count = 1;
-            c.first = Some((0.0, speed));
-            c.open = Some(ContactRecord {
-                stator,
-                start_s: 0.0,
-                end_s: 0.0,
-                speed_rpm: speed,
-                max_penetration_m: 0.0,
-                max_normal_force_n: 0.0,
-                whirl: whirl(&model.probe(&y0, stators[stator].probe)),
-            });
+    for (i, (c, st)) in contacts.iter_mut().zip(&stators).enumerate() {
+        if model.contact_closed(i) {
+            let p = model.probe(&y0, st.probe);
+            c.begin(i, 0.0, rad_s_to_rpm(model.speed_rad_s(&y0)), &p);
             // The start may be its deepest point (a run-down begun inside the clearance).
-            let st = &stators[stator];
-            let pen = model.penetration_m(&y0, stator);
-            c.deepest(&model.probe(&y0, st.probe), pen, st.stiffness_n_per_m);
+            c.deepest(&p, model.penetration_m(&y0, i), st.stiffness_n_per_m);
         }
     }
     let mut breakpoints: Vec<f64> = model
@@ -345,18 +333,8 @@ pub fn run_model<M: Model>(
                         let closed = model.contact_closed(stator);
                         if ev.direction == Direction::Rising && !closed {
                             model.set_contact(stator, true);
-                            c.count += 1;
                             let speed = rad_s_to_rpm(model.speed_rad_s(&buf));
-                            c.first.get_or_insert((t, speed));
-                            c.open = Some(ContactRecord {
-                                stator,
-                                start_s: t,
-                                end_s: t,
-                                speed_rpm: speed,
-                                max_penetration_m: 0.0,
-                                max_normal_force_n: 0.0,
-                                whirl: whirl(&model.probe(&buf, stators[stator].probe)),
-                            });
+                            c.begin(stator, t, speed, &model.probe(&buf, stators[stator].probe));
                         } else if ev.direction == Direction::Falling && closed {
                             model.set_contact(stator, false);
                             c.backward_since = None;

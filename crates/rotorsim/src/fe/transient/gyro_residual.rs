@@ -24,6 +24,16 @@ use super::equations::dot;
 use super::residual::residual_projection;
 use std::cell::{Cell, RefCell};
 
+/// The state one [`GyroResidual::solve`] is asked at (its arguments, in its terms).
+#[derive(Clone, Copy)]
+struct Call<'a> {
+    w: f64,
+    etad: &'a [f64],
+    theta_dd: Option<f64>,
+    coef: &'a [(f64, f64)],
+    spins: &'a [(f64, f64, f64)],
+}
+
 /// A call's matrix, the theta'' column, the loads' rate and the unbalance's D = s X + c Y.
 type SolveScratch = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
 
@@ -179,11 +189,18 @@ impl GyroResidual {
         spins: &[(f64, f64, f64)],
         r: &mut [f64],
     ) {
+        let call = Call {
+            w,
+            etad,
+            theta_dd,
+            coef,
+            spins,
+        };
         macro_rules! sized {
             ($(($n:literal, $off:literal)),*) => {
                 match (self.n, self.off) {
-                    $(($n, $off) => self.solve_sized($n, $off, w, etad, theta_dd, coef, spins, r),)*
-                    (n, off) => self.solve_sized(n, off, w, etad, theta_dd, coef, spins, r),
+                    $(($n, $off) => self.solve_sized($n, $off, &call, r),)*
+                    (n, off) => self.solve_sized(n, off, &call, r),
                 }
             };
         }
@@ -204,18 +221,14 @@ impl GyroResidual {
 
     /// [`Self::solve`] for dimension `n` (theta's row first when `off` = 1).
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn solve_sized(
-        &self,
-        n: usize,
-        off: usize,
-        w: f64,
-        etad: &[f64],
-        theta_dd: Option<f64>,
-        coef: &[(f64, f64)],
-        spins: &[(f64, f64, f64)],
-        r: &mut [f64],
-    ) {
+    fn solve_sized(&self, n: usize, off: usize, call: &Call<'_>, r: &mut [f64]) {
+        let Call {
+            w,
+            etad,
+            theta_dd,
+            coef,
+            spins,
+        } = *call;
         let m = n - off;
         let mut guard = self.scratch.borrow_mut();
         let (a, rate, load, d) = &mut *guard;
@@ -378,16 +391,14 @@ mod tests {
             g.solve(140.0, &etad, theta_dd, &coef, &spins, &mut r_sized);
             let p_sized = g.power_w();
             let (n, off) = (black_box(g.n), black_box(g.off));
-            g.solve_sized(
-                n,
-                off,
-                140.0,
-                &etad,
+            let call = super::Call {
+                w: 140.0,
+                etad: &etad,
                 theta_dd,
-                &coef,
-                &spins,
-                &mut r_general,
-            );
+                coef: &coef,
+                spins: &spins,
+            };
+            g.solve_sized(n, off, &call, &mut r_general);
             for (a, b) in r_sized.iter().zip(&r_general) {
                 assert_eq!(
                     a.to_bits(),

@@ -247,9 +247,12 @@ fn block_solve(p_inv: &[f64], s: &mut [f64], w: &mut [f64], nu: usize) {
             y2[1] = (t[0][0] * rhs[1] - t[1][0] * rhs[0]) * inv_det;
         }
         _ => {
-            let mut flat: Vec<f64> = (0..nu * nu).map(|ij| t[ij / nu][ij % nu]).collect();
+            let mut flat = [0.0; INLINE * INLINE];
+            for ij in 0..nu * nu {
+                flat[ij] = t[ij / nu][ij % nu];
+            }
             y2[..nu].copy_from_slice(&rhs[..nu]);
-            gauss_solve(&mut flat, &mut y2[..nu], nu);
+            gauss_solve(&mut flat[..nu * nu], &mut y2[..nu], nu);
         }
     }
     let mut y1 = [0.0; INLINE];
