@@ -270,7 +270,7 @@ pub enum Drive {
 impl Drive {
     /// Motor torque for the torque-driven drives (N m) at `input` in `phase`; `None` for a
     /// prescribed rotation.
-    #[inline]
+    #[inline(always)]
     pub fn motor_torque_nm(&self, input: DriveInput, phase: DrivePhase) -> Option<f64> {
         let t = input.t_s;
         match self {

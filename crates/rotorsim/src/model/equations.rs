@@ -48,6 +48,32 @@ pub struct GeneralizedForces {
     pub fluid_stiffness_n_per_m: f64,
 }
 
+/// The terms of the equations that no state changes, formed once per system instead of at
+/// every evaluation ([`EquationsOfMotion::invariants`]), and whether the case uses none of
+/// the optional forces, so that their branches and zero terms drop out of the right-hand
+/// side at compile time. Each is formed by the expression the evaluation used to write out,
+/// so the accelerations are the same to the bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Invariants {
+    /// The paper's formulation, isotropic supports, no cross coupling, no gravity, no side
+    /// load and no load torque.
+    pub(crate) plain: bool,
+    /// Which of theta and psi are degrees of freedom ([`EquationsOfMotion::active_dofs`]).
+    theta_free: bool,
+    psi_free: bool,
+    /// m_u e^2 (kg m^2) and 2 m_u e^2.
+    mu_e2: f64,
+    two_mu_e2: f64,
+    /// 2 m_u (kg).
+    two_mu: f64,
+    /// J_M + J_D and J_D + m_u e^2 (kg m^2).
+    j_md: f64,
+    j_dp: f64,
+    /// The lateral rows' mass and its inverse (kg, 1/kg).
+    m_l: f64,
+    inv_ml: f64,
+}
+
 /// The equations of motion of one rotor with one drive.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EquationsOfMotion {
@@ -73,9 +99,36 @@ impl EquationsOfMotion {
         ]
     }
 
+    /// The terms no state changes (see [`Invariants`]).
+    pub fn invariants(&self) -> Invariants {
+        let p = &self.params;
+        let mu_ = p.unbalance_mass_kg;
+        let mu_e2 = mu_ * p.eccentricity_sq();
+        let [theta_free, psi_free, _, _] = self.active_dofs();
+        let m_l = p.lateral_rows_mass_kg();
+        Invariants {
+            plain: p.formulation == Formulation::Paper
+                && p.supports.is_none()
+                && p.cross_coupling.is_none()
+                && p.gravity_m_s2.is_none()
+                && p.side_load_n.is_none()
+                && self.load.is_none(),
+            theta_free,
+            psi_free,
+            mu_e2,
+            two_mu_e2: 2.0 * mu_ * p.eccentricity_sq(),
+            two_mu: 2.0 * mu_,
+            j_md: p.motor_inertia_kg_m2 + p.disk_inertia_kg_m2,
+            j_dp: p.disk_inertia_kg_m2 + mu_e2,
+            m_l,
+            inv_ml: 1.0 / m_l,
+        }
+    }
+
     /// Mass matrix M(q) of eq (11)-(17) (or its exact-rotation counterpart), symmetric.
     pub fn mass_matrix(&self, theta: f64, psi: f64) -> [[f64; 4]; 4] {
-        self.mass_matrix_with(psi, super::trig::sin_cos(self.unbalance_angle(theta, psi)))
+        let sc = super::trig::sin_cos(self.unbalance_angle(theta, psi));
+        self.mass_matrix_with(&self.invariants(), psi, sc)
     }
 
     /// The angle whose sine and cosine place the unbalance: theta for the paper's
@@ -89,19 +142,18 @@ impl EquationsOfMotion {
     }
 
     /// Mass matrix from psi and the sine and cosine of [`Self::unbalance_angle`].
-    #[inline]
-    fn mass_matrix_with(&self, psi: f64, (s, c): (f64, f64)) -> [[f64; 4]; 4] {
+    #[inline(always)]
+    fn mass_matrix_with(&self, inv: &Invariants, psi: f64, (s, c): (f64, f64)) -> [[f64; 4]; 4] {
         let p = &self.params;
         let mu_ = p.unbalance_mass_kg;
         let [ex, ey] = p.eccentricity_m;
-        let e2 = p.eccentricity_sq();
-        let j_dp = p.disk_inertia_kg_m2 + mu_ * e2;
+        let j_dp = inv.j_dp;
         let (m_tt, m_tx, m_ty, m_px, m_py) = match p.formulation {
             Formulation::Paper => {
                 let a = ex - psi * ey;
                 let b = ex * psi + ey;
                 (
-                    p.motor_inertia_kg_m2 + p.disk_inertia_kg_m2 + mu_ * e2 * (1.0 + psi * psi),
+                    inv.j_md + inv.mu_e2 * (1.0 + psi * psi),
                     -mu_ * (a * s + b * c),
                     mu_ * (a * c - b * s),
                     -mu_ * (ex * s + ey * c),
@@ -114,7 +166,7 @@ impl EquationsOfMotion {
                 (p.motor_inertia_kg_m2 + j_dp, mx, my, mx, my)
             }
         };
-        let m_l = p.lateral_rows_mass_kg();
+        let m_l = inv.m_l;
         [
             [m_tt, j_dp, m_tx, m_ty],
             [j_dp, j_dp, m_px, m_py],
@@ -178,13 +230,21 @@ impl EquationsOfMotion {
         contact: &ContactForce,
     ) -> ([f64; 4], f64) {
         let sc = super::trig::sin_cos(self.unbalance_angle(q[0], q[1]));
-        let (b, k_xy, _) = self.force_vector_with(q, qd, motor_torque_nm, contact, sc);
+        let inv = self.invariants();
+        let (b, k_xy, _) = if inv.plain {
+            self.force_vector_with::<true>(&inv, q, qd, motor_torque_nm, contact, sc)
+        } else {
+            self.force_vector_with::<false>(&inv, q, qd, motor_torque_nm, contact, sc)
+        };
         (b, k_xy)
     }
 
+    /// [`Self::force_vector`] with the invariants formed; `PLAIN` is `inv.plain` known at
+    /// compile time. Returns the force vector, k_XY and the fluid's stiffness.
     #[inline(always)]
-    fn force_vector_with(
+    fn force_vector_with<const PLAIN: bool>(
         &self,
+        inv: &Invariants,
         q: &[f64; 4],
         qd: &[f64; 4],
         motor_torque_nm: f64,
@@ -196,16 +256,21 @@ impl EquationsOfMotion {
         let [w, psid, xd, yd] = *qd;
         let mu_ = p.unbalance_mass_kg;
         let [ex, ey] = p.eccentricity_m;
-        let e2 = p.eccentricity_sq();
-        let (q_theta, k_psipsi, q_x, q_y) = match p.formulation {
+        let formulation = if PLAIN {
+            Formulation::Paper
+        } else {
+            p.formulation
+        };
+        let (q_theta, k_psipsi, q_x, q_y) = match formulation {
             Formulation::Paper => {
                 let a = ex - psi * ey;
                 let b = ex * psi + ey;
+                let two_mu = inv.two_mu;
                 (
-                    2.0 * mu_ * e2 * psi * psid * w,
-                    p.torsional_stiffness_nm_per_rad - mu_ * e2 * w * w,
-                    2.0 * mu_ * w * psid * (ey * s - ex * c) - mu_ * w * w * (a * c - b * s),
-                    -2.0 * mu_ * w * psid * (ex * s + ey * c) - mu_ * w * w * (a * s + b * c),
+                    inv.two_mu_e2 * psi * psid * w,
+                    p.torsional_stiffness_nm_per_rad - inv.mu_e2 * w * w,
+                    two_mu * w * psid * (ey * s - ex * c) - mu_ * w * w * (a * c - b * s),
+                    -two_mu * w * psid * (ex * s + ey * c) - mu_ * w * w * (a * s + b * c),
                 )
             }
             Formulation::ExactRotation => {
@@ -218,6 +283,26 @@ impl EquationsOfMotion {
                 )
             }
         };
+        let t_f = contact.friction_torque_nm;
+        let torsion = [
+            motor_torque_nm + t_f - q_theta,
+            t_f - p.torsional_damping_nm_s_per_rad * psid - k_psipsi * psi,
+        ];
+        if PLAIN {
+            // Isotropic supports and no cross coupling: the k_XY and c_XY terms, zero, are
+            // left out (adding a zero changes no bit of a nonzero sum).
+            let (k, c) = (p.lateral_stiffness_n_per_m, p.lateral_damping_n_s_per_m);
+            return (
+                [
+                    torsion[0],
+                    torsion[1],
+                    contact.fx_n - c * xd - k * x - q_x,
+                    contact.fy_n - c * yd - k * y - q_y,
+                ],
+                0.0,
+                0.0,
+            );
+        }
         let (k_xy, c_xy) = match &p.cross_coupling {
             Some(cc) => (
                 cc.stiffness_n_per_m(p.lateral_damping_n_s_per_m, w),
@@ -234,11 +319,10 @@ impl EquationsOfMotion {
             }
             _ => (kx, ky, 0.0),
         };
-        let t_f = contact.friction_torque_nm;
         (
             [
-                motor_torque_nm + t_f - q_theta,
-                t_f - p.torsional_damping_nm_s_per_rad * psid - k_psipsi * psi,
+                torsion[0],
+                torsion[1],
                 contact.fx_n - cx * xd - c_xy * yd - kx * x - k_xy * y - q_x,
                 contact.fy_n + c_xy * xd - cy * yd + k_xy * x - ky * y - q_y,
             ],
@@ -332,39 +416,76 @@ impl EquationsOfMotion {
         closed: bool,
         phase: DrivePhase,
     ) -> GeneralizedForces {
+        self.evaluate_with(&self.invariants(), t, q, qd, closed, phase)
+    }
+
+    /// [`Self::evaluate`] with the invariants formed once by the caller (`inv` must be
+    /// `self.invariants()`): the right-hand side's form.
+    #[inline(always)]
+    pub(crate) fn evaluate_with(
+        &self,
+        inv: &Invariants,
+        t: f64,
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        closed: bool,
+        phase: DrivePhase,
+    ) -> GeneralizedForces {
+        if inv.plain {
+            self.evaluate_sized::<true>(inv, t, q, qd, closed, phase)
+        } else {
+            self.evaluate_sized::<false>(inv, t, q, qd, closed, phase)
+        }
+    }
+
+    /// [`Self::evaluate`] with `PLAIN` = `inv.plain` known at compile time, so that the plain
+    /// case's evaluation holds no branch or term of the options it does not use.
+    #[inline(always)]
+    pub(crate) fn evaluate_sized<const PLAIN: bool>(
+        &self,
+        inv: &Invariants,
+        t: f64,
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        closed: bool,
+        phase: DrivePhase,
+    ) -> GeneralizedForces {
         let p = &self.params;
         let contact = self.contact_force(q, qd, closed);
         let motor = self.drive_torque_nm(t, q, qd, phase);
-        let load_torque_nm = self.load.map_or(0.0, |l| l.torque_nm(qd[0]));
+        let load = if PLAIN { None } else { self.load };
+        let load_torque_nm = load.map_or(0.0, |l| l.torque_nm(qd[0]));
         let sc = super::trig::sin_cos(self.unbalance_angle(q[0], q[1]));
         // The load acts on the theta row with the motor; without one the motor torque enters
         // untouched (not minus 0.0), so the paper's runs keep every bit.
-        let net = match (motor, self.load.is_some()) {
+        let net = match (motor, load.is_some()) {
             (Some(tm), true) => tm - load_torque_nm,
             (Some(tm), false) => tm,
             (None, true) => -load_torque_nm,
             (None, false) => 0.0,
         };
-        let (mut b, k_xy, k_f) = self.force_vector_with(q, qd, net, &contact, sc);
-        let m = self.mass_matrix_with(q[1], sc);
-        // Gravity along -Y: -g dV/dq = -g sum m_k dy_k/dq_i, which is -g times the Y column of
-        // the mass matrix for the rotations (the unbalance's m_u g e torque) and -(M + m_u) g
-        // on Y (the fluid's m_f, if any, in m[3][3], has no weight).
-        if let Some(g) = p.gravity_m_s2 {
-            b[0] -= g * m[0][3];
-            b[1] -= g * m[1][3];
-            b[3] -= g * p.lateral_mass_kg();
+        let (mut b, k_xy, k_f) = self.force_vector_with::<PLAIN>(inv, q, qd, net, &contact, sc);
+        let m = self.mass_matrix_with(inv, q[1], sc);
+        if !PLAIN {
+            // Gravity along -Y: -g dV/dq = -g sum m_k dy_k/dq_i, which is -g times the Y
+            // column of the mass matrix for the rotations (the unbalance's m_u g e torque) and
+            // -(M + m_u) g on Y (the fluid's m_f, if any, in m[3][3], has no weight).
+            if let Some(g) = p.gravity_m_s2 {
+                b[0] -= g * m[0][3];
+                b[1] -= g * m[1][3];
+                b[3] -= g * p.lateral_mass_kg();
+            }
+            if let Some([fx, fy]) = p.side_load_n {
+                b[2] += fx;
+                b[3] += fy;
+            }
         }
-        if let Some([fx, fy]) = p.side_load_n {
-            b[2] += fx;
-            b[3] += fy;
-        }
-        let [theta_free, psi_free, _, _] = self.active_dofs();
+        let (theta_free, psi_free) = (inv.theta_free, inv.psi_free);
         let mut qdd = [0.0; 4];
         if let Drive::PrescribedSpeed { profile } = &self.drive {
             qdd[0] = profile.acceleration_in(t, phase);
         }
-        let inv_ml = 1.0 / m[2][2];
+        let inv_ml = inv.inv_ml;
         // Lateral right-hand sides with the prescribed rotational accelerations moved over.
         let bl = [b[2] - m[2][0] * qdd[0], b[3] - m[3][0] * qdd[0]];
         // Schur complement entries S_ij = A_ij - (B_i . B_j) / m_l for rotational rows i, j.
@@ -401,6 +522,61 @@ impl EquationsOfMotion {
             contact,
             cross_stiffness_n_per_m: k_xy,
             fluid_stiffness_n_per_m: k_f,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::drive::DrivePhase;
+    use crate::case::{paper_case, Case};
+
+    /// The plain evaluation (the optional forces' branches dropped at compile time) is the
+    /// general one to the bit, with the contact open and closed and a heavy unbalance (seen
+    /// red with the plain X row's damping and stiffness swapped, and with the contact force
+    /// left out of its Y row).
+    #[test]
+    fn the_plain_evaluation_is_the_general_one() {
+        let file = paper_case("fig9-torsion-stiff-rub").expect("case");
+        let mut case = Case::from_file(&file, "test").expect("valid");
+        case.eom.params.unbalance_mass_kg = 0.5;
+        case.eom.params.eccentricity_m = [0.12, 0.05];
+        let eom = case.eom;
+        let inv = eom.invariants();
+        assert!(inv.plain, "fig9 uses none of the optional forces");
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = |lo: f64, hi: f64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            lo + (hi - lo) * ((state >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        for i in 0..2000 {
+            let q = [
+                uniform(-50.0, 50.0),
+                uniform(-0.3, 0.3),
+                uniform(-3e-5, 3e-5),
+                uniform(-3e-5, 3e-5),
+            ];
+            let qd = [
+                uniform(0.0, 1100.0),
+                uniform(-5.0, 5.0),
+                uniform(-0.02, 0.02),
+                uniform(-0.02, 0.02),
+            ];
+            let t = uniform(0.0, 20.0);
+            let closed = i % 2 == 0;
+            let phase = DrivePhase::Ramp;
+            let a = eom.evaluate_sized::<true>(&inv, t, &q, &qd, closed, phase);
+            let b = eom.evaluate_sized::<false>(&inv, t, &q, &qd, closed, phase);
+            let bits = |f: &super::GeneralizedForces| {
+                let mut v: Vec<u64> = f.accelerations.iter().map(|x| x.to_bits()).collect();
+                v.push(f.motor_torque_nm.to_bits());
+                v.push(f.contact.fx_n.to_bits());
+                v.push(f.contact.friction_torque_nm.to_bits());
+                v
+            };
+            assert_eq!(bits(&a), bits(&b), "state {q:?} {qd:?}, closed {closed}");
         }
     }
 }

@@ -2,7 +2,7 @@
 //! alongside the state.
 
 use super::drive::{DrivePhase, InitialOrbit};
-use super::equations::{EquationsOfMotion, GeneralizedForces};
+use super::equations::{EquationsOfMotion, GeneralizedForces, Invariants};
 use super::parameters::ContactDamping;
 use super::rub::ContactForce;
 use crate::interface::{ProbeInfo, StatorInfo};
@@ -135,6 +135,9 @@ pub struct RotorSystem {
     pub(crate) watch: Watch,
     /// Where the optional audit integrals sit.
     pub slots: AuditSlots,
+    /// `eom`'s invariants, formed once at construction: build a new system rather than
+    /// change `eom` afterwards.
+    invariants: Invariants,
 }
 
 /// The 4-DOF model's own watch over a run: where its equations stop holding.
@@ -173,6 +176,7 @@ impl RotorSystem {
             })
             .collect();
         Self {
+            invariants: eom.invariants(),
             eom,
             contact_closed: false,
             runaway_clearance_multiple,
@@ -191,8 +195,56 @@ impl RotorSystem {
     #[inline]
     pub fn forces(&self, t: f64, y: &[f64]) -> GeneralizedForces {
         let (q, qd) = coordinates(y);
+        let inv = &self.invariants;
         self.eom
-            .evaluate(t, &q, &qd, self.contact_closed, self.drive_phase)
+            .evaluate_with(inv, t, &q, &qd, self.contact_closed, self.drive_phase)
+    }
+
+    /// The right-hand side with `PLAIN` = `self.invariants.plain` known at compile time.
+    #[inline(always)]
+    fn rhs_sized<const PLAIN: bool>(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        let (q, qd) = coordinates(y);
+        let f = self.eom.evaluate_sized::<PLAIN>(
+            &self.invariants,
+            t,
+            &q,
+            &qd,
+            self.contact_closed,
+            self.drive_phase,
+        );
+        let p = &self.eom.params;
+        d[..4].copy_from_slice(&qd);
+        d[4..8].copy_from_slice(&f.accelerations);
+        let [w, psid, xd, yd] = qd;
+        let [_, _, x, yy] = q;
+        d[state::MOTOR_WORK] = f.motor_torque_nm * w;
+        if !PLAIN && self.has_load() {
+            d[state::LOAD_WORK] = -f.load_torque_nm * w;
+        }
+        let supports = if PLAIN { None } else { p.supports.as_ref() };
+        d[state::BEARING_DISSIPATION] = match supports {
+            None => p.lateral_damping_n_s_per_m * (xd * xd + yd * yd),
+            Some(s) => s.cxx_n_s_per_m * xd * xd + s.cyy_n_s_per_m * yd * yd,
+        };
+        d[state::TORSIONAL_DISSIPATION] = p.torsional_damping_nm_s_per_rad * psid * psid;
+        d[state::CROSS_COUPLING_WORK] = f.cross_stiffness_n_per_m * (x * yd - yy * xd);
+        // Friction part of the contact force, F_t (Y, -X) / R, and the torque on the disk.
+        d[state::FRICTION_WORK] = if self.contact_closed && p.stator.is_some() {
+            f.contact
+                .friction_power_w(&self.eom.contact_kinematics(&q, &qd))
+        } else {
+            0.0
+        };
+        if let Some(i) = self.slots.contact_dissipation {
+            d[i] = if self.contact_closed {
+                f.contact.damping_dissipation_w()
+            } else {
+                0.0
+            };
+        }
+        if let (false, Some(i)) = (PLAIN, self.slots.fluid_stiffness_work) {
+            d[i] = f.fluid_stiffness_n_per_m * (x * xd + yy * yd);
+        }
     }
 
     /// Sets the contact mode from the state: closed when the deflection reaches the clearance
@@ -318,39 +370,10 @@ impl OdeSystem for RotorSystem {
 
     #[inline]
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
-        let f = self.forces(t, y);
-        let p = &self.eom.params;
-        let (q, qd) = coordinates(y);
-        d[..4].copy_from_slice(&qd);
-        d[4..8].copy_from_slice(&f.accelerations);
-        let [w, psid, xd, yd] = qd;
-        let [_, _, x, yy] = q;
-        d[state::MOTOR_WORK] = f.motor_torque_nm * w;
-        if self.has_load() {
-            d[state::LOAD_WORK] = -f.load_torque_nm * w;
-        }
-        d[state::BEARING_DISSIPATION] = match &p.supports {
-            None => p.lateral_damping_n_s_per_m * (xd * xd + yd * yd),
-            Some(s) => s.cxx_n_s_per_m * xd * xd + s.cyy_n_s_per_m * yd * yd,
-        };
-        d[state::TORSIONAL_DISSIPATION] = p.torsional_damping_nm_s_per_rad * psid * psid;
-        d[state::CROSS_COUPLING_WORK] = f.cross_stiffness_n_per_m * (x * yd - yy * xd);
-        // Friction part of the contact force, F_t (Y, -X) / R, and the torque on the disk.
-        d[state::FRICTION_WORK] = if self.contact_closed && p.stator.is_some() {
-            f.contact
-                .friction_power_w(&self.eom.contact_kinematics(&q, &qd))
+        if self.invariants.plain {
+            self.rhs_sized::<true>(t, y, d);
         } else {
-            0.0
-        };
-        if let Some(i) = self.slots.contact_dissipation {
-            d[i] = if self.contact_closed {
-                f.contact.damping_dissipation_w()
-            } else {
-                0.0
-            };
-        }
-        if let Some(i) = self.slots.fluid_stiffness_work {
-            d[i] = f.fluid_stiffness_n_per_m * (x * xd + yy * yd);
+            self.rhs_sized::<false>(t, y, d);
         }
     }
 
