@@ -30,6 +30,7 @@
 //! possible sign change, found by screening the switching functions on a cheap interpolant with
 //! an error bound. The events found are the same.
 
+pub mod cpu;
 mod dense_grid;
 mod error;
 mod events;

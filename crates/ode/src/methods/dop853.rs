@@ -5,8 +5,10 @@ use super::dop853_tableau::{
 };
 use super::explicit_rk::RkState;
 use super::{all_finite, Controller, StepMethod};
+use crate::cpu::Kernel;
 use crate::norm::for_each_scale;
 use crate::{OdeError, OdeSystem, Options, Stats};
+use std::marker::PhantomData;
 
 const STAGES: usize = 12;
 const STAGES_DENSE: usize = 16;
@@ -212,7 +214,9 @@ fn stages<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
 }
 
 /// A trial step of size `h`; returns Hairer's combined 5th/3rd-order error norm (NaN if
-/// non-finite), robust when the 5th-order estimate is tiny.
+/// non-finite), robust when the 5th-order estimate is tiny. Inlined into its
+/// [`crate::cpu::vectorised`] copies.
+#[inline(always)]
 fn trial<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
     rk: &mut RkState,
     e5: &mut [f64],
@@ -242,6 +246,8 @@ fn trial<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
 }
 
 /// Extra stages 13..15 of the accepted step of size `h` and its dense-output coefficients.
+/// Inlined into its [`crate::cpu::vectorised`] copies.
+#[inline(always)]
 fn build_dense<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
     rk: &mut RkState,
     d: &mut [f64],
@@ -282,6 +288,59 @@ fn build_dense<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
             d[5 * n + i],
             d[6 * n + i],
         ];
+    }
+}
+
+/// [`trial`] compiled for the state's [`Sizes`], as a [`Kernel`].
+struct TrialSized<'a, S: ?Sized>(PhantomData<&'a S>);
+
+impl<'a, S: OdeSystem + ?Sized> Kernel for TrialSized<'a, S> {
+    type Args = (
+        Sizes,
+        &'a mut RkState,
+        &'a mut [f64],
+        &'a mut [f64],
+        &'a S,
+        f64,
+        &'a Options,
+        &'a mut Stats,
+    );
+    type Output = f64;
+    #[inline(always)]
+    fn run((sizes, rk, e5, e3, sys, h, opts, stats): Self::Args) -> f64 {
+        match sizes {
+            Sizes::Jeffcott => trial::<S, 4, 4>(rk, e5, e3, sys, h, opts, stats),
+            Sizes::Rotor13 => trial::<S, 13, 8>(rk, e5, e3, sys, h, opts, stats),
+            Sizes::Rotor14 => trial::<S, 14, 8>(rk, e5, e3, sys, h, opts, stats),
+            Sizes::Rotor15 => trial::<S, 15, 8>(rk, e5, e3, sys, h, opts, stats),
+            Sizes::Any => trial::<S, 0, 0>(rk, e5, e3, sys, h, opts, stats),
+        }
+    }
+}
+
+/// [`build_dense`] compiled for the state's [`Sizes`], as a [`Kernel`].
+struct DenseSized<'a, S: ?Sized>(PhantomData<&'a S>);
+
+impl<'a, S: OdeSystem + ?Sized> Kernel for DenseSized<'a, S> {
+    type Args = (
+        Sizes,
+        &'a mut RkState,
+        &'a mut [f64],
+        &'a mut [[f64; 8]],
+        &'a S,
+        f64,
+        &'a mut Stats,
+    );
+    type Output = ();
+    #[inline(always)]
+    fn run((sizes, rk, d, p, sys, h, stats): Self::Args) {
+        match sizes {
+            Sizes::Jeffcott => build_dense::<S, 4, 4>(rk, d, p, sys, h, stats),
+            Sizes::Rotor13 => build_dense::<S, 13, 8>(rk, d, p, sys, h, stats),
+            Sizes::Rotor14 => build_dense::<S, 14, 8>(rk, d, p, sys, h, stats),
+            Sizes::Rotor15 => build_dense::<S, 15, 8>(rk, d, p, sys, h, stats),
+            Sizes::Any => build_dense::<S, 0, 0>(rk, d, p, sys, h, stats),
+        }
     }
 }
 
@@ -331,13 +390,7 @@ impl StepMethod for Dop853 {
             .rk
             .advance(t_limit, opts, stats, &control, |rk, h, stats| {
                 let sizes = Sizes::of(rk.n, sys);
-                match sizes {
-                    Sizes::Jeffcott => trial::<S, 4, 4>(rk, e5, e3, sys, h, opts, stats),
-                    Sizes::Rotor13 => trial::<S, 13, 8>(rk, e5, e3, sys, h, opts, stats),
-                    Sizes::Rotor14 => trial::<S, 14, 8>(rk, e5, e3, sys, h, opts, stats),
-                    Sizes::Rotor15 => trial::<S, 15, 8>(rk, e5, e3, sys, h, opts, stats),
-                    Sizes::Any => trial::<S, 0, 0>(rk, e5, e3, sys, h, opts, stats),
-                }
+                crate::cpu::vectorised::<TrialSized<S>>((sizes, rk, e5, e3, sys, h, opts, stats))
             })?;
         self.dense_ready = false;
         if self.deferred {
@@ -364,13 +417,8 @@ impl StepMethod for Dop853 {
         }
         let h = self.h_used;
         let (rk, d, p) = (&mut self.rk, &mut self.dense, &mut self.packed);
-        match Sizes::of(rk.n, sys) {
-            Sizes::Jeffcott => build_dense::<S, 4, 4>(rk, d, p, sys, h, stats),
-            Sizes::Rotor13 => build_dense::<S, 13, 8>(rk, d, p, sys, h, stats),
-            Sizes::Rotor14 => build_dense::<S, 14, 8>(rk, d, p, sys, h, stats),
-            Sizes::Rotor15 => build_dense::<S, 15, 8>(rk, d, p, sys, h, stats),
-            Sizes::Any => build_dense::<S, 0, 0>(rk, d, p, sys, h, stats),
-        }
+        let sizes = Sizes::of(rk.n, sys);
+        crate::cpu::vectorised::<DenseSized<S>>((sizes, rk, d, p, sys, h, stats));
         if !self.packed.iter().flatten().all(|x| x.is_finite()) {
             // The accepted end state is finite but the interpolant is not (an extra stage
             // overflowed): give up at the step's start rather than hand out non-finite values.

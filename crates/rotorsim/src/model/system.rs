@@ -363,6 +363,23 @@ impl RotorSystem {
     }
 }
 
+/// The right-hand side as an [`ode::cpu::Kernel`], compiled for AVX2 where the processor has
+/// it (the same arithmetic, so the same bits; fewer instructions).
+struct Rhs<'a>(std::marker::PhantomData<&'a ()>);
+
+impl<'a> ode::cpu::Kernel for Rhs<'a> {
+    type Args = (&'a RotorSystem, f64, &'a [f64], &'a mut [f64]);
+    type Output = ();
+    #[inline(always)]
+    fn run((sys, t, y, d): Self::Args) {
+        if sys.invariants.plain {
+            sys.rhs_sized::<true>(t, y, d);
+        } else {
+            sys.rhs_sized::<false>(t, y, d);
+        }
+    }
+}
+
 impl OdeSystem for RotorSystem {
     fn dimension(&self) -> usize {
         self.slots.len
@@ -370,11 +387,7 @@ impl OdeSystem for RotorSystem {
 
     #[inline]
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
-        if self.invariants.plain {
-            self.rhs_sized::<true>(t, y, d);
-        } else {
-            self.rhs_sized::<false>(t, y, d);
-        }
+        ode::cpu::vectorised::<Rhs>((self, t, y, d));
     }
 
     fn event_count(&self) -> usize {
