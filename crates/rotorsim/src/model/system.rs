@@ -399,15 +399,21 @@ impl OdeSystem for RotorSystem {
         state::MOTOR_WORK
     }
 
+    /// theta only for the Poincare section: without one, no function reads it, and the event
+    /// search interpolates one component fewer at every sample.
     fn switching_reads(&self) -> Option<&[usize]> {
-        Some(&[
+        const WITH_SECTION: [usize; 6] = [
             state::THETA,
             state::X,
             state::Y,
             state::X_DOT,
             state::Y_DOT,
             state::PSI_DOT,
-        ])
+        ];
+        Some(match self.poincare_section_rad {
+            Some(_) => &WITH_SECTION,
+            None => &WITH_SECTION[1..],
+        })
     }
 
     /// By the function's role ([`EventRole::hidden_pairs_matter`]).
@@ -458,8 +464,15 @@ mod tests {
     fn switching_functions_read_only_the_declared_components() {
         let case = Case::from_file(&paper_case("fig9-torsion-stiff-rub").expect("case"), "test")
             .expect("valid");
-        let mut sys = RotorSystem::new(case.eom, 3.0);
-        sys.poincare_section_rad = Some(0.3);
+        for section in [Some(0.3), None] {
+            let mut sys = RotorSystem::new(case.eom.clone(), 3.0);
+            sys.poincare_section_rad = section;
+            reads_are_exact(&sys);
+        }
+    }
+
+    /// Every component a switching function reads is declared, and every declared one is read.
+    fn reads_are_exact(sys: &RotorSystem) {
         let reads = sys.switching_reads().expect("declared").to_vec();
         let y: Vec<f64> = (0..state::LEN).map(|i| 1e-5 * (1.0 + i as f64)).collect();
         let mut g0 = [0.0; 5];
