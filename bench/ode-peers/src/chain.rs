@@ -159,26 +159,43 @@ fn run_diffsol(rtol: f64) -> ChainRun {
     }
 }
 
-/// Median seconds per right-hand-side call on a state of the run's size.
-fn rhs_seconds() -> f64 {
+/// The timing loop of [`rhs_seconds`] as an `ode::cpu` kernel, so that it can run compiled
+/// for AVX2 as `ode` DOP853's stage kernels (into which the right-hand side inlines) run it.
+struct RhsLoop<'a>(std::marker::PhantomData<&'a ()>);
+
+impl<'a> ode::cpu::Kernel for RhsLoop<'a> {
+    type Args = (&'a Chain, &'a [f64], &'a mut [f64], usize);
+    type Output = ();
+    #[inline(always)]
+    fn run((sys, y, d, calls): Self::Args) {
+        for k in 0..calls {
+            sys.eval(black_box(k as f64 * 1e-6), black_box(y), black_box(&mut *d));
+        }
+    }
+}
+
+/// Median seconds per right-hand-side call on a state of the run's size, compiled for the
+/// baseline (`vectorised` false, as the peers run it) or as `ode`'s AVX2 copies do.
+fn rhs_seconds(vectorised: bool) -> f64 {
     let sys = Chain::new();
     let y: Vec<f64> = (0..N).map(|i| 1e-4 * (i as f64 * 0.37).sin()).collect();
     let mut d = vec![0.0; N];
     let calls = 200_000;
     let mut per = Vec::new();
+    ode::cpu::set_vectorised(vectorised);
     for _ in 0..7 {
         let s = Stopwatch::start();
-        for k in 0..calls {
-            sys.eval(black_box(k as f64 * 1e-6), black_box(&y), black_box(&mut d));
-        }
+        ode::cpu::vectorised::<RhsLoop>((&sys, &y, &mut d, calls));
         per.push(s.read().0 / calls as f64);
     }
+    ode::cpu::set_vectorised(true);
     median(per)
 }
 
 /// The solvers compared, in the table's order.
-const SOLVERS: [&str; 6] = [
+const SOLVERS: [&str; 7] = [
     "ode DOP853",
+    "ode DOP853, baseline build",
     "ode DOPRI5",
     "ode Adams PECE",
     "differential-equations DOP853",
@@ -189,10 +206,17 @@ const SOLVERS: [&str; 6] = [
 fn run(solver: usize, rtol: f64) -> ChainRun {
     match solver {
         0 => run_ode(ode::Method::Dop853, rtol),
-        1 => run_ode(ode::Method::Dopri5, rtol),
-        2 => run_ode(ode::Method::AdamsPece, rtol),
-        3 => run_de(false, rtol),
-        4 => run_de(true, rtol),
+        1 => {
+            // Its kernels as the peers' are compiled: the x86-64 baseline, no AVX2 copies.
+            ode::cpu::set_vectorised(false);
+            let r = run_ode(ode::Method::Dop853, rtol);
+            ode::cpu::set_vectorised(true);
+            r
+        }
+        2 => run_ode(ode::Method::Dopri5, rtol),
+        3 => run_ode(ode::Method::AdamsPece, rtol),
+        4 => run_de(false, rtol),
+        5 => run_de(true, rtol),
         _ => run_diffsol(rtol),
     }
 }
@@ -231,10 +255,16 @@ pub fn once(method: &str, rtol: f64) -> Result<(), String> {
 pub fn main(repeats: usize, csv: &Path) {
     let reference = run_ode(ode::Method::Dop853, 1e-13);
     let scale = reference.y.iter().map(|v| v.abs()).fold(0.0, f64::max);
-    let t_rhs = rhs_seconds();
+    let t_rhs = rhs_seconds(false);
+    let t_rhs_avx2 = if ode::cpu::uses_avx2() {
+        rhs_seconds(true)
+    } else {
+        t_rhs
+    };
     println!(
-        "chain of {MASSES} masses ({N} states), 10 s: rhs {:.1} ns CPU per call (median of 7 x 200 000)",
-        t_rhs * 1e9
+        "chain of {MASSES} masses ({N} states), 10 s: rhs {:.1} ns CPU per call (median of 7 x 200 000), {:.1} ns compiled as ode's AVX2 copies run it",
+        t_rhs * 1e9,
+        t_rhs_avx2 * 1e9
     );
     println!("solver, rtol, median CPU ms, median wall ms, accepted steps, rejected, rhs calls, time per step us, overhead per step us, overhead per rhs call ns, final-state error / max |y|");
     let mut rows = Vec::new();
@@ -252,7 +282,13 @@ pub fn main(repeats: usize, csv: &Path) {
         for ((name, t), r) in SOLVERS.iter().zip(&times).zip(last) {
             let Some(r) = r else { return };
             let (total, wall) = medians(t);
-            let overhead = total - r.rhs_calls as f64 * t_rhs;
+            // ode DOP853's own row runs the right-hand side inside its AVX2 copies.
+            let rhs = if *name == "ode DOP853" {
+                t_rhs_avx2
+            } else {
+                t_rhs
+            };
+            let overhead = total - r.rhs_calls as f64 * rhs;
             let err = max_err(&r.y, &reference.y, scale);
             println!(
                 "{name}, {rtol:e}, {:.2}, {:.2}, {}, {}, {}, {:.2}, {:.2}, {:.1}, {err:.1e}",
