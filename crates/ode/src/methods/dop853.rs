@@ -40,6 +40,19 @@ impl Sizes {
     }
 }
 
+/// `$f::<S, N, CP>(args)` with the lengths (N, CP) of `$sizes` (0, 0 for [`Sizes::Any`]).
+macro_rules! by_size {
+    ($sizes:expr, $f:ident::<$s:ty>($($a:expr),*)) => {
+        match $sizes {
+            Sizes::Jeffcott => $f::<$s, 4, 4>($($a),*),
+            Sizes::Rotor13 => $f::<$s, 13, 8>($($a),*),
+            Sizes::Rotor14 => $f::<$s, 14, 8>($($a),*),
+            Sizes::Rotor15 => $f::<$s, 15, 8>($($a),*),
+            Sizes::Any => $f::<$s, 0, 0>($($a),*),
+        }
+    };
+}
+
 /// `known` if it is not 0 (a length fixed at compile time), else `runtime`.
 #[inline(always)]
 fn known_or(known: usize, runtime: usize) -> usize {
@@ -308,13 +321,7 @@ impl<'a, S: OdeSystem + ?Sized> Kernel for TrialSized<'a, S> {
     type Output = f64;
     #[inline(always)]
     fn run((sizes, rk, e5, e3, sys, h, opts, stats): Self::Args) -> f64 {
-        match sizes {
-            Sizes::Jeffcott => trial::<S, 4, 4>(rk, e5, e3, sys, h, opts, stats),
-            Sizes::Rotor13 => trial::<S, 13, 8>(rk, e5, e3, sys, h, opts, stats),
-            Sizes::Rotor14 => trial::<S, 14, 8>(rk, e5, e3, sys, h, opts, stats),
-            Sizes::Rotor15 => trial::<S, 15, 8>(rk, e5, e3, sys, h, opts, stats),
-            Sizes::Any => trial::<S, 0, 0>(rk, e5, e3, sys, h, opts, stats),
-        }
+        by_size!(sizes, trial::<S>(rk, e5, e3, sys, h, opts, stats))
     }
 }
 
@@ -334,13 +341,7 @@ impl<'a, S: OdeSystem + ?Sized> Kernel for DenseSized<'a, S> {
     type Output = ();
     #[inline(always)]
     fn run((sizes, rk, d, p, sys, h, stats): Self::Args) {
-        match sizes {
-            Sizes::Jeffcott => build_dense::<S, 4, 4>(rk, d, p, sys, h, stats),
-            Sizes::Rotor13 => build_dense::<S, 13, 8>(rk, d, p, sys, h, stats),
-            Sizes::Rotor14 => build_dense::<S, 14, 8>(rk, d, p, sys, h, stats),
-            Sizes::Rotor15 => build_dense::<S, 15, 8>(rk, d, p, sys, h, stats),
-            Sizes::Any => build_dense::<S, 0, 0>(rk, d, p, sys, h, stats),
-        }
+        by_size!(sizes, build_dense::<S>(rk, d, p, sys, h, stats))
     }
 }
 
