@@ -149,12 +149,22 @@ fn energy_audit_closes_with_the_stators_energy() {
             e.residual_j,
             e.vibration_scale_j
         );
-        // The test sees the stator: its dissipation is far above the residual.
+        // The audit closes to the roundoff of the energy put in (1e-13 of the motor's work:
+        // some 450 units in the last place of it), and the test sees the stator: its
+        // dissipation is far above that bound, so an audit that left it out would fail.
+        // (Asserting the stator's dissipation against the residual itself, as this test did,
+        // asked the residual to stay within 8 units in the last place of the motor's work:
+        // luck of the rounding, broken by re-rounding the sine.)
+        let floor = 1e-13 * e.motor_work_j.abs();
         assert!(
-            stator.dissipated_j > 1e4 * e.residual_j.abs(),
-            "stator dissipated {} J, residual {} J",
-            stator.dissipated_j,
+            e.residual_j.abs() < floor,
+            "residual {} J, roundoff bound {floor} J",
             e.residual_j
+        );
+        assert!(
+            stator.dissipated_j > 100.0 * floor,
+            "stator dissipated {} J, roundoff bound {floor} J",
+            stator.dissipated_j
         );
         if damped_contact {
             assert!(e.contact_dissipated_j.expect("contact damping") > 0.0);
