@@ -107,3 +107,68 @@ fn paper_case_outputs_are_bit_identical_to_the_recorded_version() {
         differences.join("\n")
     );
 }
+
+/// The bound on re-rounding the solver's arithmetic (issue 21): against the outputs recorded
+/// before any re-rounding (`tests/golden/paper_outputs_before_rerounding.json`, the golden file
+/// as it stood until the sine's Estrin scheme and the determinant's reciprocal), every paper
+/// case keeps its outcome and contact count; the cases without rub keep their headline
+/// summaries and event times (R_max, its time and speed, psi_max, the final speed, the stop
+/// time, the motor's work and the kinetic energy) within 1e-9 relative; the rub cases keep
+/// their first contact's time and speed within 1e-9 relative (their later contacts, like a
+/// tolerance change's, may move). Seen red with fig8 run at rtol 1e-8 (psi_max 2.3e-9 off).
+#[test]
+fn paper_summaries_stay_within_1e_9_of_the_outputs_before_rerounding() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/golden/paper_outputs_before_rerounding.json");
+    let reference: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("reference file"))
+            .expect("reference json");
+    let base = std::env::temp_dir().join(format!("rotorsim-rerounding-{}", std::process::id()));
+    let mut differences = Vec::new();
+    for case in CASES {
+        let now = run_case(case, &base.join(case));
+        let (a, b) = (&reference[case]["summary"], &now["summary"]);
+        for key in ["outcome", "contact_count"] {
+            if a[key] != b[key] {
+                differences.push(format!("{case}: {key} {} -> {}", a[key], b[key]));
+            }
+        }
+        let rub = case.contains("rub");
+        let keys: &[&str] = if rub {
+            &["first_contact_time_s", "first_contact_speed_rpm"]
+        } else {
+            &[
+                "r_max_m",
+                "t_at_r_max_s",
+                "speed_at_r_max_rpm",
+                "psi_max_abs_rad",
+                "final_speed_rpm",
+                "stop_time_s",
+            ]
+        };
+        let mut fields: Vec<(String, &serde_json::Value, &serde_json::Value)> = keys
+            .iter()
+            .map(|k| (k.to_string(), &a[*k], &b[*k]))
+            .collect();
+        if !rub {
+            for k in ["motor_work_j", "kinetic_j"] {
+                fields.push((format!("energy.{k}"), &a["energy"][k], &b["energy"][k]));
+            }
+        }
+        for (key, x, y) in fields {
+            let close = match (x.as_f64(), y.as_f64()) {
+                (Some(x), Some(y)) => (x - y).abs() <= 1e-9 * x.abs(),
+                _ => x == y,
+            };
+            if !close {
+                differences.push(format!("{case}: {key} {x} -> {y}"));
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&base);
+    assert!(
+        differences.is_empty(),
+        "moved beyond 1e-9:\n{}",
+        differences.join("\n")
+    );
+}

@@ -495,9 +495,11 @@ impl EquationsOfMotion {
             (true, true) => {
                 let (s00, s01, s11) = (s_ij(0, 0), s_ij(0, 1), s_ij(1, 1));
                 let (r0, r1) = (r_i(0, b[0]), r_i(1, b[1]));
-                let det = s00 * s11 - s01 * s01;
-                qdd[0] = (s11 * r0 - s01 * r1) / det;
-                qdd[1] = (s00 * r1 - s01 * r0) / det;
+                // The reciprocal depends on the positions only: off the chain from the
+                // velocities to the accelerations, where a division would sit.
+                let inv_det = 1.0 / (s00 * s11 - s01 * s01);
+                qdd[0] = (s11 * r0 - s01 * r1) * inv_det;
+                qdd[1] = (s00 * r1 - s01 * r0) * inv_det;
             }
             (true, false) => qdd[0] = r_i(0, b[0]) / s_ij(0, 0),
             (false, true) => qdd[1] = (r_i(1, b[1] - m[1][0] * qdd[0])) / s_ij(1, 1),

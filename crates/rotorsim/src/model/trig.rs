@@ -49,8 +49,13 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     let k = round_half_away(x * std::f64::consts::FRAC_2_PI);
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_2T;
     let z = r * r;
-    let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-    let c = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    // Estrin's scheme: three independent pairs, half the dependent chain of Horner's rule.
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let ps = (S1 + z * S2) + z2 * (S3 + z * S4) + z4 * (S5 + z * S6);
+    let pc = (C1 + z * C2) + z2 * (C3 + z * C4) + z4 * (C5 + z * C6);
+    let s = r + r * z * ps;
+    let c = 1.0 - 0.5 * z + z2 * pc;
     match (k as i64) & 3 {
         0 => (s, c),
         1 => (c, -s),
