@@ -2,7 +2,8 @@
 //!
 //! Cody-Waite reduction by pi/2 in three parts (exact products for |k| < 2^20, that is
 //! |x| < 1.6e6 rad) and the minimax polynomials of fdlibm's sine and cosine kernels on
-//! [-pi/4, pi/4]. Beyond that range it falls back to the standard library. A test bounds the
+//! [-pi/4, pi/4], evaluated by Estrin's scheme (a shorter dependent chain than Horner's rule,
+//! which the right-hand side's latency waits on). Beyond that range it falls back to the standard library. A test bounds the
 //! difference from `f64::sin_cos` at a few units in the last place.
 
 /// pi/2 split: the first two parts carry 33 significant bits each.
