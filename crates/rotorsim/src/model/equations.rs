@@ -127,8 +127,15 @@ impl EquationsOfMotion {
 
     /// Mass matrix M(q) of eq (11)-(17) (or its exact-rotation counterpart), symmetric.
     pub fn mass_matrix(&self, theta: f64, psi: f64) -> [[f64; 4]; 4] {
+        self.mass_matrix_of(&self.invariants(), theta, psi)
+    }
+
+    /// [`Self::mass_matrix`] with the invariants formed once by the caller (`inv` must be
+    /// `self.invariants()`).
+    #[inline]
+    pub(crate) fn mass_matrix_of(&self, inv: &Invariants, theta: f64, psi: f64) -> [[f64; 4]; 4] {
         let sc = super::trig::sin_cos(self.unbalance_angle(theta, psi));
-        self.mass_matrix_with(&self.invariants(), psi, sc)
+        self.mass_matrix_with(inv, psi, sc)
     }
 
     /// The angle whose sine and cosine place the unbalance: theta for the paper's

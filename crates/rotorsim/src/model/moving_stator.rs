@@ -201,7 +201,7 @@ impl MovingStatorSystem {
     /// for a prescribed rotation, M_theta . dq'' - T_F.
     fn contact_response(&self, y: &[f64], c: &ContactForce) -> ([f64; 4], f64) {
         let eom = &self.inner.eom;
-        let m = eom.mass_matrix(y[state::THETA], y[state::PSI]);
+        let m = self.inner.mass_matrix(y);
         let free = eom.active_dofs();
         let df = [c.friction_torque_nm, c.friction_torque_nm, c.fx_n, c.fy_n];
         let mut idx = [0usize; 4];

@@ -200,6 +200,13 @@ impl RotorSystem {
             .evaluate_with(inv, t, &q, &qd, self.contact_closed, self.drive_phase)
     }
 
+    /// The mass matrix at state `y`, from the invariants formed at construction.
+    #[inline]
+    pub(crate) fn mass_matrix(&self, y: &[f64]) -> [[f64; 4]; 4] {
+        self.eom
+            .mass_matrix_of(&self.invariants, y[state::THETA], y[state::PSI])
+    }
+
     /// The right-hand side with `PLAIN` = `self.invariants.plain` known at compile time.
     #[inline(always)]
     fn rhs_sized<const PLAIN: bool>(&self, t: f64, y: &[f64], d: &mut [f64]) {
