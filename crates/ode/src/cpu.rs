@@ -56,6 +56,14 @@ pub fn vectorised<K: Kernel>(args: K::Args) -> K::Output {
             return unsafe { with_avx2::<K>(args) };
         }
     }
+    baseline::<K>(args)
+}
+
+/// `K::run(args)` as built, out of line: a caller that inlines [`vectorised`] (a right-hand
+/// side called from a stage kernel) then holds a test and two calls, not a second copy of the
+/// kernel.
+#[inline(never)]
+fn baseline<K: Kernel>(args: K::Args) -> K::Output {
     K::run(args)
 }
 

@@ -76,3 +76,40 @@ fn stop_time_inside_the_open_step_is_refused() {
         "t_stop {t_stop} inside the open step gave {r:?}"
     );
 }
+
+/// y' = -y, whose right-hand side is NaN at t = 0.05 only: with DOP853 at the fixed step 0.5
+/// from t = 0, only the first extra dense-output stage (c = 0.1) samples that time, so the
+/// step itself is finite and its interpolant is not.
+struct NanInTheInterpolant;
+
+impl OdeSystem for NanInTheInterpolant {
+    fn dimension(&self) -> usize {
+        1
+    }
+    // That stage's time, to the bit.
+    #[allow(clippy::float_cmp)]
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        d[0] = if t == 0.1 * 0.5 { f64::NAN } else { -y[0] };
+    }
+}
+
+/// A non-finite interpolant is an error at the step's start, not dense output with NaN in it
+/// (seen passing the NaN through with the check on the coefficients left out).
+#[test]
+#[allow(clippy::float_cmp)] // the start time and state, exactly
+fn a_non_finite_interpolant_stops_at_the_steps_start() {
+    let opts = Options {
+        fixed_step: Some(0.5),
+        ..Options::default()
+    };
+    let mut integ =
+        Integrator::new(&NanInTheInterpolant, Method::Dop853, opts, 0.0, &[1.0]).expect("starts");
+    match integ.step(&NanInTheInterpolant, 2.0) {
+        Err(ode::OdeError::NonFiniteState { time, state }) => {
+            assert_eq!(time, 0.0);
+            assert_eq!(state, vec![1.0]);
+        }
+        other => panic!("expected a non-finite state at t = 0, got {other:?}"),
+    }
+    assert_eq!(integ.t(), 0.0);
+}

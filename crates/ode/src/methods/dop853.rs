@@ -259,7 +259,8 @@ fn trial<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
 }
 
 /// Extra stages 13..15 of the accepted step of size `h` and its dense-output coefficients.
-/// Inlined into its [`crate::cpu::vectorised`] copies.
+/// Returns whether the coefficients are finite (y0, the accepted step's start, is). Inlined
+/// into its [`crate::cpu::vectorised`] copies.
 #[inline(always)]
 fn build_dense<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
     rk: &mut RkState,
@@ -268,7 +269,7 @@ fn build_dense<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
     sys: &S,
     h: f64,
     stats: &mut Stats,
-) {
+) -> bool {
     let n = known_or(N, rk.n);
     let coupled = known_or(CP, sys.coupled_dimension().min(n));
     let (d, packed) = (&mut d[..7 * n], &mut packed[..n]);
@@ -302,6 +303,7 @@ fn build_dense<S: OdeSystem + ?Sized, const N: usize, const CP: usize>(
             d[6 * n + i],
         ];
     }
+    all_finite(d)
 }
 
 /// [`trial`] compiled for the state's [`Sizes`], as a [`Kernel`].
@@ -338,9 +340,9 @@ impl<'a, S: OdeSystem + ?Sized> Kernel for DenseSized<'a, S> {
         f64,
         &'a mut Stats,
     );
-    type Output = ();
+    type Output = bool;
     #[inline(always)]
-    fn run((sizes, rk, d, p, sys, h, stats): Self::Args) {
+    fn run((sizes, rk, d, p, sys, h, stats): Self::Args) -> bool {
         by_size!(sizes, build_dense::<S>(rk, d, p, sys, h, stats))
     }
 }
@@ -419,8 +421,7 @@ impl StepMethod for Dop853 {
         let h = self.h_used;
         let (rk, d, p) = (&mut self.rk, &mut self.dense, &mut self.packed);
         let sizes = Sizes::of(rk.n, sys);
-        crate::cpu::vectorised::<DenseSized<S>>((sizes, rk, d, p, sys, h, stats));
-        if !self.packed.iter().flatten().all(|x| x.is_finite()) {
+        if !crate::cpu::vectorised::<DenseSized<S>>((sizes, rk, d, p, sys, h, stats)) {
             // The accepted end state is finite but the interpolant is not (an extra stage
             // overflowed): give up at the step's start rather than hand out non-finite values.
             let state = self.rk.y0.clone();

@@ -392,7 +392,8 @@ impl OdeSystem for RotorSystem {
         self.slots.len
     }
 
-    #[inline]
+    /// Inlined into the stage kernels, which then call the AVX2 (or baseline) copy directly.
+    #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
         ode::cpu::vectorised::<Rhs>((self, t, y, d));
     }
