@@ -220,28 +220,35 @@ impl RotorSystem {
             self.drive_phase,
         );
         let p = &self.eom.params;
-        d[..4].copy_from_slice(&qd);
-        d[4..8].copy_from_slice(&f.accelerations);
         let [w, psid, xd, yd] = qd;
         let [_, _, x, yy] = q;
-        d[state::MOTOR_WORK] = f.motor_torque_nm * w;
+        {
+            // The 13 components every configuration has, checked once: the constant indices
+            // below then need no check of their own.
+            let base: &mut [f64; state::LEN] = d
+                .first_chunk_mut()
+                .expect("the state has the 13 base components");
+            base[..4].copy_from_slice(&qd);
+            base[4..8].copy_from_slice(&f.accelerations);
+            base[state::MOTOR_WORK] = f.motor_torque_nm * w;
+            let supports = if PLAIN { None } else { p.supports.as_ref() };
+            base[state::BEARING_DISSIPATION] = match supports {
+                None => p.lateral_damping_n_s_per_m * (xd * xd + yd * yd),
+                Some(s) => s.cxx_n_s_per_m * xd * xd + s.cyy_n_s_per_m * yd * yd,
+            };
+            base[state::TORSIONAL_DISSIPATION] = p.torsional_damping_nm_s_per_rad * psid * psid;
+            base[state::CROSS_COUPLING_WORK] = f.cross_stiffness_n_per_m * (x * yd - yy * xd);
+            // Friction part of the contact force, F_t (Y, -X) / R, and the torque on the disk.
+            base[state::FRICTION_WORK] = if self.contact_closed && p.stator.is_some() {
+                f.contact
+                    .friction_power_w(&self.eom.contact_kinematics(&q, &qd))
+            } else {
+                0.0
+            };
+        }
         if !PLAIN && self.has_load() {
             d[state::LOAD_WORK] = -f.load_torque_nm * w;
         }
-        let supports = if PLAIN { None } else { p.supports.as_ref() };
-        d[state::BEARING_DISSIPATION] = match supports {
-            None => p.lateral_damping_n_s_per_m * (xd * xd + yd * yd),
-            Some(s) => s.cxx_n_s_per_m * xd * xd + s.cyy_n_s_per_m * yd * yd,
-        };
-        d[state::TORSIONAL_DISSIPATION] = p.torsional_damping_nm_s_per_rad * psid * psid;
-        d[state::CROSS_COUPLING_WORK] = f.cross_stiffness_n_per_m * (x * yd - yy * xd);
-        // Friction part of the contact force, F_t (Y, -X) / R, and the torque on the disk.
-        d[state::FRICTION_WORK] = if self.contact_closed && p.stator.is_some() {
-            f.contact
-                .friction_power_w(&self.eom.contact_kinematics(&q, &qd))
-        } else {
-            0.0
-        };
         if let Some(i) = self.slots.contact_dissipation {
             d[i] = if self.contact_closed {
                 f.contact.damping_dissipation_w()
