@@ -25,20 +25,14 @@ const C4: f64 = -2.7557314351390663e-07;
 const C5: f64 = 2.087572321298175e-09;
 const C6: f64 = -1.1359647557788195e-11;
 
-/// `v.round()` (nearest integer, ties away from zero) for |v| < 2^51 without the library call
-/// (the baseline x86-64 target has no rounding instruction): adding and subtracting 1.5 * 2^52
-/// rounds to the nearest integer with ties to even, exactly; the ties themselves, where the
-/// two rules differ, go to the library.
+/// `v` rounded to the nearest integer, ties to even, for |v| < 2^51 without the library call
+/// (the baseline x86-64 target has no rounding instruction): adding and subtracting
+/// 1.5 * 2^52 rounds exactly so. Which way a tie goes does not matter to the reduction below
+/// (the remainder is then +-pi/4, inside the polynomials' range either way).
 #[inline(always)]
-fn round_half_away(v: f64) -> f64 {
+fn round_ties_even(v: f64) -> f64 {
     const SHIFT: f64 = 6_755_399_441_055_744.0;
-    let r = (v + SHIFT) - SHIFT;
-    // r - v is exact, and never more than 0.5 away: at 0.5 it is a tie.
-    if (r - v).abs() >= 0.5 {
-        v.round()
-    } else {
-        r
-    }
+    (v + SHIFT) - SHIFT
 }
 
 /// (sin x, cos x).
@@ -47,7 +41,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= 1.6e6 {
         return x.sin_cos();
     }
-    let k = round_half_away(x * std::f64::consts::FRAC_2_PI);
+    let k = round_ties_even(x * std::f64::consts::FRAC_2_PI);
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_2T;
     let z = r * r;
     // Estrin's scheme: three independent pairs, half the dependent chain of Horner's rule.
@@ -67,17 +61,19 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
-    /// The shift rounding agrees with `f64::round` everywhere the sine uses it, the ties and
-    /// the negative side included (seen red with the ties left to the shift, ties to even).
+    /// The shift rounding is the standard library's rounding with ties to even, the ties and
+    /// the negative side included (seen red with the shift constant 2^52, which rounds the
+    /// negative side wrongly).
     #[test]
-    fn shift_rounding_is_the_standard_rounding() {
+    fn shift_rounding_is_rounding_with_ties_to_even() {
         let mut v: Vec<f64> = vec![0.5, 1.5, 2.5, -0.5, -2.5, 1e6 + 0.5, 0.49999999999999994];
         v.extend((0..20_000).map(|i| (i as f64 - 10_000.0) * 0.25 + 1e-3 * (i % 7) as f64));
         for x in v {
-            let got = super::round_half_away(x);
+            let got = super::round_ties_even(x);
             // Equal, or both zero (the shift gives +0 where the library gives -0).
-            let same = got.to_bits() == x.round().to_bits() || got.abs() + x.round().abs() < 0.5;
-            assert!(same, "{x}: {got} against {}", x.round());
+            let want = x.round_ties_even();
+            let same = got.to_bits() == want.to_bits() || got.abs() + want.abs() < 0.5;
+            assert!(same, "{x}: {got} against {want}");
         }
     }
 
