@@ -360,6 +360,9 @@ impl Integrator {
         }
         let (gs, bounds) = (&self.sample_g[..count * ne], &self.screen_gap[..count * ne]);
         for i in 0..ne {
+            if sys.switching_is_constant(i) {
+                continue;
+            }
             let hidden = sys.search_hidden_crossings(i);
             let g = |k: usize| gs[k * ne + i];
             // The exact samples (start, end) count as they are; the others may move by their
@@ -439,7 +442,7 @@ impl Integrator {
             }
         }
         let mut best: Option<Event> = None;
-        for i in 0..ne {
+        for i in (0..ne).filter(|&i| !sys.switching_is_constant(i)) {
             if let Some(event) = self.first_root(sys, i, tol, best.map(|b| b.t)) {
                 if best.is_none_or(|b| event.t < b.t) {
                     best = Some(event);

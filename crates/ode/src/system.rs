@@ -42,6 +42,13 @@ pub trait OdeSystem {
         None
     }
 
+    /// Whether switching function `index` is one constant of one sign, whatever the state
+    /// (default: no): a function a configuration leaves unused, say. The event search then
+    /// skips it, where it would otherwise sample it and find no sign change.
+    fn switching_is_constant(&self, _index: usize) -> bool {
+        false
+    }
+
     /// Whether to search between samples for a pair of sign changes of `g_index` that leaves
     /// no trace at the samples (default: yes). Switching functions whose hidden pairs do not
     /// matter can opt out to save the golden-section searches.

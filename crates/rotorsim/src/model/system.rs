@@ -431,6 +431,18 @@ impl OdeSystem for RotorSystem {
         })
     }
 
+    /// Without a stator the contact and runaway functions are -1 throughout, and so is the
+    /// section's without a section angle ([`OdeSystem::switching`] below).
+    fn switching_is_constant(&self, index: usize) -> bool {
+        match SwitchingFunction::from_index(index) {
+            Some(SwitchingFunction::Contact | SwitchingFunction::Runaway) => {
+                self.eom.params.stator.is_none()
+            }
+            Some(SwitchingFunction::PoincareSection) => self.poincare_section_rad.is_none(),
+            _ => false,
+        }
+    }
+
     /// By the function's role ([`EventRole::hidden_pairs_matter`]).
     fn search_hidden_crossings(&self, index: usize) -> bool {
         crate::interface::Model::event_role(self, index).hidden_pairs_matter()
@@ -483,6 +495,51 @@ mod tests {
             let mut sys = RotorSystem::new(case.eom.clone(), 3.0);
             sys.poincare_section_rad = section;
             reads_are_exact(&sys);
+        }
+    }
+
+    /// The functions declared constant are the unused ones, and keep one value of one sign
+    /// at any state (seen red with the section declared constant while an angle is set).
+    #[test]
+    fn switching_functions_declared_constant_are_constant() {
+        let cases = [
+            ("fig8-torsion-stiff", None, vec![0, 3, 4]),
+            ("fig8-torsion-stiff", Some(0.3), vec![0, 3]),
+            ("fig9-torsion-stiff-rub", None, vec![4]),
+            ("fig9-torsion-stiff-rub", Some(0.3), vec![]),
+        ];
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut uniform = |lo: f64, hi: f64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            lo + (hi - lo) * ((state >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        for (name, section, expected) in cases {
+            let case = Case::from_file(&paper_case(name).expect("case"), "test").expect("valid");
+            let mut sys = RotorSystem::new(case.eom.clone(), 3.0);
+            sys.poincare_section_rad = section;
+            let constant: Vec<usize> = (0..5).filter(|&i| sys.switching_is_constant(i)).collect();
+            assert_eq!(constant, expected, "{name}, section {section:?}");
+            let mut g0 = [0.0; 5];
+            sys.switching(0.0, &[0.0; state::LEN], &mut g0);
+            for _ in 0..500 {
+                let y: Vec<f64> = (0..state::LEN).map(|_| uniform(-2e-3, 2e-3)).collect();
+                let y: Vec<f64> = y
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| if i == state::THETA { 1e6 * v } else { *v })
+                    .collect();
+                let mut g = [0.0; 5];
+                sys.switching(uniform(0.0, 20.0), &y, &mut g);
+                for &i in &constant {
+                    assert!(
+                        same_bits(&g[i..=i], &g0[i..=i]) && g[i] != 0.0,
+                        "{name}: g{i} = {}",
+                        g[i]
+                    );
+                }
+            }
         }
     }
 
