@@ -450,6 +450,9 @@ impl OdeSystem for RotorSystem {
 
     #[inline]
     fn switching(&self, _t: f64, y: &[f64], g: &mut [f64]) {
+        // The coordinates and velocities, and the five functions, each checked once.
+        let y: &[f64; 8] = y.first_chunk().expect("the state has its coordinates");
+        let g: &mut [f64; 5] = g.first_chunk_mut().expect("five switching functions");
         let (contact, runaway) = match &self.eom.params.stator {
             Some(s) if s.centre_offset_m.is_none() && s.contact_damping == ContactDamping::None => {
                 // The radius only where a function reads it (a square root in every sample).
