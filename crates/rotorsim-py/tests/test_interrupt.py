@@ -13,6 +13,16 @@ import rotorsim
 LONG = {"solver.end_time_s": 86400.0, "solver.output_step_s": 1.0}
 
 
+@pytest.fixture(autouse=True)
+def python_handles_sigint():
+    """Python's own SIGINT handler for the test. A process started with SIGINT ignored (a
+    shell's background job: `cmd &` without job control) keeps it ignored, and Python then
+    installs no handler, so the signal below would do nothing."""
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, before)
+
+
 def send_sigint_after(seconds):
     timer = threading.Timer(seconds, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
