@@ -335,11 +335,13 @@ fn steady_bifurcation_and_waterfall_end_cleanly_on_sigint_and_sigterm() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// CPU time (user + system, s) used so far by process `pid`, from /proc; None once it is gone.
+/// User CPU time (s) used so far by process `pid`, from /proc; None once it is gone. The
+/// system time is left out: writing the outputs costs the same run 0.2 to 1.3 s of it from
+/// one run to the next, more than the margin below.
 fn cpu_s(pid: u32) -> Option<f64> {
     let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
     let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
-    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()?;
     Some(ticks / 100.0) // USER_HZ, 100 on Linux
 }
 
@@ -354,13 +356,15 @@ fn steady_lyapunov_ends_at_once_on_sigint_while_the_exponent_is_integrated() {
         "--discard-revs",
         "1",
         "--revs",
-        "10000",
+        "20000",
         "-o",
         d,
     ];
     // The CPU time of the same run without the exponent, outputs included (CPU time, not wall
     // time, so that other tests running alongside do not shift it). Once the run with
-    // --lyapunov has used more, it is integrating the exponent (about as long again).
+    // --lyapunov has used more, it is integrating the exponent (about as long again: 2 s of
+    // user time at 20 000 revolutions, well beyond the 0.3 s margin; at 10 000 the run once
+    // ended inside that margin, before the signal).
     let mut child = bin()
         .args(plain)
         .stdout(Stdio::null())
