@@ -553,13 +553,8 @@ mod tests {
         let eom = case.eom;
         let inv = eom.invariants();
         assert!(inv.plain, "fig9 uses none of the optional forces");
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut uniform = |lo: f64, hi: f64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            lo + (hi - lo) * ((state >> 11) as f64 / (1u64 << 53) as f64)
-        };
+        let mut random = crate::model::test_random::Xorshift::new(0x9e37_79b9_7f4a_7c15u64);
+        let mut uniform = |lo: f64, hi: f64| random.uniform(lo, hi);
         for i in 0..2000 {
             let q = [
                 uniform(-50.0, 50.0),

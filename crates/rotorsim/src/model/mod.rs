@@ -14,6 +14,8 @@ mod parameters;
 mod rotor_model;
 mod rub;
 mod system;
+#[cfg(test)]
+mod test_random;
 pub(crate) mod trig;
 
 pub use bearing::CrossCoupling;

@@ -511,13 +511,8 @@ mod tests {
             ("fig9-torsion-stiff-rub", None, vec![4]),
             ("fig9-torsion-stiff-rub", Some(0.3), vec![]),
         ];
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut uniform = |lo: f64, hi: f64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            lo + (hi - lo) * ((state >> 11) as f64 / (1u64 << 53) as f64)
-        };
+        let mut random = crate::model::test_random::Xorshift::new(0x2545_f491_4f6c_dd1du64);
+        let mut uniform = |lo: f64, hi: f64| random.uniform(lo, hi);
         for (name, section, expected) in cases {
             let case = Case::from_file(&paper_case(name).expect("case"), "test").expect("valid");
             let mut sys = RotorSystem::new(case.eom.clone(), 3.0);

@@ -79,13 +79,11 @@ mod tests {
 
     #[test]
     fn agrees_with_the_standard_library_to_a_few_ulp() {
-        let mut state = 0x1234_5678_9abc_def1u64;
+        let mut random = crate::model::test_random::Xorshift::new(0x1234_5678_9abc_def1);
         let mut worst: f64 = 0.0;
         for i in 0..2_000_000u64 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let state = random.next_u64();
+            let u = crate::model::test_random::Xorshift::unit(state);
             // Angles up to a 1000 s run at 10 000 rpm, denser near zero and near k pi/2.
             let x = match i % 3 {
                 0 => (u - 0.5) * 2.0e6,
