@@ -119,13 +119,10 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
     if let Err(code) = checks {
         return Ok(code);
     }
-    if a.steps < 2 {
-        eprintln!(
-            "error: --from {} --to {} --steps {}: need finite bounds and at least 2 steps",
-            a.from, a.to, a.steps
-        );
-        return Ok(ExitCode::from(2));
-    }
+    let steps = match crate::args::count_flag("--steps", a.steps, 2, 1_000_000) {
+        Ok(s) => s,
+        Err(code) => return Ok(code),
+    };
     let param = match a.param {
         SweepParam::Speed => SweepParameter::Speed,
         SweepParam::Clearance => SweepParameter::Clearance,
@@ -163,8 +160,8 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         }
     }
     let interrupt = interrupt_flag();
-    let values: Vec<f64> = (0..a.steps)
-        .map(|i| a.from + (a.to - a.from) * i as f64 / (a.steps - 1) as f64)
+    let values: Vec<f64> = (0..steps)
+        .map(|i| a.from + (a.to - a.from) * i as f64 / (steps - 1) as f64)
         .collect();
     let opts = rotorsim::analysis::steady::SteadyOptions {
         speed_rpm: speed,

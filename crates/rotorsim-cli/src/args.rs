@@ -61,6 +61,16 @@ pub(crate) fn bad_input(msg: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(2)
 }
 
+/// A count flag (`flag` as the user writes it) within `lo..=hi`, or the exit status of its
+/// refusal, naming the flag, the value and the range. Count flags take any integer, negative
+/// ones included, so that the refusal comes from here and not from the flag parser.
+pub(crate) fn count_flag(flag: &str, value: i64, lo: usize, hi: usize) -> Result<usize, ExitCode> {
+    match usize::try_from(value) {
+        Ok(v) if (lo..=hi).contains(&v) => Ok(v),
+        _ => Err(bad_input(format!("{flag} = {value}: must be {lo} to {hi}"))),
+    }
+}
+
 #[derive(clap::Args)]
 pub(crate) struct SteadyArgs {
     #[command(flatten)]
@@ -96,8 +106,8 @@ pub(crate) struct BifurcationArgs {
     #[arg(long, alias = "to-rpm", allow_negative_numbers = true)]
     pub(crate) to: f64,
     /// Number of values.
-    #[arg(long, default_value_t = 50)]
-    pub(crate) steps: usize,
+    #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
+    pub(crate) steps: i64,
     /// Rotor speed for clearance and friction sweeps (rpm).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) speed_rpm: Option<f64>,

@@ -27,11 +27,11 @@ pub(crate) struct ModesArgs {
     #[command(flatten)]
     pub(crate) case: FeCaseArgs,
     /// Rotor speed (rpm).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub(crate) speed_rpm: f64,
     /// Modes to plot (the lowest).
-    #[arg(long, default_value_t = 6)]
-    pub(crate) plot_modes: usize,
+    #[arg(long, default_value_t = 6, allow_negative_numbers = true)]
+    pub(crate) plot_modes: i64,
 }
 
 /// Loads and validates a finite-element case.
@@ -54,6 +54,10 @@ pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
             args.speed_rpm
         )));
     }
+    let plot_modes = match crate::args::count_flag("--plot-modes", args.plot_modes, 0, 1000) {
+        Ok(n) => n,
+        Err(code) => return Ok(code),
+    };
     let case = match load_fe(&args.case.case, &args.case.sets) {
         Ok(c) => c,
         Err(e) => return Ok(bad_input(e)),
@@ -76,7 +80,7 @@ pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
         &serde_json::to_string_pretty(&json)?,
     )?;
     write_atomic(&dir.join("modes.csv"), &modes_csv(&res))?;
-    for (k, m) in res.modes.iter().take(args.plot_modes).enumerate() {
+    for (k, m) in res.modes.iter().take(plot_modes).enumerate() {
         plot_mode(&dir, k, m)?;
     }
     outln!(

@@ -23,8 +23,8 @@ pub(crate) struct CampbellArgs {
     #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
     pub(crate) steps: i64,
     /// Modes to track (the lowest at 0 rpm).
-    #[arg(long, default_value_t = 8)]
-    pub(crate) modes: usize,
+    #[arg(long, default_value_t = 8, allow_negative_numbers = true)]
+    pub(crate) modes: i64,
     /// Solve every mode densely at each speed (default: densely up to 100 DOFs, otherwise
     /// the lowest 2 x --modes modes by shift-invert Arnoldi, full order).
     #[arg(long, conflicts_with = "modal_basis")]
@@ -33,6 +33,10 @@ pub(crate) struct CampbellArgs {
     /// docs/linear-speed.md gives its accuracy).
     #[arg(long, value_name = "N")]
     pub(crate) modal_basis: Option<i64>,
+    /// Take the least stable real part and the onset over the tracked spectrum only
+    /// (default: over every mode of the full model, by a dense eigenvalue solve per speed).
+    #[arg(long)]
+    pub(crate) stability_over_spectrum: bool,
 }
 
 #[derive(clap::Args)]
@@ -58,8 +62,8 @@ pub(crate) struct CriticalArgs {
     #[command(flatten)]
     pub(crate) case: CaseArgs,
     /// Critical speeds per stiffness.
-    #[arg(long, default_value_t = 4)]
-    pub(crate) count: usize,
+    #[arg(long, default_value_t = 4, allow_negative_numbers = true)]
+    pub(crate) count: i64,
 }
 
 enum Loaded {
@@ -124,8 +128,11 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
         Err(e) => return bad(e),
     };
     let mut opts = linear::CampbellOptions::up_to(rpm_to_rad_s(args.to_rpm), args.steps as usize);
-    opts.modes = args.modes.max(1);
     let dofs = loaded.rotor().dofs();
+    opts.modes = match crate::args::count_flag("--modes", args.modes, 1, dofs) {
+        Ok(n) => n,
+        Err(code) => return Ok(code),
+    };
     match args.modal_basis {
         Some(n) if n < 1 || n as usize > dofs => {
             return bad(format!(
@@ -136,6 +143,7 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
         None if args.all_modes => opts.spectrum = linear::Spectrum::All,
         None => {}
     }
+    opts.stability_over_every_mode = !args.stability_over_spectrum;
     let t0 = std::time::Instant::now();
     let res = linear::campbell(loaded.rotor(), &opts)?;
     let wall = t0.elapsed().as_secs_f64();
@@ -164,13 +172,23 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     outln!(
         "modes     {}",
         match res.spectrum {
-            linear::Spectrum::Lowest(n) => format!(
-                "the lowest {n} at each speed (shift-invert Arnoldi, full order); threshold over them"
-            ),
-            linear::Spectrum::ModalBasis(n) => format!(
-                "all of the model reduced to its {n} lowest undamped modes at rest"
-            ),
+            linear::Spectrum::Lowest(n) =>
+                format!("the lowest {n} at each speed (shift-invert Arnoldi, full order)"),
+            linear::Spectrum::ModalBasis(n) =>
+                format!("all of the model reduced to its {n} lowest undamped modes at rest"),
             _ => "all, dense".into(),
+        }
+    );
+    let count = |b: linear::StabilityBasis| res.stability_basis.iter().filter(|&&x| x == b).count();
+    outln!(
+        "stability {}",
+        match res.stability_over_every_mode {
+            true => format!(
+                "every mode of the full model: solved at {} speeds, proved stable at {} (K and C symmetric semi-definite: no mode can grow)",
+                count(linear::StabilityBasis::EveryModeSolved),
+                count(linear::StabilityBasis::Dissipative)
+            ),
+            false => "over the tracked spectrum only (--stability-over-spectrum)".into(),
         }
     );
     for c in &res.critical_speeds {
@@ -349,6 +367,7 @@ pub(crate) fn unbalance_response(args: UnbalanceArgs) -> anyhow::Result<ExitCode
         speeds_rad_s: (1..=steps).map(|i| to * i as f64 / steps as f64).collect(),
         probes,
         operating_rad_s: operating.map(|(a, b)| (rpm_to_rad_s(a), rpm_to_rad_s(b))),
+        stability_speeds: linear::STABILITY_SPEEDS,
     };
     let res = linear::unbalance_response(rotor, &opts)?;
     let dir = out_dir(&args.case, &name, "unbalance")?;
@@ -404,10 +423,14 @@ pub(crate) fn unbalance_response(args: UnbalanceArgs) -> anyhow::Result<ExitCode
         .probes
         .iter()
         .flat_map(|p| p.peaks.iter().map(|k| k.speed_rpm))
+        .chain(res.onset_of_instability_rpm)
         .collect();
+    let onset_note = res.onset_of_instability_rpm.map_or(String::new(), |r| {
+        format!("; onset of instability {r:.0} rpm marked, the response beyond it is not steady")
+    });
     render_line_chart(
         &LineChart {
-            title: format!("{name}: unbalance response (peaks marked)"),
+            title: format!("{name}: unbalance response (peaks marked{onset_note})"),
             x_label: "speed (rpm)".into(),
             y_label: "amplitude (µm)".into(),
             series: amp,
@@ -466,6 +489,15 @@ pub(crate) fn unbalance_response(args: UnbalanceArgs) -> anyhow::Result<ExitCode
     );
     for p in &res.probes {
         for pk in &p.peaks {
+            if pk.beyond_onset {
+                outln!(
+                    "node {:3}  peak {:10.2} rpm  {:.4e} m  beyond the onset of instability: no AF or margin (the rotor is unstable there)",
+                    p.station,
+                    pk.speed_rpm,
+                    pk.amplitude_m,
+                );
+                continue;
+            }
             outln!(
                 "node {:3}  peak {:10.2} rpm  {:.4e} m  AF {}  margin {} (required {})",
                 p.station,
@@ -480,6 +512,16 @@ pub(crate) fn unbalance_response(args: UnbalanceArgs) -> anyhow::Result<ExitCode
             );
         }
     }
+    match (&res.stability, res.onset_of_instability_rpm) {
+        (Some(s), _) if s.unstable_at_first_speed => {
+            outln!("stability unstable from the first speed on (every mode checked)")
+        }
+        (Some(_), Some(r)) => {
+            outln!("stability onset of instability {r:.2} rpm (every mode checked)")
+        }
+        (Some(_), None) => outln!("stability stable over the range (every mode checked)"),
+        (None, _) => {}
+    }
     outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }
@@ -492,8 +534,12 @@ pub(crate) fn critical_speeds(args: CriticalArgs) -> anyhow::Result<ExitCode> {
     let Loaded::Fe(rotor) = loaded else {
         return bad(format!("{name}: the critical speed map needs a finite-element rotor (its bearings are swept); the 4-DOF rotor's critical speed is in `rotorsim campbell`"));
     };
+    let count = match crate::args::count_flag("--count", args.count, 1, 1000) {
+        Ok(n) => n,
+        Err(code) => return Ok(code),
+    };
     let opts = linear::MapOptions {
-        count: args.count.max(1),
+        count,
         ..linear::MapOptions::default()
     };
     let map = linear::critical_speed_map(&rotor, &opts)?;

@@ -59,6 +59,7 @@ fn steady_orbit_error_with(
             speeds_rad_s: vec![w],
             probes: nodes.to_vec(),
             operating_rad_s: None,
+            stability_speeds: 0,
         },
     )
     .expect("linear response");

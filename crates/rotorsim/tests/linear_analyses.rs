@@ -6,7 +6,7 @@ use rotorsim::case::{paper_case, Case};
 use rotorsim::fe::{ModeKind, Whirl};
 use rotorsim::linear::{self, CampbellOptions, LinearRotor, PaperLinear};
 use rotorsim::model::{state, RotorSystem};
-use rotorsim::units::rpm_to_rad_s;
+use rotorsim::units::{rad_s_to_rpm, rpm_to_rad_s};
 use rotorsim::verify::cross_coupled_onset_rad_s;
 
 fn case(name: &str, edit: impl FnOnce(&mut rotorsim::case::CaseFile)) -> Case {
@@ -196,6 +196,7 @@ fn jeffcott_unbalance_response_peaks_at_the_closed_form() {
             speeds_rad_s: speeds.clone(),
             probes: vec![0],
             operating_rad_s: Some((rpm_to_rad_s(3000.0), rpm_to_rad_s(3600.0))),
+            stability_speeds: linear::STABILITY_SPEEDS,
         },
     )
     .expect("response");
@@ -223,4 +224,68 @@ fn jeffcott_unbalance_response_peaks_at_the_closed_form() {
         1.0 / (2.0 * zeta)
     );
     assert!(pk[0].separation_margin_percent.expect("margin") > 0.0);
+}
+
+#[test]
+fn jeffcott_peak_and_half_power_points_are_exact_on_any_grid() {
+    // |Q|^2 = u^2 W^2 / ((k - m W)^2 + c^2 W), W = Omega^2, is largest at
+    // W = 2 k^2 / (2 k m - c^2), and equals L = peak^2 / 2 at the roots of
+    // (u^2 - L m^2) W^2 + L (2 k m - c^2) W - L k^2 = 0.
+    let c = case("fig8-torsion-stiff", |_| {});
+    let p = c.eom.params.clone();
+    let (m, k, cd) = (
+        p.lateral_mass_kg(),
+        p.lateral_stiffness_n_per_m,
+        p.lateral_damping_n_s_per_m,
+    );
+    let u = p.unbalance_mass_kg * p.eccentricity_sq().sqrt();
+    let w_peak = (2.0 * k * k / (2.0 * k * m - cd * cd)).sqrt();
+    let amp = |w: f64| u * w * w / ((k - m * w * w).powi(2) + (cd * w).powi(2)).sqrt();
+    let level = 0.5 * amp(w_peak).powi(2);
+    let (qa, qb, qc) = (
+        u * u - level * m * m,
+        level * (2.0 * k * m - cd * cd),
+        -level * k * k,
+    );
+    let disc = (qb * qb - 4.0 * qa * qc).sqrt();
+    let (w1, w2) = (
+        ((-qb + disc) / (2.0 * qa)).sqrt(),
+        ((-qb - disc) / (2.0 * qa)).sqrt(),
+    );
+    let (w1, w2) = (w1.min(w2), w1.max(w2));
+    let af_exact = w_peak / (w2 - w1);
+    let lin = PaperLinear::new(&c.eom);
+    let peak_on = |steps: usize| {
+        let mut opts = linear::UnbalanceOptions::up_to(rpm_to_rad_s(10_000.0), steps, vec![0]);
+        opts.operating_rad_s = Some((rpm_to_rad_s(3000.0), rpm_to_rad_s(3600.0)));
+        let res = linear::unbalance_response(&lin, &opts).expect("response");
+        assert_eq!(res.probes[0].peaks.len(), 1);
+        res.probes[0].peaks[0].clone()
+    };
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    let mut afs = Vec::new();
+    for steps in [400, 271] {
+        let pk = peak_on(steps);
+        let grid_rpm = 10_000.0 / steps as f64;
+        let (n1, n2) = pk.half_power_rpm.expect("half-power points");
+        eprintln!(
+            "{grid_rpm:.1} rpm grid: peak {:.10} rpm (exact {:.10}), band {:.1} grid intervals, AF {:.12} (exact {af_exact:.12})",
+            pk.speed_rpm,
+            rad_s_to_rpm(w_peak),
+            (n2 - n1) / grid_rpm,
+            pk.amplification_factor.unwrap_or(f64::NAN),
+        );
+        assert!(
+            rel(pk.speed_rpm, rad_s_to_rpm(w_peak)) < 1e-10,
+            "peak speed"
+        );
+        assert!(rel(pk.amplitude_m, amp(w_peak)) < 1e-10, "peak amplitude");
+        assert!(rel(n1, rad_s_to_rpm(w1)) < 1e-10, "N1 {n1}");
+        assert!(rel(n2, rad_s_to_rpm(w2)) < 1e-10, "N2 {n2}");
+        let af = pk.amplification_factor.expect("AF");
+        assert!(rel(af, af_exact) < 1e-8, "AF {af} vs {af_exact}");
+        assert!(pk.exact && !pk.beyond_onset);
+        afs.push((af, pk.separation_margin_percent.expect("margin")));
+    }
+    assert!(rel(afs[0].0, afs[1].0) < 1e-8 && rel(afs[0].1, afs[1].1) < 1e-8);
 }

@@ -116,6 +116,7 @@ fn unbalance_against_ross(stem: &str) {
             speeds_rad_s: speeds,
             probes,
             operating_rad_s: None,
+            stability_speeds: 0,
         },
     )
     .expect("response");

@@ -22,7 +22,8 @@ pub use bearing::{Bearing, BearingLaw, Coefficients};
 pub use disk::{Disk, DiskGeometry, Motor, PointMass};
 pub use material::Material;
 pub use modes::{
-    eigenpairs, modes, EigenError, EigenFailure, ModalResults, Mode, ModeKind, NodeShape, Whirl,
+    eigenpairs, eigenvalues, modes, EigenError, EigenFailure, ModalResults, Mode, ModeKind,
+    NodeShape, Whirl,
 };
 pub use rotor::{FeRotor, RotorDescription};
 pub use shaft::ShaftElement;

@@ -125,32 +125,74 @@ pub fn eigenpairs(
     k: &Mat<f64>,
 ) -> Result<Vec<(c64, Vec<c64>)>, EigenFailure> {
     let n = m.nrows();
+    match balanced_state_matrix(m, d, k) {
+        Some((a, scale)) => {
+            let evd = a.eigen().map_err(|_| EigenFailure)?;
+            let (s, u) = (evd.S(), evd.U());
+            Ok((0..2 * n)
+                .filter(|&j| upper_finite(s[j]))
+                .map(|j| (s[j], (0..n).map(|i| u[(i, j)] * scale[i]).collect()))
+                .collect())
+        }
+        None => generalised_eigenpairs(m, d, k),
+    }
+}
+
+/// The eigenvalues of M q'' + D q' + K q = 0 with Im lambda >= 0, as [`eigenpairs`] gives
+/// them, without the eigenvectors (the Schur form only: about a third of the work when M is
+/// definite).
+pub fn eigenvalues(m: &Mat<f64>, d: &Mat<f64>, k: &Mat<f64>) -> Result<Vec<c64>, EigenFailure> {
+    match balanced_state_matrix(m, d, k) {
+        Some((a, _)) => Ok(a
+            .eigenvalues()
+            .map_err(|_| EigenFailure)?
+            .into_iter()
+            .filter(|&l| upper_finite(l))
+            .collect()),
+        None => Ok(generalised_eigenpairs(m, d, k)?
+            .into_iter()
+            .map(|p| p.0)
+            .collect()),
+    }
+}
+
+fn upper_finite(l: c64) -> bool {
+    l.im >= 0.0 && l.re.is_finite() && l.im.is_finite()
+}
+
+/// The balanced first-order matrix of [`eigenpairs`] and the DOFs' scale 1 / sqrt(M_ii), or
+/// `None` when M is not positive definite.
+fn balanced_state_matrix(m: &Mat<f64>, d: &Mat<f64>, k: &Mat<f64>) -> Option<(Mat<f64>, Vec<f64>)> {
+    use faer::linalg::solvers::Solve;
+    let n = m.nrows();
     let scale: Vec<f64> = (0..n)
         .map(|i| 1.0 / m[(i, i)].max(f64::MIN_POSITIVE).sqrt())
         .collect();
     let scaled = |x: &Mat<f64>| Mat::from_fn(n, n, |i, j| scale[i] * x[(i, j)] * scale[j]);
-    if let Ok(llt) = scaled(m).llt(faer::Side::Lower) {
-        use faer::linalg::solvers::Solve;
-        let (mk, md) = (llt.solve(scaled(k)), llt.solve(scaled(d)));
-        let row_sum = (0..n)
-            .map(|i| (0..n).map(|j| mk[(i, j)].abs()).sum::<f64>())
-            .fold(0.0, f64::max);
-        let c = if row_sum > 0.0 { row_sum.sqrt() } else { 1.0 };
-        let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
-        for i in 0..n {
-            a[(i, n + i)] = c;
-            for j in 0..n {
-                a[(n + i, j)] = -mk[(i, j)] / c;
-                a[(n + i, n + j)] = -md[(i, j)];
-            }
+    let llt = scaled(m).llt(faer::Side::Lower).ok()?;
+    let (mk, md) = (llt.solve(scaled(k)), llt.solve(scaled(d)));
+    let row_sum = (0..n)
+        .map(|i| (0..n).map(|j| mk[(i, j)].abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    let c = if row_sum > 0.0 { row_sum.sqrt() } else { 1.0 };
+    let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = c;
+        for j in 0..n {
+            a[(n + i, j)] = -mk[(i, j)] / c;
+            a[(n + i, n + j)] = -md[(i, j)];
         }
-        let evd = a.eigen().map_err(|_| EigenFailure)?;
-        let (s, u) = (evd.S(), evd.U());
-        return Ok((0..2 * n)
-            .filter(|&j| s[j].im >= 0.0 && s[j].re.is_finite() && s[j].im.is_finite())
-            .map(|j| (s[j], (0..n).map(|i| u[(i, j)] * scale[i]).collect()))
-            .collect());
     }
+    Some((a, scale))
+}
+
+/// [`eigenpairs`] by QZ on A z = lambda B z, B = diag(I, M), its infinite eigenvalues dropped.
+fn generalised_eigenpairs(
+    m: &Mat<f64>,
+    d: &Mat<f64>,
+    k: &Mat<f64>,
+) -> Result<Vec<(c64, Vec<c64>)>, EigenFailure> {
+    let n = m.nrows();
     let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
     let mut b = Mat::<f64>::zeros(2 * n, 2 * n);
     for i in 0..n {
@@ -172,7 +214,7 @@ pub fn eigenpairs(
             continue;
         }
         let lambda = sa[j] / sb[j];
-        if lambda.im < 0.0 || !(lambda.re.is_finite() && lambda.im.is_finite()) {
+        if !upper_finite(lambda) {
             continue;
         }
         out.push((lambda, (0..n).map(|i| u[(i, j)]).collect()));

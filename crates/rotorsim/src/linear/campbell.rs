@@ -3,7 +3,8 @@
 //! (critical speeds) and the onset of instability.
 
 use super::roots::{brent_from, Interpolant};
-use super::spectrum::{Spectrum, SpeedModes, SpeedSolver};
+use super::spectrum::{EveryMode, Spectrum, SpeedModes, SpeedSolver};
+use super::stability::{onset_between, StabilityBasis, NEUTRAL_RELATIVE};
 use super::system::{describe_with_mass, mac, LinearMode, LinearRotor, SpeedError};
 use crate::fe::{ModeKind, Whirl};
 use crate::units::rad_s_to_rpm;
@@ -22,6 +23,11 @@ pub struct CampbellOptions {
     pub speed_rtol: f64,
     /// The modes computed at each speed (default [`Spectrum::Auto`]).
     pub spectrum: Spectrum,
+    /// Take the least stable real part and the onset of instability over every mode of the
+    /// full model, by a dense eigenvalue solve at each speed, whatever `spectrum` tracks
+    /// (default true). False takes them over `spectrum`'s modes only: cheaper on a large
+    /// model, blind to a mode above them going unstable first.
+    pub stability_over_every_mode: bool,
 }
 
 impl CampbellOptions {
@@ -36,6 +42,7 @@ impl CampbellOptions {
             harmonics: vec![1, 2],
             speed_rtol: 1e-10,
             spectrum: Spectrum::Auto,
+            stability_over_every_mode: true,
         }
     }
 }
@@ -100,8 +107,16 @@ pub struct Campbell {
     pub tracks: Vec<CampbellTrack>,
     /// Crossings with the harmonic lines, by speed.
     pub critical_speeds: Vec<CriticalSpeed>,
-    /// The largest Re lambda over all modes at each speed (1/s): the least stable one.
+    /// The largest Re lambda at each speed (1/s): the least stable mode's, over every mode
+    /// of the full model where `stability_basis` is `every_mode_solved`, over the tracked
+    /// spectrum's modes elsewhere (where `dissipative`, every other mode is proved to have
+    /// Re lambda <= 0).
     pub least_stable_real_part: Vec<f64>,
+    /// How the stability at each speed is known.
+    pub stability_basis: Vec<StabilityBasis>,
+    /// Whether the least stable real part and the onset are over every mode of the full
+    /// model (otherwise over `spectrum`'s modes).
+    pub stability_over_every_mode: bool,
     /// The lowest speed where the least stable real part crosses zero upwards (rad/s).
     pub onset_of_instability_rad_s: Option<f64>,
     /// The same in rpm.
@@ -115,11 +130,6 @@ pub struct Campbell {
     /// instead (the setup's first solve, with a provisional shift, included).
     pub dense_fallbacks: usize,
 }
-
-/// A real part within this fraction of the highest |lambda| at the first speed counts as
-/// neutral (an undamped mode's rounding), not unstable: the onset is the root of
-/// max Re lambda - this tolerance.
-const NEUTRAL_RELATIVE: f64 = 1e-10;
 
 /// Below this MAC an assignment is doubted and the speed step is halved for the tracking.
 const MAC_REFINE: f64 = 0.9;
@@ -289,14 +299,53 @@ pub fn campbell<R: LinearRotor + ?Sized>(
             points: vec![point(speeds[0], m, 1.0)],
         })
         .collect();
-    let neutral = NEUTRAL_RELATIVE * first.pairs.iter().map(|m| m.0.norm()).fold(0.0, f64::max);
-    let mut least = vec![first.least_stable];
+    // The stability check at each speed: every mode of the full model, proved stable by
+    // the energy argument or solved densely (the spectrum's own modes where they are all of
+    // them), unless asked to look at the spectrum only.
+    let own_check = opts.stability_over_every_mode && !solver.is_every_mode();
+    let stability = |s: f64, of_spectrum: f64| -> Result<(f64, StabilityBasis), SpeedError> {
+        if !own_check {
+            return Ok(match solver.is_every_mode() {
+                true => (of_spectrum, StabilityBasis::EveryModeSolved),
+                false => (of_spectrum, StabilityBasis::TrackedOnly),
+            });
+        }
+        Ok(match solver.every_mode_stability(s)? {
+            EveryMode::Dissipative => (of_spectrum, StabilityBasis::Dissipative),
+            EveryMode::Solved(st) => (st.least_stable, StabilityBasis::EveryModeSolved),
+        })
+    };
+    // The onset's root finding: a continuous function of the speed, every mode solved.
+    let least_at = |s: f64| -> Result<f64, SpeedError> {
+        match own_check {
+            true => Ok(solver.every_mode_solved(s)?.least_stable),
+            false => Ok(solver.solve(s)?.least_stable),
+        }
+    };
+    // The neutral band scales with the highest |lambda| of the modes judged: every mode's
+    // (one dense solve, made only where some speed is not proved stable) or the spectrum's.
+    let neutral_cell = std::cell::OnceCell::new();
+    let neutral = || -> Result<f64, SpeedError> {
+        if let Some(&v) = neutral_cell.get() {
+            return Ok(v);
+        }
+        let highest = match own_check {
+            true => solver.every_mode_solved(first_speed)?.highest,
+            false => first.pairs.iter().map(|m| m.0.norm()).fold(0.0, f64::max),
+        };
+        Ok(*neutral_cell.get_or_init(|| NEUTRAL_RELATIVE * highest))
+    };
+    let (l0, basis0) = stability(first_speed, first.least_stable)?;
+    let mut least = vec![l0];
+    let mut bases = vec![basis0];
     let mut brackets = Vec::new();
     let mut onset = None;
     for (i, w) in speeds.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
         let refs: Vec<_> = current.iter().map(|m| m.vector.clone()).collect();
         let (next, lb) = advance(&solver, &refs, a, b, 0)?;
+        let (lb, basis) = stability(b, lb)?;
+        bases.push(basis);
         for (k, (m, v)) in next.iter().enumerate() {
             tracks[k].points.push(point(b, m, *v));
             for &h in &opts.harmonics {
@@ -316,14 +365,20 @@ pub fn campbell<R: LinearRotor + ?Sized>(
             }
         }
         let la = *least.last().unwrap_or(&lb);
-        if onset.is_none() && la <= neutral && lb > neutral {
-            let guess = a + (b - a) * (neutral - la) / (lb - la);
-            onset = brent_from(
-                |s| Ok(solver.solve(s)?.least_stable - neutral),
+        // A speed proved stable ends no onset.
+        let judged = bases[i + 1] != StabilityBasis::Dissipative;
+        if onset.is_none() && judged && la <= neutral()? && lb > neutral()? {
+            let neutral = neutral()?;
+            // A proved speed's value is the tracked modes': solve it for the bracket.
+            let la = match bases[i] {
+                StabilityBasis::Dissipative => least_at(a)?,
+                _ => la,
+            };
+            onset = onset_between(
+                |s| Ok(least_at(s)? - neutral),
                 (a, la - neutral),
                 (b, lb - neutral),
-                guess,
-                opts.speed_rtol * b,
+                opts.speed_rtol,
             )?;
         }
         least.push(lb);
@@ -336,12 +391,15 @@ pub fn campbell<R: LinearRotor + ?Sized>(
         }
     }
     critical.sort_by(|x, y| x.speed_rad_s.total_cmp(&y.speed_rad_s));
+    let unstable_at_first_speed = bases[0] != StabilityBasis::Dissipative && least[0] > neutral()?;
     Ok(Campbell {
         speeds_rad_s: speeds.clone(),
         tracks,
         critical_speeds: critical,
-        unstable_at_first_speed: least.first().is_some_and(|&l| l > neutral),
+        unstable_at_first_speed,
         least_stable_real_part: least,
+        stability_basis: bases,
+        stability_over_every_mode: opts.stability_over_every_mode || solver.is_every_mode(),
         onset_of_instability_rad_s: onset,
         onset_of_instability_rpm: onset.map(rad_s_to_rpm),
         spectrum,

@@ -19,6 +19,7 @@ mod critical_map;
 mod paper;
 mod roots;
 mod spectrum;
+mod stability;
 mod system;
 mod unbalance;
 
@@ -29,5 +30,9 @@ pub use critical_map::{critical_speed_map, CriticalSpeedMap, MapOptions};
 pub use paper::PaperLinear;
 pub use roots::brent;
 pub use spectrum::{Spectrum, AUTO_DENSE_DOFS};
+pub use stability::{stability_scan, StabilityBasis, StabilityScan};
 pub use system::{describe_mode, mac, LinearMode, LinearRotor, SpeedError};
-pub use unbalance::{unbalance_response, Peak, ProbeResponse, UnbalanceOptions, UnbalanceResponse};
+pub use unbalance::{
+    response_and_rate_at, unbalance_response, Peak, ProbeResponse, UnbalanceOptions,
+    UnbalanceResponse, PEAK_RTOL, STABILITY_SPEEDS,
+};

@@ -50,6 +50,86 @@ pub(crate) struct SpeedModes {
     pub least_stable: f64,
 }
 
+/// The stability of every mode at one speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Stability {
+    /// The largest Re lambda (1/s).
+    pub least_stable: f64,
+    /// The largest |lambda| (rad/s): the scale of the eigen-solve's rounding.
+    pub highest: f64,
+}
+
+/// How every mode's stability at one speed is known.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum EveryMode {
+    /// Proved: no mode has Re lambda > 0 ([`dissipative`]); nothing was solved.
+    Dissipative,
+    /// Every eigenvalue solved.
+    Solved(Stability),
+}
+
+/// K and C at a speed and whether [`dissipative`] holds for them.
+type Certificate = (Mat<f64>, Mat<f64>, bool);
+
+/// Relative size below which an asymmetry or a negative eigenvalue is rounding.
+const ROUNDING_RELATIVE: f64 = 1e-12;
+
+/// Whether K and C are symmetric positive semi-definite (to rounding). With M definite and
+/// G skew, the energy E = 1/2 q'^T M q' + 1/2 q^T K q then has dE/dt = -q'^T C q' <= 0
+/// (G does no work), so no solution grows exponentially: every mode has Re lambda <= 0
+/// (Kelvin-Tait-Chetaev). A circulatory (skew) stiffness, as cross-coupled bearings give, an
+/// asymmetric or indefinite damping, or a negative stiffness defeats the argument, and the
+/// modes must be solved.
+pub(crate) fn dissipative(k: &Mat<f64>, c: &Mat<f64>) -> bool {
+    symmetric_semidefinite(k) && symmetric_semidefinite(c)
+}
+
+/// Symmetric to rounding, and A + delta I positive definite (a Cholesky factor exists) with
+/// delta = [`ROUNDING_RELATIVE`] times the largest diagonal entry: no eigenvalue below
+/// -delta, so singular (rigid-body) directions pass and a negative stiffness does not.
+fn symmetric_semidefinite(a: &Mat<f64>) -> bool {
+    let n = a.nrows();
+    let largest = (0..n).map(|i| a[(i, i)].abs()).fold(0.0, f64::max);
+    let off = (0..n)
+        .flat_map(|j| (0..n).map(move |i| (i, j)))
+        .map(|(i, j)| a[(i, j)].abs())
+        .fold(0.0, f64::max);
+    if off == 0.0 {
+        return true;
+    }
+    let tol = ROUNDING_RELATIVE * off;
+    for j in 0..n {
+        for i in 0..j {
+            if (a[(i, j)] - a[(j, i)]).abs() > tol {
+                return false;
+            }
+        }
+    }
+    let delta = ROUNDING_RELATIVE * largest.max(f64::MIN_POSITIVE);
+    let shifted = Mat::from_fn(n, n, |i, j| match i == j {
+        true => a[(i, i)] + delta,
+        false => 0.5 * (a[(i, j)] + a[(j, i)]),
+    });
+    shifted.llt(faer::Side::Lower).is_ok()
+}
+
+/// Whether M is positive definite and G skew (to rounding): the rest of [`dissipative`]'s
+/// argument, checked once.
+fn conservative_gyroscopics(m: &Mat<f64>, g: &Mat<f64>) -> bool {
+    let n = m.nrows();
+    let largest = |a: &Mat<f64>| {
+        (0..n)
+            .flat_map(|j| (0..n).map(move |i| (i, j)))
+            .map(|(i, j)| a[(i, j)].abs())
+            .fold(0.0, f64::max)
+    };
+    let tol = ROUNDING_RELATIVE * largest(g);
+    let skew = (0..n).all(|j| (0..=j).all(|i| (g[(i, j)] + g[(j, i)]).abs() <= tol));
+    let m_tol = ROUNDING_RELATIVE * largest(m);
+    let m_symmetric = (0..n).all(|j| (0..j).all(|i| (m[(i, j)] - m[(j, i)]).abs() <= m_tol));
+    skew && m_symmetric && m.llt(faer::Side::Lower).is_ok()
+}
+
 /// A reduced basis: Phi (n x r), Phi^T, and the reduced mass matrix Phi^T M Phi.
 struct Basis {
     phi: Mat<f64>,
@@ -64,6 +144,10 @@ pub(crate) struct SpeedSolver<'a, R: LinearRotor + ?Sized> {
     mass: Mat<f64>,
     gyroscopic: Mat<f64>,
     basis: Option<Basis>,
+    /// M positive definite and G skew: [`dissipative`] decides from K and C alone.
+    conservative_gyroscopics: bool,
+    /// The last K and C [`dissipative`] judged, and its verdict.
+    last_certificate: Cell<Option<Certificate>>,
     /// The Arnoldi shift s (sigma = -s, 1/s): half the lowest natural frequency at the first
     /// speed.
     shift: Cell<f64>,
@@ -74,11 +158,14 @@ pub(crate) struct SpeedSolver<'a, R: LinearRotor + ?Sized> {
 impl<'a, R: LinearRotor + ?Sized> SpeedSolver<'a, R> {
     /// A solver for `spectrum` (resolved), its shift set from the modes at `first_speed`.
     pub fn new(rotor: &'a R, spectrum: Spectrum, first_speed: f64) -> Result<Self, SpeedError> {
+        let (mass, gyroscopic) = (rotor.mass(), rotor.gyroscopic());
         let mut s = Self {
             rotor,
             spectrum,
-            mass: rotor.mass(),
-            gyroscopic: rotor.gyroscopic(),
+            conservative_gyroscopics: conservative_gyroscopics(&mass, &gyroscopic),
+            last_certificate: Cell::new(None),
+            mass,
+            gyroscopic,
             basis: None,
             shift: Cell::new(1.0),
             fallbacks: Cell::new(0),
@@ -170,13 +257,7 @@ impl<'a, R: LinearRotor + ?Sized> SpeedSolver<'a, R> {
             speed_rad_s: omega_rad_s,
         };
         let n = self.rotor.dofs();
-        let mut d = self.rotor.damping(omega_rad_s);
-        for j in 0..n {
-            for i in 0..n {
-                d[(i, j)] += omega_rad_s * self.gyroscopic[(i, j)];
-            }
-        }
-        let k = self.rotor.stiffness(omega_rad_s);
+        let (d, k) = self.operators(omega_rad_s);
         let mut pairs = match (self.spectrum, &self.basis) {
             (Spectrum::ModalBasis(_), Some(b)) => {
                 let (kr, dr) = (&b.phi_t * &k * &b.phi, &b.phi_t * &d * &b.phi);
@@ -229,6 +310,70 @@ impl<'a, R: LinearRotor + ?Sized> SpeedSolver<'a, R> {
             pairs,
             least_stable,
         })
+    }
+
+    /// How every mode of the full model stands at `omega_rad_s`, whatever the spectrum:
+    /// proved stable by the energy argument of [`dissipative`] where it applies (no solve),
+    /// otherwise [`SpeedSolver::every_mode_solved`].
+    pub fn every_mode_stability(&self, omega_rad_s: f64) -> Result<EveryMode, SpeedError> {
+        let (k, c) = (
+            self.rotor.stiffness(omega_rad_s),
+            self.rotor.damping(omega_rad_s),
+        );
+        // Constant bearings give the same K and C at every speed: decided once.
+        let mut last = self.last_certificate.take();
+        let proved = match &last {
+            Some((lk, lc, proved)) if *lk == k && *lc == c => *proved,
+            _ => {
+                let proved = self.conservative_gyroscopics && dissipative(&k, &c);
+                last = Some((k, c, proved));
+                proved
+            }
+        };
+        self.last_certificate.set(last);
+        match proved {
+            true => Ok(EveryMode::Dissipative),
+            false => self.every_mode_solved(omega_rad_s).map(EveryMode::Solved),
+        }
+    }
+
+    /// The stability of every mode of the full model at `omega_rad_s`: (the largest
+    /// Re lambda, the largest |lambda|), rigid-body modes left out as [`SpeedSolver::solve`]
+    /// leaves them out. Dense eigenvalues without eigenvectors (the Schur form), so that no
+    /// mode above the tracked ones can be unstable unseen.
+    pub fn every_mode_solved(&self, omega_rad_s: f64) -> Result<Stability, SpeedError> {
+        let (d, k) = self.operators(omega_rad_s);
+        let values = fe::eigenvalues(&self.mass, &d, &k).map_err(|_| SpeedError {
+            speed_rad_s: omega_rad_s,
+        })?;
+        let highest = values.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        let rigid = fe::modes::RIGID_BODY_RAD_S.max(fe::modes::RIGID_BODY_RELATIVE * highest);
+        let least_stable = values
+            .iter()
+            .filter(|l| l.norm() >= rigid)
+            .map(|l| l.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+        Ok(Stability {
+            least_stable,
+            highest,
+        })
+    }
+
+    /// D = C(Omega) + Omega G and K(Omega).
+    fn operators(&self, omega_rad_s: f64) -> (Mat<f64>, Mat<f64>) {
+        let n = self.rotor.dofs();
+        let mut d = self.rotor.damping(omega_rad_s);
+        for j in 0..n {
+            for i in 0..n {
+                d[(i, j)] += omega_rad_s * self.gyroscopic[(i, j)];
+            }
+        }
+        (d, self.rotor.stiffness(omega_rad_s))
+    }
+
+    /// Whether [`SpeedSolver::solve`] returns every mode of the full model.
+    pub fn is_every_mode(&self) -> bool {
+        self.spectrum == Spectrum::All
     }
 
     /// How many solves fell back to the dense solver.
