@@ -156,3 +156,22 @@ fn sigint_keeps_the_finished_rows_and_a_rerun_resumes() {
     assert!(said.contains(&format!("{done} already done")), "{said}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_misspelt_key_is_refused_before_any_point_runs() {
+    let dir = temp("typo");
+    let text = SWEEP.replace("stator.clearance_m", "stator.clearence_m");
+    std::fs::write(dir.join("typo.toml"), text).expect("writes");
+    let (code, err) = status(&["sweep", "typo.toml", "-o", "out", "-q"], &dir);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("stator.clearence_m"), "{err}");
+    assert!(
+        err.contains("nearest valid key is `stator.clearance_m`"),
+        "{err}"
+    );
+    assert!(
+        !dir.join("out").join("runs").exists(),
+        "no point ran: {err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -21,7 +21,8 @@ torque_nm = 5.0
 """
 
 # 3 grid values x 2 Monte Carlo samples = 6 runs. Runs 2 and 3 (max_steps = 200) end as solver
-# failures, runs 4 and 5 (a negative clearance) are invalid cases.
+# failures, runs 4 and 5 are invalid cases: their output step (10 ms) and end time (5 ms) are each
+# valid alone, so the sweep passes its check before running, but not together.
 SWEEP = """[sweep]
 samples = 2
 seed = 3
@@ -30,7 +31,15 @@ case = "base.toml"
 set = { "solver.end_time_s" = 4.0 }
 [[parameter]]
 key = "stator.clearance_m"
-values = [1.5e-5, 1.7e-5, -1.0e-5]
+values = [1.5e-5, 1.7e-5, 1.6e-5]
+group = "g"
+[[parameter]]
+key = "solver.end_time_s"
+values = [4.0, 4.0, 5.0e-3]
+group = "g"
+[[parameter]]
+key = "solver.output_step_s"
+values = [1.0e-3, 1.0e-3, 1.0e-2]
 group = "g"
 [[parameter]]
 key = "solver.max_steps"
@@ -99,7 +108,7 @@ def check_outcomes(rows, columns):
     assert col["outcome"][2:4] == ["solver-failure"] * 2
     assert col["outcome"][4:6] == ["invalid-case"] * 2
     assert all(o in ("completed", "runaway", "dry-whip") for o in col["outcome"][:2])
-    assert "stator.clearance_m" in col["message"][4] and "run 4" in col["message"][4]
+    assert "solver.output_step_s" in col["message"][4] and "run 4" in col["message"][4]
     assert col["r_max_m"][4] is None and col["r_max_m"][0] > 0
     assert col["warnings"][:4] == [1, 1, 1, 1], "the base file's ignored drive.torque_nm"
     draws = col["stator.friction_coefficient"]

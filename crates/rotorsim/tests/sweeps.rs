@@ -225,13 +225,21 @@ fn a_changed_sweep_file_is_refused_on_resume() {
 
 #[test]
 fn a_failing_point_is_a_row_not_a_crash() {
+    // Each value is valid alone (the check before the run passes), but the zipped pair
+    // (end 1 ms, output step 10 ms) is not a valid case together: its points are
+    // invalid-case rows. max_steps = 10 makes the solver fail.
     let text = r#"
 [base]
 paper_case = "fig9-torsion-stiff-rub"
 set = { "solver.end_time_s" = 0.2 }
 [[parameter]]
-key = "stator.clearance_m"
-values = [-1e-5, 1.7e-5]
+key = "solver.end_time_s"
+values = [0.2, 1e-3]
+group = "g"
+[[parameter]]
+key = "solver.output_step_s"
+values = [1e-3, 1e-2]
+group = "g"
 [[parameter]]
 key = "solver.max_steps"
 values = [10, 100000000]
@@ -248,36 +256,89 @@ values = [10, 100000000]
     assert_eq!(
         outcomes,
         [
-            &text_cell("invalid-case"),
-            &text_cell("invalid-case"),
             &text_cell("solver-failure"),
-            &text_cell("completed")
+            &text_cell("completed"),
+            &text_cell("invalid-case"),
+            &text_cell("invalid-case"),
         ]
     );
     assert!(
-        matches!(&table.rows[0][m], Cell::Text(t) if t.contains("clearance")),
+        matches!(&table.rows[2][m], Cell::Text(t) if t.contains("output_step")),
         "{:?}",
-        table.rows[0][m]
+        table.rows[2][m]
     );
     assert_eq!(
-        table.rows[0][r],
+        table.rows[2][r],
         Cell::Null,
         "an invalid case has no results"
     );
     assert!(
-        matches!(&table.rows[2][m], Cell::Text(t) if t.contains("solver failure")),
+        matches!(&table.rows[0][m], Cell::Text(t) if t.contains("solver failure")),
         "{:?}",
-        table.rows[2][m]
+        table.rows[0][m]
     );
     assert!(
-        matches!(table.rows[2][r], Cell::Float(_)),
+        matches!(table.rows[0][r], Cell::Float(_)),
         "a solver failure keeps what it computed"
     );
     assert_eq!(
         report.failed.iter().map(|f| f.0).collect::<Vec<_>>(),
-        [0, 1, 2]
+        [0, 2, 3]
     );
     let _ = std::fs::remove_dir_all(&root);
+}
+
+#[test]
+fn every_parameter_value_is_checked_before_any_point_runs() {
+    let base = "[base]\npaper_case = \"fig9-torsion-stiff-rub\"\n";
+    let refused = |params: &str| -> String {
+        let e = Sweep::from_text(&format!("{base}{params}"), Path::new("s.toml"))
+            .expect_err("refused before running");
+        assert!(e.is_bad_input(), "{e}");
+        e.to_string()
+    };
+    // A typo in a key: named, with the nearest valid key.
+    let e = refused("[[parameter]]\nkey = \"stator.clearence_m\"\nvalues = [1e-5, 2e-5]");
+    assert!(
+        e.contains("parameter[0]") && e.contains("stator.clearence_m"),
+        "{e}"
+    );
+    assert!(
+        e.contains("nearest valid key is `stator.clearance_m`"),
+        "{e}"
+    );
+    // A typo in the section.
+    let e = refused("[[parameter]]\nkey = \"statr.clearance_m\"\nvalues = [1e-5]");
+    assert!(
+        e.contains("nearest valid key is `stator.clearance_m`"),
+        "{e}"
+    );
+    // One grid value out of range, the others fine: the bad value is named.
+    let e = refused(
+        "[[parameter]]\nkey = \"rotor.unbalance_mass_kg\"\nvalues = [1e-4]\n[[parameter]]\nkey = \"stator.clearance_m\"\nfrom = 2e-5\nto = -1e-5\nsteps = 4",
+    );
+    assert!(e.contains("parameter[1]") && e.contains("= 0.0: "), "{e}");
+    assert!(e.contains("must be a finite number > 0"), "{e}");
+    // A value of the wrong type.
+    let e = refused("[[parameter]]\nkey = \"stator.clearance_m\"\nvalues = [\"wide\", \"narrow\"]");
+    assert!(e.contains("parameter[0]") && e.contains("wide"), "{e}");
+    // A uniform draw whose range leaves the allowed one.
+    let e = refused(
+        "[sweep]\nsamples = 3\n[[parameter]]\nkey = \"stator.friction_coefficient\"\ndistribution = \"uniform\"\nlow = 0.1\nhigh = 5.0",
+    );
+    assert!(
+        e.contains("friction_coefficient") && e.contains("= 5"),
+        "{e}"
+    );
+    // A normal draw: mean +- 6.1 std must stay allowed (a negative clearance 1e-9 of the
+    // time is refused); a narrower one is accepted.
+    let normal = |std: f64| {
+        format!("[sweep]\nsamples = 3\n[[parameter]]\nkey = \"stator.clearance_m\"\ndistribution = \"normal\"\nmean = 1.6e-5\nstd = {std:e}")
+    };
+    let e = refused(&normal(3e-6));
+    assert!(e.contains("clearance"), "{e}");
+    Sweep::from_text(&format!("{base}{}", normal(2e-6)), Path::new("s.toml"))
+        .expect("6.1 std of 2e-6 stay above 0");
 }
 
 #[test]

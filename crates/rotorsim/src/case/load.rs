@@ -13,6 +13,7 @@ pub fn parse_case_text(text: &str, file: &str) -> Result<CaseFile, CaseError> {
             message: "the file is empty; a case needs at least `name = \"...\"`".into(),
         });
     }
+    check_model(text, file)?;
     let mut case: CaseFile = toml::from_str(text).map_err(|e| CaseError::Parse {
         file: file.into(),
         message: one_line(&e.to_string()),
@@ -23,6 +24,42 @@ pub fn parse_case_text(text: &str, file: &str) -> Result<CaseFile, CaseError> {
         }
     }
     Ok(case)
+}
+
+/// The models a case file may name: the paper's 4-DOF rotor (two variants) and the
+/// finite-element rotor.
+pub const MODEL_NAMES: [&str; 3] = ["lateral-torsional", "lateral", super::FINITE_ELEMENT_MODEL];
+
+/// Refuses a `model` that names no model, in words (with the nearest valid name), instead of
+/// the schema's variant list, which does not include `finite-element`; and a finite-element
+/// file handed to a reader of 4-DOF cases, saying which commands take one.
+fn check_model(text: &str, file: &str) -> Result<(), CaseError> {
+    let Some(model) = text
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|t| t.get("model").and_then(|m| m.as_str().map(str::to_owned)))
+    else {
+        return Ok(());
+    };
+    let invalid = |allowed: String| CaseError::Invalid {
+        file: file.into(),
+        field: "model".into(),
+        value: format!("\"{model}\""),
+        allowed,
+    };
+    if model == super::FINITE_ELEMENT_MODEL {
+        return Err(invalid(
+            "must be a model of the paper's 4-DOF rotor here (\"lateral-torsional\" or \"lateral\"): this reads 4-DOF cases only; finite-element rotors are read by run, modes, static, campbell, unbalance-response and critical-speeds".into(),
+        ));
+    }
+    if MODEL_NAMES.contains(&model.as_str()) {
+        return Ok(());
+    }
+    let hint = super::nearest(&model, &MODEL_NAMES)
+        .map_or(String::new(), |n| format!(" (did you mean \"{n}\"?)"));
+    Err(invalid(format!(
+        "must be one of \"lateral-torsional\", \"lateral\" (the paper's 4-DOF rotor) or \"finite-element\"{hint}"
+    )))
 }
 
 /// Adds `key` and, when `value` is a table, every dotted key inside it to `written`.

@@ -9,6 +9,7 @@ mod fe_validate;
 mod load;
 mod paper_cases;
 mod schema;
+mod suggest;
 mod template;
 mod validate;
 mod validate_options;
@@ -36,5 +37,6 @@ pub use schema::{
     InitialOrbitName, LoadSection, MethodName, ModelName, ReferenceProfile, RotorSection,
     SolverSection, StatorSection, StopSection, TorsionalStiffness, TunedToLateral,
 };
+pub use suggest::{edit_distance, nearest};
 pub use template::default_case_template;
 pub use validate::{Case, SolverSettings, StopRules};

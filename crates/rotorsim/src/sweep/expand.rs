@@ -245,6 +245,7 @@ impl Sweep {
                 "fewer than 2^63 runs",
             )
         })?;
+        sweep.check_parameters(&file_name)?;
         Ok(sweep)
     }
 
@@ -292,6 +293,31 @@ impl Sweep {
             sets.push(format!("{}={}", p.key, v));
         }
         sets
+    }
+}
+
+impl Parameter {
+    /// The values a check before the run tries: every grid value; the ends of a uniform
+    /// draw's range; mean +- `sigmas` standard deviations of a normal (and of a lognormal's
+    /// underlying normal, exponentiated), with the mean or median itself.
+    pub(super) fn checked_values(&self, sigmas: f64) -> Vec<toml::Value> {
+        match &self.source {
+            Source::Grid(values) => values.clone(),
+            Source::Random(d) => {
+                let ends = match *d {
+                    Distribution::Uniform { low, high } => vec![low, high],
+                    Distribution::Normal { mean, std } => {
+                        vec![mean - sigmas * std, mean, mean + sigmas * std]
+                    }
+                    Distribution::Lognormal { mu, sigma } => vec![
+                        (mu - sigmas * sigma).exp(),
+                        mu.exp(),
+                        (mu + sigmas * sigma).exp(),
+                    ],
+                };
+                ends.into_iter().map(toml::Value::Float).collect()
+            }
+        }
     }
 }
 

@@ -6,6 +6,7 @@
 mod draw;
 mod expand;
 mod point;
+mod precheck;
 mod row;
 mod runner;
 mod schema;
@@ -13,6 +14,7 @@ mod table;
 
 pub use expand::{Parameter, Sweep};
 pub use point::Point;
+pub use precheck::CHECKED_SIGMAS;
 pub use row::{columns, run_point, PointResult, INVALID_CASE, PANIC, WALL_CLOCK_COLUMNS};
 pub use runner::{merge, run_sweep, Manifest, MergeReport, Shard, SweepOptions, SweepReport};
 pub use schema::{BaseSection, DistributionName, ParameterEntry, Scale, SweepFile, SweepSection};

@@ -1,0 +1,96 @@
+//! A sweep's parameters checked before any point runs: every grid value, and the ends of
+//! each random parameter's range, applied alone to the base case and validated as a case.
+//! A typo in a key (`stator.clearence_m`) or a value out of range is one error naming the
+//! parameter, the key and the nearest valid key, instead of a table of "invalid-case" rows.
+
+use super::expand::Sweep;
+use super::SweepError;
+use crate::case::{self, nearest, CaseError};
+
+/// A normal or lognormal draw falls outside mean +- this many standard deviations (of the
+/// underlying normal) with probability 1e-9: the ends of the range checked for them.
+pub const CHECKED_SIGMAS: f64 = 6.1;
+
+impl Sweep {
+    /// Checks every parameter's values against the base case: an unknown key, a value of the
+    /// wrong type or out of range is refused, naming the parameter and (for an unknown key)
+    /// the nearest valid key. Each parameter is checked with the base case's other values;
+    /// combinations are the points' own business.
+    pub fn check_parameters(&self, file: &str) -> Result<(), SweepError> {
+        for (n, p) in self.parameters.iter().enumerate() {
+            for value in p.checked_values(CHECKED_SIGMAS) {
+                let mut sets = self.base_sets.clone();
+                sets.push(format!("{}={}", p.key, value));
+                let checked = case::apply_overrides(&self.base, &sets, &self.base_source)
+                    .and_then(|c| case::Case::from_file(&c, &self.base_source).map(|_| ()));
+                if let Err(e) = checked {
+                    return Err(SweepError::Invalid {
+                        file: file.to_string(),
+                        field: format!("parameter[{n}] (key = \"{}\")", p.key),
+                        value: value.to_string(),
+                        allowed: explain(&p.key, &e),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What the case loader said of the value, with the nearest valid key for an unknown one.
+fn explain(key: &str, e: &CaseError) -> String {
+    let message = e.to_string();
+    match unknown_field(&message) {
+        Some((wrong, expected)) => {
+            let parts: Vec<&str> = key.split('.').collect();
+            let nearest = nearest(&wrong, &expected);
+            let suggestion = match (nearest, parts.iter().position(|p| base_name(p) == wrong)) {
+                (Some(best), Some(at)) => {
+                    let mut fixed: Vec<String> = parts.iter().map(|s| s.to_string()).collect();
+                    fixed[at] = fixed[at].replacen(&wrong, best, 1);
+                    format!("; the nearest valid key is `{}`", fixed.join("."))
+                }
+                _ => String::new(),
+            };
+            format!(
+                "a key of the case: `{wrong}` is not one (valid there: {}){suggestion}",
+                expected.join(", ")
+            )
+        }
+        None => format!("a value the case accepts: {message}"),
+    }
+}
+
+/// A key part without its indices: `disk[1]` -> `disk`.
+fn base_name(part: &str) -> &str {
+    part.split('[').next().unwrap_or(part)
+}
+
+/// (the unknown field, the expected ones) from serde's "unknown field `x`, expected one of
+/// `a`, `b`" (or "expected `a` or `b`").
+fn unknown_field(message: &str) -> Option<(String, Vec<String>)> {
+    let rest = &message[message.find("unknown field `")? + "unknown field `".len()..];
+    let end = rest.find('`')?;
+    let wrong = rest[..end].to_string();
+    let expected_text = rest[end..].split_once("expected")?.1;
+    let expected: Vec<String> = expected_text
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_string)
+        .collect();
+    Some((wrong, expected))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn serde_s_unknown_field_message_is_read() {
+        let msg = "unknown field `clearence_m`, expected one of `clearance_m`, `stiffness_n_per_m`";
+        let (wrong, list) = unknown_field(msg).expect("parsed");
+        assert_eq!(wrong, "clearence_m");
+        assert_eq!(list, vec!["clearance_m", "stiffness_n_per_m"]);
+    }
+}
