@@ -32,6 +32,9 @@ pub(crate) fn run_fe(args: RunArgs, path: PathBuf) -> anyhow::Result<ExitCode> {
     if let Err(e) = check_max_wall(args.max_wall_s) {
         return Ok(bad_input(e));
     }
+    for w in &run.settings.warnings {
+        eprintln!("warning: {w}");
+    }
     let name = run.case.name.clone();
     let dir = run_dir(&args, &name);
     if let Some(code) = prepare_run_dir(&dir, &name, args.force)? {

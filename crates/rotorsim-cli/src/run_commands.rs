@@ -11,7 +11,12 @@ use std::process::ExitCode;
 
 pub(crate) fn check(path: &PathBuf, sets: &[String]) -> anyhow::Result<ExitCode> {
     let name = if is_finite_element_file(path) {
-        crate::fe_run_command::load_fe_run(path, sets).map(|run| run.case.name)
+        crate::fe_run_command::load_fe_run(path, sets).map(|run| {
+            for w in &run.settings.warnings {
+                eprintln!("warning: {w}");
+            }
+            run.case.name
+        })
     } else {
         load(Some(path), None, sets).map(|case| {
             for w in &case.warnings {

@@ -333,3 +333,117 @@ fn closed_stdout_is_not_a_crash() {
     assert_eq!(rows(&dir).len(), 501);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn negative_counts_and_speeds_are_refused_by_name() {
+    let rotor = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/rotors/two-disk.toml"
+    );
+    for (args, flag) in [
+        (
+            vec!["modes", rotor, "--speed-rpm", "-100"],
+            "--speed-rpm = -100",
+        ),
+        (
+            vec!["modes", rotor, "--plot-modes", "-1"],
+            "--plot-modes = -1",
+        ),
+        (
+            vec!["campbell", rotor, "--to-rpm", "3000", "--modes", "-3"],
+            "--modes = -3",
+        ),
+        (
+            vec!["critical-speeds", rotor, "--count", "0"],
+            "--count = 0",
+        ),
+    ] {
+        let out = bin().args(&args).output().expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn unbalance_response_marks_the_onset_at_the_closed_form() {
+    // fig10's cross-coupled film goes unstable at sqrt(k / (m - 2 m_f)) / lambda.
+    let dir = temp("unbalance-fig10");
+    let out = bin()
+        .args(["unbalance-response", "--paper-case", "fig10-cross-coupled"])
+        .args(["--to-rpm", "30000", "--steps", "600", "-o"])
+        .arg(&dir)
+        .output()
+        .expect("runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(dir.join("unbalance_response.json")).expect("json");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
+    let onset_rpm = json["response"]["onset_of_instability_rpm"]
+        .as_f64()
+        .expect("an onset");
+    let case = rotorsim::case::Case::from_file(
+        &rotorsim::case::paper_case("fig10-cross-coupled").expect("built in"),
+        "built-in",
+    )
+    .expect("valid");
+    let p = &case.eom.params;
+    let cc = p.cross_coupling.expect("cross-coupled");
+    let exact = rotorsim::units::rad_s_to_rpm(rotorsim::verify::cross_coupled_onset_rad_s(
+        p.lateral_stiffness_n_per_m,
+        p.lateral_mass_kg(),
+        cc.lambda,
+        cc.fluid_mass_kg,
+    ));
+    assert!(
+        (onset_rpm - exact).abs() / exact < 1e-7,
+        "{onset_rpm} vs {exact}"
+    );
+    assert!(stdout.contains("onset of instability"), "{stdout}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn check_warns_of_a_rotor_without_bearings_and_an_unwatched_stator() {
+    let dir = temp("check-warnings");
+    std::fs::create_dir_all(&dir).expect("folder");
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/rotors/two-disk-rub.toml"
+    ))
+    .expect("example");
+    let check = |text: &str, name: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).expect("writes");
+        let out = bin().arg("check").arg(&path).output().expect("runs");
+        assert_eq!(out.status.code(), Some(0), "{name}");
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    // The example as it stands: no warning (its probes default to the disks and the stator).
+    assert!(!check(&base, "as-is.toml").contains("warning"));
+    // A probe elsewhere than the stator's node 4.
+    let err = check(&format!("{base}\n[[probe]]\nnode = 8\n"), "probe.toml");
+    assert!(
+        err.contains("stator[0] at node 4") && err.contains("probe"),
+        "{err}"
+    );
+    // Every bearing removed.
+    let mut unheld = String::new();
+    let mut skipping = false;
+    for line in base.lines() {
+        if line.starts_with("[[") || line.starts_with('[') {
+            skipping = line.trim() == "[[bearing]]";
+        }
+        if !skipping {
+            unheld.push_str(line);
+            unheld.push('\n');
+        }
+    }
+    let err = check(&unheld, "unheld.toml");
+    assert!(err.contains("no [[bearing]]"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

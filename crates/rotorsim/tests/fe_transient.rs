@@ -250,6 +250,18 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
         (r.summary, model.coordinates())
     };
     let (full, n) = run(Reduction::None);
+    // The top-level R_max is the largest over the probes (here the second, node 4: the
+    // stator at node 2 holds the first back), with that probe's time.
+    assert!(
+        full.probes[1].r_max_m > full.probes[0].r_max_m,
+        "{:?}",
+        full.probes
+    );
+    assert_eq!(full.r_max_m.to_bits(), full.probes[1].r_max_m.to_bits());
+    assert_eq!(
+        full.t_at_r_max_s.to_bits(),
+        full.probes[1].t_at_r_max_s.to_bits()
+    );
     let t_full = full.first_contact_time_s.expect("contact");
     let mut errors = Vec::new();
     let mut corrected = Vec::new();

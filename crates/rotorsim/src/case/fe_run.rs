@@ -156,6 +156,7 @@ impl FeRun {
             max_steps: s.max_steps,
             ..ode::Options::default()
         };
+        let warnings = transient_warnings(case, &stators, &probe_nodes);
         Ok(Self {
             case: case.clone(),
             spec: TransientSpec {
@@ -175,7 +176,7 @@ impl FeRun {
                 output_step_s: dt,
                 runaway_clearance_multiple: runaway,
                 dry_whip_contact_s: dry_whip,
-                warnings: Vec::new(),
+                warnings,
             },
         })
     }
@@ -192,4 +193,26 @@ impl FeRun {
         self.settings.options.atol = o.atol;
         Ok(model)
     }
+}
+
+/// What a start-up of `case` would do that its author likely did not mean: a rotor held by
+/// no bearing, and a stator at a node no probe reports (its orbit and clearance are then in
+/// no output).
+fn transient_warnings(case: &FeCase, stators: &[FeStator], probe_nodes: &[usize]) -> Vec<String> {
+    let mut warnings = Vec::new();
+    if case.rotor.bearings.is_empty() {
+        warnings.push(
+            "the rotor has no [[bearing]]: nothing holds it laterally, so its bending modes include rigid-body ones and the start-up's orbits drift; add a bearing (or a support) if the rotor is not meant to be free".to_string(),
+        );
+    }
+    // Without [[probe]] the disks' and stators' nodes are the probes.
+    for (i, s) in stators.iter().enumerate() {
+        if !probe_nodes.is_empty() && !probe_nodes.contains(&s.node) {
+            warnings.push(format!(
+                "stator[{i}] at node {n}: no [[probe]] reports node {n}, so no output shows the orbit there against the clearance; add [[probe]] node = {n}",
+                n = s.node
+            ));
+        }
+    }
+    warnings
 }

@@ -130,11 +130,17 @@ pub(crate) fn finish<M: Model + ?Sized>(
         .iter()
         .filter_map(|c| c.first)
         .min_by(|a, b| a.0.total_cmp(&b.0));
-    let top = ext.probes.first().copied().unwrap_or(Extreme {
-        r_max: 0.0,
-        t_r_max: 0.0,
-        speed_r_max: 0.0,
-    });
+    // The top-level keys report the probe with the largest R_max (the first on a tie).
+    let top = ext
+        .probes
+        .iter()
+        .copied()
+        .reduce(|best, e| if e.r_max > best.r_max { e } else { best })
+        .unwrap_or(Extreme {
+            r_max: 0.0,
+            t_r_max: 0.0,
+            speed_r_max: 0.0,
+        });
     Summary {
         case: ctx.name.to_string(),
         outcome: outcome.code().into(),

@@ -36,7 +36,7 @@ pub struct Summary {
     pub outcome_detail: Outcome,
     /// Time the run stopped (s).
     pub stop_time_s: f64,
-    /// Largest radial deflection (m), located on the dense output.
+    /// Largest radial deflection over every probe (m), located on the dense output.
     pub r_max_m: f64,
     /// When it occurred (s).
     pub t_at_r_max_s: f64,
@@ -73,8 +73,8 @@ pub struct Summary {
     pub final_state: Vec<f64>,
     /// The names (with units) of `final_state`'s components, in order.
     pub final_state_names: Vec<String>,
-    /// R_max with its time and speed at each probe (the first is the one the top-level
-    /// `r_max_m` keys report).
+    /// R_max with its time and speed at each probe (the top-level `r_max_m` keys report the
+    /// largest of them).
     pub probes: Vec<ProbeSummary>,
     /// rotorsim version.
     pub version: String,
