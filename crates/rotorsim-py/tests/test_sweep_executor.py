@@ -160,7 +160,8 @@ def test_a_point_is_plain_toml_and_runs_into_its_row(sweep_path):
     point = sweep.point(3)
     assert isinstance(point, str) and "run_id = 3" in point and "[base" in point
     row = rotorsim.run_point(point)
-    assert row[0] == 3 and row[1:4] == sweep.values(3)
+    values = sweep.values(3)
+    assert row[0] == 3 and row[1:1 + len(values)] == values
     assert row[[n for n, _ in sweep.columns].index("outcome")] == "solver-failure"
 
 
