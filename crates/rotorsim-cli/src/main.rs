@@ -104,6 +104,11 @@ enum Command {
         /// Print a complete, commented case file with every field, its unit and its default.
         #[arg(long)]
         print_default: bool,
+        /// The model whose case file to print: "lateral-torsional" (default) or "lateral"
+        /// (the paper's 4-DOF rotor: one template for both), or "finite-element" (a
+        /// multi-station rotor: shaft sections, disks, bearings, motor, stators, probes).
+        #[arg(long, default_value = "lateral-torsional")]
+        model: String,
     },
     /// Validate a case file (and overrides) without running it.
     Check {
@@ -139,9 +144,24 @@ fn main() -> ExitCode {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Case { print_default } => {
+        Command::Case {
+            print_default,
+            model,
+        } => {
             if print_default {
-                out!("{}", case::default_case_template());
+                match model.as_str() {
+                    "finite-element" => out!("{}", case::default_fe_case_template()),
+                    // One template for both 4-DOF models: its `model` line names both.
+                    "lateral-torsional" | "lateral" => out!("{}", case::default_case_template()),
+                    other => {
+                        let hint = case::nearest(other, &case::MODEL_NAMES)
+                            .map_or(String::new(), |n| format!(" (did you mean \"{n}\"?)"));
+                        return args::bad_input(format!(
+                            "--model = \"{other}\": must be one of {}{hint}",
+                            case::MODEL_NAMES.map(|m| format!("\"{m}\"")).join(", ")
+                        ));
+                    }
+                }
                 Ok(ExitCode::SUCCESS)
             } else {
                 eprintln!("rotorsim case: say what to do, e.g. `rotorsim case --print-default`");

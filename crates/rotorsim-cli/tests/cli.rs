@@ -447,3 +447,32 @@ fn check_warns_of_a_rotor_without_bearings_and_an_unwatched_stator() {
     assert!(err.contains("no [[bearing]]"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_printed_cases_of_every_model_pass_check() {
+    let dir = temp("print-default");
+    std::fs::create_dir_all(&dir).expect("folder");
+    for model in ["finite-element", "lateral-torsional"] {
+        let out = bin()
+            .args(["case", "--print-default", "--model", model])
+            .output()
+            .expect("runs");
+        assert!(out.status.success(), "{model}");
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains(&format!("model = \"{model}\"")), "{model}");
+        let path = dir.join(format!("{model}.toml"));
+        std::fs::write(&path, text.as_bytes()).expect("writes");
+        let check = bin().arg("check").arg(&path).output().expect("runs");
+        let err = String::from_utf8_lossy(&check.stderr);
+        assert_eq!(check.status.code(), Some(0), "{model}: {err}");
+        assert!(!err.contains("warning"), "{model}: {err}");
+    }
+    let out = bin()
+        .args(["case", "--print-default", "--model", "finite_element"])
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("did you mean \"finite-element\""), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

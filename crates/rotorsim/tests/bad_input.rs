@@ -52,7 +52,7 @@ fn broken_case_files_name_the_field_value_and_allowed_range() {
         ),
         (
             "name = \"a\"\n[solver]\nrtol = 0.0",
-            &["solver.rtol", "(0, 0.1)"],
+            &["solver.rtol", "[0.00000000000001, 0.01]"],
         ),
         (
             "name = \"a\"\n[solver]\noutput_step_s = 30.0",
@@ -104,7 +104,10 @@ fn broken_case_files_name_the_field_value_and_allowed_range() {
 fn broken_overrides_name_the_key_and_value() {
     let table: &[(&[&str], &[&str])] = &[
         (&["solver.rtol"], &["--set solver.rtol", "key=value"]),
-        (&["solver.rtol=-1"], &["solver.rtol", "-1", "(0, 0.1)"]),
+        (
+            &["solver.rtol=-1"],
+            &["solver.rtol", "-1", "[0.00000000000001, 0.01]"],
+        ),
         (&["solver.rtoll=1e-9"], &["rtoll", "unknown field"]),
         (&["rotor.disk_mass_kg=abc"], &["disk_mass_kg"]),
         (&["name.x=1"], &["--set name.x=1", "not a table"]),

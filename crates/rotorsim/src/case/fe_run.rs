@@ -5,11 +5,11 @@
 use super::error::CaseError;
 use super::fe_schema::ReductionName;
 use super::fe_validate::FeCase;
-use super::schema::{CaseFile, FrictionLawName, MethodName, StopSection};
+use super::schema::{CaseFile, MethodName, StopSection};
+use super::shared_rules::{self, Schema};
 use super::validate::{Case, Check};
 use crate::fe::transient::{self, FeStator, FeTransient, Reduction, TransientSpec};
 use crate::fe::FeRotor;
-use crate::model::{FrictionLaw, Stator};
 use crate::simulate::RunSettings;
 
 /// A finite-element case ready for `rotorsim run`.
@@ -40,46 +40,28 @@ impl FeRun {
                 )
             }
         };
+        let mut warnings = Vec::new();
         let mut stators = Vec::new();
         for (i, s) in cf.stator.iter().enumerate() {
             let f = |k: &str| format!("stator[{i}].{k}");
             stators.push(FeStator {
                 node: node(&f("node"), s.node)?,
                 contact_radius_m: c.positive(&f("contact_radius_m"), s.contact_radius_m, "m")?,
-                stator: Stator {
-                    clearance_m: c.positive(&f("clearance_m"), s.clearance_m, "m")?,
-                    stiffness_n_per_m: c.positive(
-                        &f("stiffness_n_per_m"),
-                        s.stiffness_n_per_m,
-                        "N/m",
-                    )?,
-                    friction_coefficient: c.non_negative(
-                        &f("friction_coefficient"),
-                        s.friction_coefficient,
-                        "-",
-                    )?,
-                    friction_law: match s.friction_law {
-                        FrictionLawName::Paper => FrictionLaw::Paper,
-                        FrictionLawName::Sliding => FrictionLaw::Sliding {
-                            velocity_scale_m_s: c.positive(
-                                &f("sliding_velocity_scale_m_s"),
-                                s.sliding_velocity_scale_m_s,
-                                "m/s",
-                            )?,
-                        },
+                stator: shared_rules::stator(
+                    &c,
+                    &format!("stator[{i}]"),
+                    &shared_rules::StatorFields {
+                        clearance_m: s.clearance_m,
+                        stiffness_n_per_m: s.stiffness_n_per_m,
+                        friction_coefficient: s.friction_coefficient,
+                        friction_law: s.friction_law,
+                        sliding_velocity_scale_m_s: s.sliding_velocity_scale_m_s,
+                        contact_damping: &s.contact_damping,
+                        centre_offset_m: s.centre_offset_m,
                     },
-                    contact_damping: super::validate_options::contact_damping(
-                        &c,
-                        &format!("stator[{i}]"),
-                        &s.contact_damping,
-                    )?,
-                    centre_offset_m: super::validate_options::centre_offset(
-                        &c,
-                        &format!("stator[{i}]"),
-                        s.centre_offset_m,
-                        s.clearance_m,
-                    )?,
-                },
+                    Schema::FiniteElement,
+                    &mut warnings,
+                )?,
                 support: super::validate_options::support_of(
                     &c,
                     &format!("stator[{i}]"),
@@ -121,15 +103,20 @@ impl FeRun {
                 )
             }
         };
-        let rtol = c.within("solver.rtol", s.rtol, 1e-14, 1e-2, false, false)?;
-        let end = c.positive("solver.end_time_s", s.end_time_s, "s")?;
-        let dt = c.positive("solver.output_step_s", s.output_step_s, "s")?;
-        if let Some(h) = s.max_step_s {
-            c.positive("solver.max_step_s", h, "s")?;
-        }
-        if s.event_samples == 0 {
-            return c.fail("solver.event_samples", 0, "must be at least 1");
-        }
+        let common = shared_rules::solver(
+            &c,
+            &shared_rules::SolverFields {
+                rtol: s.rtol,
+                end_time_s: s.end_time_s,
+                output_step_s: s.output_step_s,
+                max_step_s: s.max_step_s,
+                event_samples: s.event_samples,
+                max_steps: s.max_steps,
+            },
+            Schema::FiniteElement,
+            &mut warnings,
+        )?;
+        let (rtol, end, dt) = (common.rtol, common.end_time_s, common.output_step_s);
         let reduction = match s.reduction {
             ReductionName::None => Reduction::None,
             ReductionName::Modal => Reduction::Modal {
@@ -143,20 +130,21 @@ impl FeRun {
             },
         };
         let stop: StopSection = cf.stop.clone().unwrap_or_default();
-        let runaway = c.positive(
-            "stop.runaway_clearance_multiple",
+        let (runaway, dry_whip) = shared_rules::stop_rules(
+            &c,
             stop.runaway_clearance_multiple,
-            "-",
+            stop.dry_whip_contact_s,
+            Schema::FiniteElement,
+            &mut warnings,
         )?;
-        let dry_whip = c.positive("stop.dry_whip_contact_s", stop.dry_whip_contact_s, "s")?;
         let options = ode::Options {
             rtol,
-            max_step: s.max_step_s.unwrap_or(f64::INFINITY),
+            max_step: common.max_step_s.unwrap_or(f64::INFINITY),
             event_samples: s.event_samples,
             max_steps: s.max_steps,
             ..ode::Options::default()
         };
-        let warnings = transient_warnings(case, &stators, &probe_nodes);
+        warnings.extend(transient_warnings(case, &stators, &probe_nodes));
         Ok(Self {
             case: case.clone(),
             spec: TransientSpec {

@@ -5,10 +5,12 @@ mod error;
 mod fe_load;
 mod fe_run;
 mod fe_schema;
+mod fe_template;
 mod fe_validate;
 mod load;
 mod paper_cases;
 mod schema;
+mod shared_rules;
 mod suggest;
 mod template;
 mod validate;
@@ -25,8 +27,9 @@ pub use fe_schema::{
     FiniteElementModel, MaterialEntry, MotorEntry, PointMassEntry, ProbeEntry, ReductionName,
     ShaftSection, TamEntry,
 };
+pub use fe_template::default_fe_case_template;
 pub use fe_validate::FeCase;
-pub use load::{apply_overrides, load_case_file, parse_case_text, read_case_text};
+pub use load::{apply_overrides, load_case_file, parse_case_text, read_case_text, MODEL_NAMES};
 pub use paper_cases::{
     builtin_case_names, builtin_cases, paper_case, scaled_variant, ScaledVariant, FIG4_DRIVE,
     PAPER_CASES, SCALED_VARIANTS,

@@ -97,7 +97,7 @@ initial_orbit = "rest"               # "rest", or "steady": start on the linear 
 
 [solver]
 method = "dop853"                    # "dop853" | "dopri5" | "abm" (Adams PECE) | "rk4"
-rtol = 1e-9                          # relative tolerance, in (0, 0.1)
+rtol = 1e-9                          # relative tolerance, in [1e-14, 1e-2]
 output_step_s = 1e-3                 # recording interval of timeseries.csv
 end_time_s = 20.0                    # simulated time
 # max_step_s = 1e-4                  # largest internal step (default: unlimited)

@@ -6,10 +6,10 @@ use super::schema::{
     CaseFile, CrossCouplingSetting, DriveProfile, FormulationName, FrictionLawName,
     InitialOrbitName, MethodName, ModelName, ReferenceProfile, TorsionalStiffness,
 };
-use crate::model::FrictionLaw;
+use super::shared_rules::{self, Schema};
 use crate::model::{
     state, CrossCoupling, Drive, DriveTable, EquationsOfMotion, Formulation, InitialOrbit,
-    LoadTorque, ModelKind, RotorParameters, SpeedProfile, Stator, TableKind,
+    LoadTorque, ModelKind, RotorParameters, SpeedProfile, TableKind,
 };
 use crate::units::rpm_to_rad_s;
 
@@ -308,6 +308,7 @@ impl Case {
     /// Checks `file` (read from `source`) and converts it to SI.
     pub fn from_file(cf: &CaseFile, source: &str) -> Result<Self, CaseError> {
         let c = Check { file: source };
+        let mut warnings = Vec::new();
         let name_ok = !cf.name.is_empty()
             && cf.name.len() <= 100
             && cf
@@ -366,43 +367,21 @@ impl Case {
         };
         let stator = match &cf.stator {
             None => None,
-            Some(s) => Some(Stator {
-                clearance_m: c.positive("stator.clearance_m", s.clearance_m, "m")?,
-                stiffness_n_per_m: c.positive(
-                    "stator.stiffness_n_per_m",
-                    s.stiffness_n_per_m,
-                    "N/m",
-                )?,
-                friction_coefficient: c.within(
-                    "stator.friction_coefficient",
-                    s.friction_coefficient,
-                    0.0,
-                    2.0,
-                    false,
-                    false,
-                )?,
-                contact_damping: super::validate_options::contact_damping(
-                    &c,
-                    "stator",
-                    &s.contact_damping,
-                )?,
-                centre_offset_m: super::validate_options::centre_offset(
-                    &c,
-                    "stator",
-                    s.centre_offset_m,
-                    s.clearance_m,
-                )?,
-                friction_law: match s.friction_law {
-                    FrictionLawName::Paper => FrictionLaw::Paper,
-                    FrictionLawName::Sliding => FrictionLaw::Sliding {
-                        velocity_scale_m_s: c.positive(
-                            "stator.sliding_velocity_scale_m_s",
-                            s.sliding_velocity_scale_m_s,
-                            "m/s",
-                        )?,
-                    },
+            Some(s) => Some(shared_rules::stator(
+                &c,
+                "stator",
+                &shared_rules::StatorFields {
+                    clearance_m: s.clearance_m,
+                    stiffness_n_per_m: s.stiffness_n_per_m,
+                    friction_coefficient: s.friction_coefficient,
+                    friction_law: s.friction_law,
+                    sliding_velocity_scale_m_s: s.sliding_velocity_scale_m_s,
+                    contact_damping: &s.contact_damping,
+                    centre_offset_m: s.centre_offset_m,
                 },
-            }),
+                Schema::FourDof,
+                &mut warnings,
+            )?),
         };
         let cross_coupling = match &cf.bearing.cross_coupling {
             CrossCouplingSetting::Switch(false) => None,
@@ -479,26 +458,20 @@ impl Case {
                 );
             }
         }
-        let rtol = c.within("solver.rtol", s.rtol, 0.0, 0.1, true, true)?;
-        let dt = c.positive("solver.output_step_s", s.output_step_s, "s")?;
-        if dt > end {
-            return c.fail(
-                "solver.output_step_s",
-                dt,
-                &format!("must not exceed solver.end_time_s = {end} s"),
-            );
-        }
-        if end / dt > 1e9 {
-            return c.fail(
-                "solver.output_step_s",
-                dt,
-                "gives more than 1e9 output rows; use a coarser step",
-            );
-        }
-        let max_step = match s.max_step_s {
-            Some(h) => Some(c.positive("solver.max_step_s", h, "s")?),
-            None => None,
-        };
+        let common = shared_rules::solver(
+            &c,
+            &shared_rules::SolverFields {
+                rtol: s.rtol,
+                end_time_s: s.end_time_s,
+                output_step_s: s.output_step_s,
+                max_step_s: s.max_step_s,
+                event_samples: s.event_samples,
+                max_steps: s.max_steps,
+            },
+            Schema::FourDof,
+            &mut warnings,
+        )?;
+        let (rtol, dt, max_step) = (common.rtol, common.output_step_s, common.max_step_s);
         let fixed_step = match s.fixed_step_s {
             Some(_) if s.method != MethodName::Rk4 => {
                 return c.fail("solver.fixed_step_s", s.fixed_step_s.unwrap_or_default(), "is only for method = \"rk4\"; the adaptive methods choose their own steps (limit them with solver.max_step_s)");
@@ -520,32 +493,18 @@ impl Case {
             }
             None => None,
         };
-        if s.max_steps == 0 {
-            return c.fail("solver.max_steps", 0, "must be at least 1");
-        }
-        if !(1..=64).contains(&s.event_samples) {
-            return c.fail(
-                "solver.event_samples",
-                s.event_samples,
-                "must lie in [1, 64]",
-            );
-        }
+        let (runaway_clearance_multiple, dry_whip_contact_s) = shared_rules::stop_rules(
+            &c,
+            cf.stop.runaway_clearance_multiple,
+            cf.stop.dry_whip_contact_s,
+            Schema::FourDof,
+            &mut warnings,
+        )?;
         let stop = StopRules {
-            runaway_clearance_multiple: c.within(
-                "stop.runaway_clearance_multiple",
-                cf.stop.runaway_clearance_multiple,
-                1.0,
-                1e6,
-                true,
-                false,
-            )?,
-            dry_whip_contact_s: c.positive(
-                "stop.dry_whip_contact_s",
-                cf.stop.dry_whip_contact_s,
-                "s",
-            )?,
+            runaway_clearance_multiple,
+            dry_whip_contact_s,
         };
-        let mut warnings = Vec::new();
+
         if let Some(st) = &params.stator {
             if st.stiffness_n_per_m < k {
                 warnings.push(format!(
