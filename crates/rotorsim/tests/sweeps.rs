@@ -319,6 +319,19 @@ fn every_parameter_value_is_checked_before_any_point_runs() {
     );
     assert!(e.contains("parameter[1]") && e.contains("= 0.0: "), "{e}");
     assert!(e.contains("must be a finite number > 0"), "{e}");
+    // A long spaced grid is checked at its ends (and 62 values between): its bad last value
+    // is found, and a million-step grid is checked at once.
+    let started = std::time::Instant::now();
+    let e = refused(
+        "[[parameter]]\nkey = \"stator.clearance_m\"\nfrom = 2e-5\nto = 0.0\nsteps = 1000000",
+    );
+    assert!(e.contains("= 0.0: "), "{e}");
+    Sweep::from_text(
+        &format!("{base}[[parameter]]\nkey = \"stator.clearance_m\"\nfrom = 2e-5\nto = 1e-5\nsteps = 1000000"),
+        Path::new("s.toml"),
+    )
+    .expect("a valid million-step grid");
+    eprintln!("two million-step grids checked in {:?}", started.elapsed());
     // A value of the wrong type.
     let e = refused("[[parameter]]\nkey = \"stator.clearance_m\"\nvalues = [\"wide\", \"narrow\"]");
     assert!(e.contains("parameter[0]") && e.contains("wide"), "{e}");

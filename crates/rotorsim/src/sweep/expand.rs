@@ -297,11 +297,19 @@ impl Sweep {
 }
 
 impl Parameter {
-    /// The values a check before the run tries: every grid value; the ends of a uniform
-    /// draw's range; mean +- `sigmas` standard deviations of a normal (and of a lognormal's
-    /// underlying normal, exponentiated), with the mean or median itself.
-    pub(super) fn checked_values(&self, sigmas: f64) -> Vec<toml::Value> {
+    /// The values a check before the run tries: a grid's values, at most `most` of them (the
+    /// first, the last and evenly spaced ones between: every range a case field allows is an
+    /// interval, so a spaced grid, monotone, is valid where its ends are); the ends of a
+    /// uniform draw's range; mean +- `sigmas` standard deviations of a normal (and of a
+    /// lognormal's underlying normal, exponentiated), with the mean or median itself.
+    pub(super) fn checked_values(&self, sigmas: f64, most: usize) -> Vec<toml::Value> {
         match &self.source {
+            Source::Grid(values) if values.len() > most.max(2) => {
+                let (n, k) = (values.len(), most.max(2));
+                (0..k)
+                    .map(|j| values[j * (n - 1) / (k - 1)].clone())
+                    .collect()
+            }
             Source::Grid(values) => values.clone(),
             Source::Random(d) => {
                 let ends = match *d {

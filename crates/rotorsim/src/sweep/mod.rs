@@ -14,7 +14,7 @@ mod table;
 
 pub use expand::{Parameter, Sweep};
 pub use point::Point;
-pub use precheck::CHECKED_SIGMAS;
+pub use precheck::{CHECKED_GRID_VALUES, CHECKED_SIGMAS};
 pub use row::{columns, run_point, PointResult, INVALID_CASE, PANIC, WALL_CLOCK_COLUMNS};
 pub use runner::{merge, run_sweep, Manifest, MergeReport, Shard, SweepOptions, SweepReport};
 pub use schema::{BaseSection, DistributionName, ParameterEntry, Scale, SweepFile, SweepSection};

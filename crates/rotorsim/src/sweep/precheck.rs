@@ -7,6 +7,10 @@ use super::expand::Sweep;
 use super::SweepError;
 use crate::case::{self, nearest, CaseError};
 
+/// Most values of one grid parameter the check tries (its ends among them), so that a grid of
+/// millions of steps is checked in milliseconds (each value is a case validation, ~40 us).
+pub const CHECKED_GRID_VALUES: usize = 64;
+
 /// A normal or lognormal draw falls outside mean +- this many standard deviations (of the
 /// underlying normal) with probability 1e-9: the ends of the range checked for them.
 pub const CHECKED_SIGMAS: f64 = 6.1;
@@ -18,7 +22,7 @@ impl Sweep {
     /// combinations are the points' own business.
     pub fn check_parameters(&self, file: &str) -> Result<(), SweepError> {
         for (n, p) in self.parameters.iter().enumerate() {
-            for value in p.checked_values(CHECKED_SIGMAS) {
+            for value in p.checked_values(CHECKED_SIGMAS, CHECKED_GRID_VALUES) {
                 let mut sets = self.base_sets.clone();
                 sets.push(format!("{}={}", p.key, value));
                 let checked = case::apply_overrides(&self.base, &sets, &self.base_source)
