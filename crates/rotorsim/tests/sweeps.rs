@@ -332,6 +332,12 @@ fn every_parameter_value_is_checked_before_any_point_runs() {
     )
     .expect("a valid million-step grid");
     eprintln!("two million-step grids checked in {:?}", started.elapsed());
+    // A value that needs its zipped partner passes: constant torque with its torque.
+    Sweep::from_text(
+        &format!("{base}[[parameter]]\nkey = \"drive.profile\"\nvalues = [\"ramp\", \"constant-torque\"]\ngroup = \"d\"\n[[parameter]]\nkey = \"drive.torque_nm\"\nvalues = [1.0, 5.0]\ngroup = \"d\""),
+        Path::new("s.toml"),
+    )
+    .expect("constant torque zipped with its torque");
     // A value of the wrong type.
     let e = refused("[[parameter]]\nkey = \"stator.clearance_m\"\nvalues = [\"wide\", \"narrow\"]");
     assert!(e.contains("parameter[0]") && e.contains("wide"), "{e}");

@@ -286,6 +286,17 @@ impl Sweep {
             .collect()
     }
 
+    /// The first run in which parameter `p` takes its grid value `k`: sample 0, every other
+    /// axis at its first value (its zipped partners at their `k`-th). Run 0 for a random
+    /// parameter.
+    pub(super) fn run_with(&self, p: usize, k: usize) -> u64 {
+        let Some(axis) = self.parameters[p].axis else {
+            return 0;
+        };
+        let faster: u64 = self.axes[axis + 1..].iter().map(|&l| l as u64).product();
+        k as u64 * faster * self.samples
+    }
+
     /// The overrides of run `index`: the base's, then the varied values.
     pub fn sets(&self, index: u64) -> Vec<String> {
         let mut sets = self.base_sets.clone();
@@ -302,15 +313,26 @@ impl Parameter {
     /// interval, so a spaced grid, monotone, is valid where its ends are); the ends of a
     /// uniform draw's range; mean +- `sigmas` standard deviations of a normal (and of a
     /// lognormal's underlying normal, exponentiated), with the mean or median itself.
-    pub(super) fn checked_values(&self, sigmas: f64, most: usize) -> Vec<toml::Value> {
+    /// Each value comes with its grid index (`None` for a random draw's).
+    pub(super) fn checked_values(
+        &self,
+        sigmas: f64,
+        most: usize,
+    ) -> Vec<(Option<usize>, toml::Value)> {
         match &self.source {
             Source::Grid(values) if values.len() > most.max(2) => {
                 let (n, k) = (values.len(), most.max(2));
                 (0..k)
-                    .map(|j| values[j * (n - 1) / (k - 1)].clone())
+                    .map(|j| j * (n - 1) / (k - 1))
+                    .map(|i| (Some(i), values[i].clone()))
                     .collect()
             }
-            Source::Grid(values) => values.clone(),
+            Source::Grid(values) => values
+                .iter()
+                .cloned()
+                .enumerate()
+                .map(|(i, v)| (Some(i), v))
+                .collect(),
             Source::Random(d) => {
                 let ends = match *d {
                     Distribution::Uniform { low, high } => vec![low, high],
@@ -323,7 +345,9 @@ impl Parameter {
                         (mu + sigmas * sigma).exp(),
                     ],
                 };
-                ends.into_iter().map(toml::Value::Float).collect()
+                ends.into_iter()
+                    .map(|v| (None, toml::Value::Float(v)))
+                    .collect()
             }
         }
     }

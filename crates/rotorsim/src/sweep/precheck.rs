@@ -18,15 +18,26 @@ pub const CHECKED_SIGMAS: f64 = 6.1;
 impl Sweep {
     /// Checks every parameter's values against the base case: an unknown key, a value of the
     /// wrong type or out of range is refused, naming the parameter and (for an unknown key)
-    /// the nearest valid key. Each parameter is checked with the base case's other values;
-    /// combinations are the points' own business.
+    /// the nearest valid key. A value is refused when it is invalid both alone on the base
+    /// case and in the first run that has it (with its zipped partners, the other axes at
+    /// their first values): so a value that needs a partner (`drive.profile =
+    /// "constant-torque"` zipped with `drive.torque_nm`) passes, and a point invalid only in
+    /// some combination stays the points' own business (an invalid-case row).
     pub fn check_parameters(&self, file: &str) -> Result<(), SweepError> {
+        let valid = |sets: &[String]| {
+            case::apply_overrides(&self.base, sets, &self.base_source)
+                .and_then(|c| case::Case::from_file(&c, &self.base_source).map(|_| ()))
+        };
         for (n, p) in self.parameters.iter().enumerate() {
-            for value in p.checked_values(CHECKED_SIGMAS, CHECKED_GRID_VALUES) {
-                let mut sets = self.base_sets.clone();
-                sets.push(format!("{}={}", p.key, value));
-                let checked = case::apply_overrides(&self.base, &sets, &self.base_source)
-                    .and_then(|c| case::Case::from_file(&c, &self.base_source).map(|_| ()));
+            for (index, value) in p.checked_values(CHECKED_SIGMAS, CHECKED_GRID_VALUES) {
+                let assignment = format!("{}={}", p.key, value);
+                let mut alone = self.base_sets.clone();
+                alone.push(assignment.clone());
+                let checked = valid(&alone).or_else(|e| {
+                    let mut in_run = self.sets(self.run_with(n, index.unwrap_or(0)));
+                    in_run[self.base_sets.len() + n] = assignment.clone();
+                    valid(&in_run).map_err(|_| e)
+                });
                 if let Err(e) = checked {
                     return Err(SweepError::Invalid {
                         file: file.to_string(),
