@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The finite-element start-up's cost, two binaries side by side in one run: the two-disk
 # example (12 elements) 20 s ramp to 10 000 rpm without rub and with the light rub of
-# two-disk-rub.toml, 1 ms output, DOP853 at the case files' rtol (1e-6) unless overridden.
+# two-disk-rub.toml, and the compressor example (a speed-table bearing), 1 ms output, DOP853
+# at the case files' rtol (1e-6) unless overridden (CASES="two-disk" runs a subset).
 # User CPU time of `rotorsim run` (median of REPEATS), interleaved so that both binaries see
 # the same machine load. Further arguments are overrides for both (solver.rtol=1e-9).
 #
@@ -13,7 +14,7 @@ sets=()
 for kv in "$@"; do sets+=(--set "$kv"); done
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-for case in two-disk two-disk-rub; do
+for case in ${CASES:-two-disk two-disk-rub compressor}; do
   declare -A cpu=()
   for r in $(seq "$repeats"); do
     for b in old new; do

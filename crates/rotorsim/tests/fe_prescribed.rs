@@ -5,12 +5,13 @@
 
 use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
 use rotorsim::fe::{FeRotor, RotorDescription};
-use rotorsim::linear::{unbalance_response, UnbalanceOptions};
 use rotorsim::model::{Drive, SpeedProfile};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
 #[path = "support/rotors.rs"]
 mod rotors;
 use rotors::damped_two_disk;
+#[path = "support/steady.rs"]
+mod steady;
 
 fn run_prescribed(
     rotor: RotorDescription,
@@ -37,68 +38,18 @@ fn run_prescribed(
 }
 
 /// The worst difference, over the last 0.2 s of 2 s at a constant prescribed `rpm`, between
-/// the orbit at `nodes` and the linear unbalance response (K - w^2 M + i w (C + w G)) Q = F,
-/// x(t) = Re(Q_x e^{i w t}), theta = w t, relative to each node's amplitude; and the run's
-/// steps.
+/// the damped two-disk rotor's orbit at `nodes` and the linear unbalance response, relative
+/// to each node's amplitude (support/steady.rs); and the run's steps.
 fn steady_orbit_error(rpm: f64, reduction: Reduction, nodes: &[usize]) -> (f64, u64) {
-    steady_orbit_error_with(rpm, reduction, nodes, true)
-}
-
-/// [`steady_orbit_error`] with the gyroscopic residual on or off.
-fn steady_orbit_error_with(
-    rpm: f64,
-    reduction: Reduction,
-    nodes: &[usize],
-    gyroscopic_residual: bool,
-) -> (f64, u64) {
     let rotor = damped_two_disk();
-    let w = rotorsim::units::rpm_to_rad_s(rpm);
-    let linear = unbalance_response(
-        &FeRotor::new(rotor.clone()),
-        &UnbalanceOptions {
-            speeds_rad_s: vec![w],
-            probes: nodes.to_vec(),
-            operating_rad_s: None,
-            stability_speeds: 0,
-        },
-    )
-    .expect("linear response");
-    let (r, sink) = run_prescribed(
-        rotor,
-        SpeedProfile::Ramp {
-            initial_rad_s: w,
-            target_rad_s: w,
-            ramp_time_s: 0.0,
-        },
-        reduction,
-        2.0,
-        nodes.to_vec(),
-        gyroscopic_residual,
-    );
-    assert_eq!(r.summary.outcome, "completed");
-    let t = sink.column("t_s").expect("t");
-    let mut worst_all: f64 = 0.0;
-    for (p, &node) in nodes.iter().enumerate() {
-        let lr = &linear.probes[p];
-        let (ax, px, ay, py) = (
-            lr.x_amplitude_m[0],
-            lr.x_phase_rad[0],
-            lr.y_amplitude_m[0],
-            lr.y_phase_rad[0],
-        );
-        let xs = sink.column(&format!("x_node{node}_m")).expect("x");
-        let ys = sink.column(&format!("y_node{node}_m")).expect("y");
-        let mut worst: f64 = 0.0;
-        for k in 0..t.len() {
-            if t[k] < 1.8 {
-                continue;
-            }
-            let (xl, yl) = (ax * (w * t[k] + px).cos(), ay * (w * t[k] + py).cos());
-            worst = worst.max((xs[k] - xl).abs().max((ys[k] - yl).abs()));
-        }
-        worst_all = worst_all.max(worst / ax.max(ay));
-    }
-    (worst_all, r.summary.solver.steps)
+    let run = steady::SteadyRun {
+        rotor: &rotor,
+        rpm,
+        nodes,
+        end_time_s: 2.0,
+        window_s: 0.2,
+    };
+    steady::steady_orbit_error(&run, reduction, |m| m)
 }
 
 /// At a constant prescribed speed the orbit settles on the linear unbalance response. On the
@@ -113,11 +64,13 @@ fn steady_orbit_at_constant_prescribed_speed_matches_the_unbalance_response() {
     assert!(e < 1e-4, "{e:e}");
 }
 
-/// The same at the default cutoff, 10 000 rad/s, reduced to 20 of 65 coordinates: with the
-/// static correction the orbit is within 2.0e-4 of the unbalance response, without it
-/// 6.3e-3 (the dropped modes' flexibility under the bearing dampers, which this rotor's
-/// raised damping makes large; docs/fe_transient.md). Seen red with the damping term's sign
-/// flipped (1.2e-2) and with the correction's damping term left out (6.2e-3).
+/// The same at the default reduction (10 000 rad/s, 20 of 65 coordinates, static correction
+/// on with the dropped modes' feedback, gyroscopic residual off): within 3.9e-5 of the
+/// unbalance response (tolerance 1e-4, the target), 6.3e-3 without the static
+/// correction (the dropped modes' flexibility under the bearing dampers, which this rotor's
+/// raised damping makes large; docs/fe_transient.md). Seen red with the feedback off (2.0e-4:
+/// the gyroscopic moments and the loads' rate acting on the residual), with the damping
+/// term's sign flipped (1.2e-2) and with the correction's damping term left out (6.2e-3).
 #[test]
 fn static_correction_brings_the_reduced_steady_orbit_onto_the_unbalance_response() {
     let reduction = |static_correction| Reduction::Modal {
@@ -128,7 +81,7 @@ fn static_correction_brings_the_reduced_steady_orbit_onto_the_unbalance_response
     let (corrected, _) = steady_orbit_error(4000.0, reduction(true), &[2, 4, 8]);
     let (plain, _) = steady_orbit_error(4000.0, reduction(false), &[2, 4, 8]);
     println!("4000 rpm, cutoff 10 000 rad/s: worst difference {corrected:e} corrected, {plain:e} without");
-    assert!(corrected < 5e-4, "corrected {corrected:e}");
+    assert!(corrected < 1e-4, "corrected {corrected:e}");
     assert!(plain > 10.0 * corrected, "{plain:e} vs {corrected:e}");
 }
 
@@ -139,18 +92,33 @@ fn static_correction_brings_the_reduced_steady_orbit_onto_the_unbalance_response
 fn steady_orbit_error_against_the_cutoff_table() {
     for rpm in [4000.0, 9000.0] {
         for cutoff in [2_000.0, 3_000.0, 10_000.0, 30_000.0] {
-            for (static_correction, gyroscopic) in [(false, false), (true, false), (true, true)] {
-                let (e, steps) = steady_orbit_error_with(
+            for (static_correction, gyroscopic, feedback) in [
+                (false, false, false),
+                (true, false, false),
+                (true, false, true),
+                (true, true, true),
+            ] {
+                let reduction = Reduction::Modal {
+                    cutoff_rad_s: cutoff,
+                    static_correction,
+                    gyroscopic_correction: gyroscopic,
+                };
+                let rotor = damped_two_disk();
+                let run = steady::SteadyRun {
+                    rotor: &rotor,
                     rpm,
-                    Reduction::Modal {
-                        cutoff_rad_s: cutoff,
-                        static_correction,
-                        gyroscopic_correction: false,
-                    },
-                    &[2, 4, 8],
-                    gyroscopic,
-                );
-                println!("{rpm} rpm cutoff {cutoff} correction {static_correction} gyroscopic residual {gyroscopic}: {e:e} ({steps} steps)");
+                    nodes: &[2, 4, 8],
+                    end_time_s: 2.0,
+                    window_s: 0.2,
+                };
+                let (e, steps) = steady::steady_orbit_error(&run, reduction, |m| {
+                    if feedback {
+                        m
+                    } else {
+                        m.without_residual_feedback()
+                    }
+                });
+                println!("{rpm} rpm cutoff {cutoff} correction {static_correction} gyroscopic residual {gyroscopic} feedback {feedback}: {e:e} ({steps} steps)");
             }
         }
     }

@@ -1,9 +1,11 @@
 //! The right-hand side: Lagrange's equations of docs/fe_transient.md in the reduced
 //! coordinates, solved for the accelerations with the state-dependent mass matrix.
 
-use super::{FeTransient, Site};
+use super::mass::MassScratch;
+use super::residual_feedback::BearingCoefficients;
+use super::{FeTransient, FeedbackScratch, Site};
 use crate::model::{ContactForce, ContactKinematics, Drive, DriveInput};
-use std::cell::Cell;
+use std::cell::{Cell, OnceCell};
 
 /// a . b over the shorter length, in four interleaved partial sums (independent chains that
 /// the processor overlaps; the modal rows are short, so one chain's add latency would bound it).
@@ -46,6 +48,14 @@ pub(crate) struct SharedMotions {
     heap: Vec<NodeMotion>,
     len: usize,
     stators: [Cell<Option<ContactKinematics>>; Self::INLINE],
+    bearings: OnceCell<BearingState>,
+}
+
+/// The speed-dependent bearings at one state, the first [`SharedMotions::INLINE`] of them:
+/// their loads on the kept motion (residual_feedback.rs).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct BearingState {
+    pub(crate) loads: [[f64; 2]; SharedMotions::INLINE],
 }
 
 impl SharedMotions {
@@ -71,6 +81,12 @@ impl SharedMotions {
         kin
     }
 
+    /// The speed-dependent bearings' state: remembered after the first call of `compute`.
+    #[inline]
+    pub(crate) fn bearings(&self, compute: impl FnOnce() -> BearingState) -> &BearingState {
+        self.bearings.get_or_init(compute)
+    }
+
     /// The motions, one per unbalanced disk.
     #[inline]
     pub(crate) fn as_slice(&self) -> &[NodeMotion] {
@@ -93,6 +109,7 @@ impl FeTransient {
             heap: Vec::new(),
             len,
             stators: Default::default(),
+            bearings: OnceCell::new(),
         };
         if len <= SharedMotions::INLINE {
             for (o, u) in d.inline.iter_mut().zip(&self.unbalances) {
@@ -106,6 +123,36 @@ impl FeTransient {
                 .collect();
         }
         d
+    }
+
+    /// The speed-dependent bearings' state at `y`, remembered in `shared` (made from `y`);
+    /// `None` with more than [`SharedMotions::INLINE`] of them or without the feedback.
+    #[inline]
+    pub(crate) fn bearing_state<'s>(
+        &self,
+        y: &[f64],
+        shared: &'s SharedMotions,
+    ) -> Option<&'s BearingState> {
+        let fb = self.feedback.as_ref()?;
+        if self.speed_bearings.len() > SharedMotions::INLINE {
+            return None;
+        }
+        Some(shared.bearings(|| {
+            let (_, eta, w, etad) = self.split(y);
+            let mut coefficients = [BearingCoefficients::default(); SharedMotions::INLINE];
+            for (c, sb) in coefficients.iter_mut().zip(&self.speed_bearings) {
+                *c = sb.excess(w);
+            }
+            let mut state = BearingState::default();
+            fb.bearing_loads(
+                &self.basis,
+                (eta, etad),
+                None,
+                |i| coefficients[i],
+                |i, p| state.loads[i] = p,
+            );
+            state
+        }))
     }
 
     /// The modes' motion of `site`, taken from `shared` when the site is disk `disk`'s node.
@@ -212,13 +259,20 @@ impl FeTransient {
         // f_i = -1/2 sum_j G_ij (Omega_i + Omega_j) v_j, which does no work.
         self.gyro
             .add_force(&self.basis, w, etad, &mut r[1..], &mut sc.gyro);
-        // Speed-dependent bearings at the current speed: all of their stiffness force is
-        // audited as bearing work, their damping as bearing dissipation.
-        for sb in &self.speed_bearings {
+        // Speed-dependent bearings at the current speed, beyond their coefficients at rest
+        // (which are in the constant matrices): that stiffness force is audited as bearing
+        // work, that damping as bearing dissipation.
+        let fs = &mut sc.feedback;
+        let bearings = self
+            .speed_bearings
+            .iter()
+            .zip(fs.bearing_coefficients.iter_mut());
+        for ((sb, kc), motion) in bearings.zip(fs.bearing_motions.iter_mut()) {
             let nm = self.node_motion(y, &sb.site);
-            let c = sb.bearing.coefficients(w);
-            let (k, cc) = (c.stiffness(), c.damping());
+            let (k, cc) = sb.excess(w);
+            *kc = (k, cc);
             let (q, qd) = ([nm.x, nm.y], [nm.xd, nm.yd]);
+            *motion = [q, qd];
             let mut fk = [0.0; 2];
             let mut fc = [0.0; 2];
             for i in 0..2 {
@@ -262,11 +316,36 @@ impl FeTransient {
         }
         let load = self.load.map_or(0.0, |l| l.torque_nm(w));
         r[0] -= load;
-        let (theta_dd, motor) = match self.prescribed_acceleration(t) {
+        let prescribed = self.prescribed_acceleration(t);
+        // The dropped modes' feedback (residual_feedback.rs): its terms without accelerations
+        // now, its acceleration terms after the solve, by one more solve with the same mass.
+        let mut p_feedback = 0.0;
+        if let Some(fb) = &self.feedback {
+            p_feedback = fb.add_forces(
+                &self.basis,
+                (w, eta, etad),
+                &sc.spins,
+                (
+                    &sc.feedback.bearing_coefficients,
+                    &sc.feedback.bearing_motions,
+                ),
+                &mut sc.feedback.per_bearing,
+                &mut r[1..],
+                &mut sc.feedback.forces,
+            );
+        }
+        let (theta_dd, motor) = match prescribed {
             None => {
                 let motor = self.motor_torque(t, theta, w);
                 r[0] += motor;
                 self.solve_accelerations(w, etad, None, (&sc.coef, &sc.spins), r, &mut sc.mass);
+                p_feedback += self.feedback_accelerations(
+                    w,
+                    etad,
+                    r,
+                    true,
+                    (&mut sc.feedback, &sc.coef, &mut sc.mass),
+                );
                 (r[0], motor)
             }
             Some(a) => {
@@ -285,6 +364,13 @@ impl FeTransient {
                     .zip(c.iter())
                     .for_each(|(ri, ci)| *ri -= ci * a);
                 self.solve_accelerations(w, etad, Some(a), (&sc.coef, &sc.spins), rq, &mut sc.mass);
+                p_feedback += self.feedback_accelerations(
+                    w,
+                    etad,
+                    rq,
+                    false,
+                    (&mut sc.feedback, &sc.coef, &mut sc.mass),
+                );
                 let motor = self.j_total * a + dot(c, rq) - r[0];
                 r[0] = a;
                 (a, motor)
@@ -314,7 +400,7 @@ impl FeTransient {
         }
         if let Some(i) = self.residual_work_index() {
             let p = self.residual_work_power_w(y, &d[m + 1..2 * m + 2], &sc.contact_el, &sc.spins);
-            d[i] = p + self.gyro_residual_power_w();
+            d[i] = p + self.gyro_residual_power_w() + p_feedback;
         }
         motor
     }
@@ -384,5 +470,40 @@ impl FeTransient {
             }
         }
         v
+    }
+}
+
+impl FeTransient {
+    /// The dropped modes' feedback through the accelerations (residual_feedback.rs): its
+    /// forces on the accelerations `acc` just solved (theta'' first when `free`, else the
+    /// kept rows only), solved with the same mass and added to them (one Neumann step).
+    /// Returns the forces' power on eta' (W).
+    fn feedback_accelerations(
+        &self,
+        w: f64,
+        etad: &[f64],
+        acc: &mut [f64],
+        free: bool,
+        (sc, coef, mass): (&mut FeedbackScratch, &[(f64, f64)], &mut MassScratch),
+    ) -> f64 {
+        let Some(fb) = &self.feedback else {
+            return 0.0;
+        };
+        let f = &mut sc.forces;
+        let eta_dd = if free { &acc[1..] } else { &acc[..] };
+        let bc = &sc.bearing_coefficients;
+        if !fb.acceleration_forces(&self.basis, w, eta_dd, bc, &mut sc.per_bearing, f) {
+            return 0.0;
+        }
+        let x = &mut sc.solve[..acc.len()];
+        if free {
+            x[0] = 0.0;
+            x[1..].copy_from_slice(f);
+        } else {
+            x.copy_from_slice(f);
+        }
+        self.mass.solve(coef, x, mass);
+        acc.iter_mut().zip(x.iter()).for_each(|(a, b)| *a += b);
+        dot(etad, f)
     }
 }

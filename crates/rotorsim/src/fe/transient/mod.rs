@@ -21,6 +21,7 @@ mod model;
 mod moving_stator;
 mod operator;
 mod residual;
+mod residual_feedback;
 mod runs;
 
 pub use basis::{Basis, BasisError, Reduction};
@@ -102,6 +103,26 @@ pub(crate) struct Unbalance {
 pub(crate) struct SpeedBearing {
     pub(crate) site: Site,
     pub(crate) bearing: super::bearing::Bearing,
+    /// Its stiffness and damping at rest, which are in the constant matrices.
+    pub(crate) rest: residual_feedback::BearingCoefficients,
+}
+
+impl SpeedBearing {
+    /// Its stiffness and damping at `w` beyond those at rest (the constant matrices carry
+    /// those): what it adds at the rotor's speed.
+    #[inline]
+    pub(crate) fn excess(&self, w: f64) -> residual_feedback::BearingCoefficients {
+        let c = self.bearing.coefficients(w);
+        let (k, d) = (c.stiffness(), c.damping());
+        let (k0, d0) = &self.rest;
+        let sub = |a: [[f64; 2]; 2], b: &[[f64; 2]; 2]| {
+            [
+                [a[0][0] - b[0][0], a[0][1] - b[0][1]],
+                [a[1][0] - b[1][0], a[1][1] - b[1][1]],
+            ]
+        };
+        (sub(k, k0), sub(d, d0))
+    }
 }
 
 /// The finite-element start-up model.
@@ -120,6 +141,9 @@ pub struct FeTransient {
     pub(crate) skew_r: Operator,
     /// Phi^T C Phi restricted to lateral (and tilt) DOFs, constant part.
     pub(crate) damp_lat_r: Operator,
+    /// The skew stiffness and lateral damping without the feedback's constant terms (for
+    /// [`FeTransient::without_residual_feedback`]); `None` without the feedback.
+    unfolded: Option<(Operator, Operator)>,
     /// Phi^T C Phi restricted to torsional DOFs.
     pub(crate) damp_tor_r: Operator,
     /// The solve with the mass matrix of the accelerations (theta'' and eta'', or eta''
@@ -146,6 +170,9 @@ pub struct FeTransient {
     /// dampers (a speed-dependent added mass), with the static correction
     /// (`gyro_residual.rs`); `None` without it or without gyroscopic coupling.
     pub(crate) gyro_residual: Option<gyro_residual::GyroResidual>,
+    /// The dropped modes' feedback on the kept ones through the skew stiffness, the dampers
+    /// and the gyroscopic moments, with the static correction (`residual_feedback.rs`).
+    pub(crate) feedback: Option<residual_feedback::ResidualFeedback>,
     /// Where the rings and the optional audit slots sit in the state.
     pub(crate) layout: model::StateLayout,
     /// The state components the switching functions read: all but the audit integrals.
@@ -179,6 +206,22 @@ pub(crate) struct Scratch {
     pub(crate) spins: Vec<(f64, f64, f64)>,
     pub(crate) contact_el: Vec<(f64, f64, f64)>,
     pub(crate) mass: MassScratch,
+    /// The dropped modes' feedback's scratch.
+    pub(crate) feedback: FeedbackScratch,
+}
+
+/// The scratch of the dropped modes' feedback (residual_feedback.rs).
+#[derive(Debug, Clone)]
+pub(crate) struct FeedbackScratch {
+    /// Its forces on the kept rows (m), and its acceleration terms' solve (m + 1).
+    pub(crate) forces: Vec<f64>,
+    pub(crate) solve: Vec<f64>,
+    /// The speed-dependent bearings' coefficients at the current speed beyond those at rest,
+    /// and per bearing its load on the kept motion and that load's rate.
+    pub(crate) bearing_coefficients: Vec<residual_feedback::BearingCoefficients>,
+    pub(crate) per_bearing: Vec<[[f64; 2]; 2]>,
+    /// Per speed-dependent bearing its node's kept motion: (x, y) and its rate.
+    pub(crate) bearing_motions: Vec<[[f64; 2]; 2]>,
 }
 
 /// Total polar inertia of a rotor turning rigidly (motor included) (kg m^2): the J_rb of the
@@ -206,20 +249,10 @@ impl FeTransient {
             .collect();
         let k_rest = rotor.stiffness(0.0);
         let mut basis = basis::build(&rotor, &k_rest, spec.reduction)?;
-        // Constant parts: remove the speed-dependent bearings' coefficients at rest.
-        let mut k_const = k_rest;
-        let mut c_const = rotor.damping(0.0);
-        for b in &speed_dep {
-            let c = b.coefficients(0.0);
-            let (ks, cs) = (c.stiffness(), c.damping());
-            let idx = [dof::index(b.node, dof::X), dof::index(b.node, dof::Y)];
-            for i in 0..2 {
-                for j in 0..2 {
-                    k_const[(idx[i], idx[j])] -= ks[i][j];
-                    c_const[(idx[i], idx[j])] -= cs[i][j];
-                }
-            }
-        }
+        // Constant parts: every bearing at rest, the speed-dependent ones' coefficients at rest
+        // included (their excess at the rotor's speed is evaluated on each call).
+        let k_const = k_rest;
+        let c_const = rotor.damping(0.0);
         let keep = basis.keep.clone();
         let n = keep.len();
         let kq = basis::restrict(&k_const, &keep);
@@ -277,11 +310,15 @@ impl FeTransient {
                 phase_rad: d.unbalance_phase_rad,
             })
             .collect();
-        let speed_bearings = speed_dep
+        let speed_bearings: Vec<SpeedBearing> = speed_dep
             .iter()
-            .map(|b| SpeedBearing {
-                site: site(b.node),
-                bearing: (*b).clone(),
+            .map(|b| {
+                let c = b.coefficients(0.0);
+                SpeedBearing {
+                    site: site(b.node),
+                    bearing: (*b).clone(),
+                    rest: (c.stiffness(), c.damping()),
+                }
             })
             .collect();
         let stator_sites: Vec<Site> = spec.stators.iter().map(|s| site(s.node)).collect();
@@ -344,6 +381,32 @@ impl FeTransient {
         } else {
             None
         };
+        let unbalance_loads: Vec<(Site, f64)> =
+            unbalances.iter().map(|u| (u.site, u.u_kg_m)).collect();
+        let bearing_sites: Vec<Site> = speed_bearings.iter().map(|b| b.site).collect();
+        let feedback = residual_feedback::ResidualFeedback::new(
+            &basis,
+            &kskew,
+            &cq,
+            &gq,
+            &unbalance_loads,
+            &bearing_sites,
+            gyro_residual.is_some(),
+        );
+        // The feedback's constant terms join the skew stiffness and the lateral damping.
+        let (skew_plain, damp_plain) = (basis.project(&kskew), basis.project(&clat));
+        let (skew_r, damp_lat_r, unfolded) = match &feedback {
+            Some(fb) => {
+                let (s, d) = fb.folded(&skew_plain, &damp_plain);
+                let plain = (Operator::new(skew_plain, m), Operator::new(damp_plain, m));
+                (s, d, Some(plain))
+            }
+            None => (
+                Operator::new(skew_plain, m),
+                Operator::new(damp_plain, m),
+                None,
+            ),
+        };
         let (b_mass, n_mass, [e, x, y]) = parts;
         let mass = MassSolver::new(&b_mass, n_mass, e, x, y)
             .map_err(|_| TransientError::MassNotDefinite)?;
@@ -353,6 +416,7 @@ impl FeTransient {
             &unbalance_sites,
             &stator_sites,
             &probe_sites,
+            &bearing_sites,
             &residual::LinearForces {
                 skew: &kskew,
                 damping: &cq,
@@ -375,7 +439,8 @@ impl FeTransient {
             fe_stators
                 .iter()
                 .any(|s| s.stator.contact_damping != ContactDamping::None),
-            correction.is_some() && (!fe_stators.is_empty() || gyro_residual.is_some()),
+            correction.is_some()
+                && (!fe_stators.is_empty() || gyro_residual.is_some() || feedback.is_some()),
         );
         let scratch = RefCell::new(Scratch {
             r: vec![0.0; m + 1],
@@ -385,13 +450,21 @@ impl FeTransient {
             spins: vec![(0.0, 0.0, 0.0); unbalances.len()],
             contact_el: vec![(0.0, 0.0, 0.0); fe_stators.len()],
             mass: MassScratch::new(unbalances.len()),
+            feedback: FeedbackScratch {
+                forces: vec![0.0; m],
+                solve: vec![0.0; m + 1],
+                bearing_coefficients: vec![([[0.0; 2]; 2], [[0.0; 2]; 2]); speed_bearings.len()],
+                per_bearing: vec![[[0.0; 2]; 2]; speed_bearings.len()],
+                bearing_motions: vec![[[0.0; 2]; 2]; speed_bearings.len()],
+            },
         });
         Ok(Self {
             mass_r,
             coupling_r,
             stiff_r: Operator::new(clean_off_diagonal(basis.project(&ksym), m), m),
-            skew_r: Operator::new(basis.project(&kskew), m),
-            damp_lat_r: Operator::new(basis.project(&clat), m),
+            skew_r,
+            damp_lat_r,
+            unfolded,
             damp_tor_r: Operator::new(basis.project(&ctor), m),
             mass,
             scratch,
@@ -410,6 +483,7 @@ impl FeTransient {
             fe_stators,
             correction,
             gyro_residual,
+            feedback,
             probe_disk,
             stator_disk,
             probe_sites,
@@ -421,6 +495,22 @@ impl FeTransient {
             psi_max_rad: 0.0,
             poincare_section_rad: None,
         })
+    }
+
+    /// The model without the dropped modes' feedback on the kept modes (`residual_feedback.rs`):
+    /// the static correction as it was before that feedback, for comparison.
+    pub fn without_residual_feedback(mut self) -> Self {
+        self.feedback = None;
+        if let Some((skew, damping)) = self.unfolded.take() {
+            self.skew_r = skew;
+            self.damp_lat_r = damping;
+        }
+        self
+    }
+
+    /// Whether the dropped modes' feedback on the kept modes is in the equations.
+    pub fn has_residual_feedback(&self) -> bool {
+        self.feedback.is_some()
     }
 
     /// Number of reduced coordinates m.

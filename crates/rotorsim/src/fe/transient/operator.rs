@@ -125,6 +125,11 @@ impl Operator {
         Self { n, kind }
     }
 
+    /// Its size n.
+    pub(crate) fn n(&self) -> usize {
+        self.n
+    }
+
     /// Whether every entry is zero.
     pub(crate) fn is_zero(&self) -> bool {
         matches!(self.kind, Kind::Zero)

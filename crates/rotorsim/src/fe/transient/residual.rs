@@ -46,6 +46,10 @@ pub(crate) struct StaticCorrection {
     /// theta' eta'] (6 m per node).
     pub(crate) stator_linear: Vec<Runs>,
     pub(crate) probe_linear: Vec<Runs>,
+    /// Per stator, then per probe, and per speed-dependent bearing b: R between the node and
+    /// b's, at site * n_b + b (the shift of b's load on the kept motion, residual_feedback.rs).
+    pub(crate) stator_bearing: Vec<Block>,
+    pub(crate) probe_bearing: Vec<Block>,
 }
 
 /// The shaft's linear forces outside the modes' symmetric stiffness, on the physical DOFs
@@ -57,7 +61,7 @@ pub(crate) struct LinearForces<'a> {
 }
 
 /// The six rows of one node (see `StaticCorrection::stator_linear`).
-fn linear_rows(basis: &super::Basis, site: &Site, forces: &LinearForces) -> Vec<f64> {
+pub(crate) fn linear_rows(basis: &super::Basis, site: &Site, forces: &LinearForces) -> Vec<f64> {
     let (nq, m) = (basis.nq(), basis.m);
     let mut out = Vec::with_capacity(6 * m);
     let mut per_matrix = |a: &[f64]| {
@@ -82,7 +86,7 @@ fn linear_rows(basis: &super::Basis, site: &Site, forces: &LinearForces) -> Vec<
     out.into_iter().flatten().collect()
 }
 
-fn block(basis: &super::Basis, a: &Site, b: &Site) -> Block {
+pub(crate) fn block(basis: &super::Basis, a: &Site, b: &Site) -> Block {
     let r = |i, j| basis.residual_flexibility(i, j);
     [
         [r(a.ix, b.ix), r(a.ix, b.iy)],
@@ -97,6 +101,7 @@ impl StaticCorrection {
         unbalances: &[Site],
         stators: &[Site],
         probes: &[Site],
+        bearings: &[Site],
         forces: &LinearForces,
     ) -> Option<Self> {
         if !basis.corrected() {
@@ -143,12 +148,14 @@ impl StaticCorrection {
             compliance_m_per_n,
             stator_linear: linear_runs(stators),
             probe_linear: linear_runs(probes),
+            stator_bearing: pairs(stators, bearings),
+            probe_bearing: pairs(probes, bearings),
         })
     }
 }
 
 #[inline]
-fn apply(b: &Block, f: [f64; 2]) -> [f64; 2] {
+pub(crate) fn apply(b: &Block, f: [f64; 2]) -> [f64; 2] {
     [
         b[0][0] * f[0] + b[0][1] * f[1],
         b[1][0] * f[0] + b[1][1] * f[1],
@@ -209,10 +216,55 @@ impl FeTransient {
             let blocks = &c.stator_unbalance[k * nu..(k + 1) * nu];
             let (dq, _) = self.unbalance_shift(y, blocks, shared);
             let dl = self.linear_shift(y, &c.stator_linear[6 * k..6 * (k + 1)]);
-            nm.x += dq[0] + dl[0];
-            nm.y += dq[1] + dl[1];
+            let nb = self.speed_bearings.len();
+            let db = self.bearing_shift(
+                y,
+                None,
+                &c.stator_bearing[k * nb..(k + 1) * nb],
+                Some(shared),
+            );
+            nm.x += dq[0] + dl[0] + db[0];
+            nm.y += dq[1] + dl[1] + db[1];
         }
         nm
+    }
+
+    /// The residual shift of a node (`blocks` its R against each speed-dependent bearing)
+    /// under the speed-dependent bearings' loads on the kept motion (residual_feedback.rs),
+    /// or with the accelerations `eta_dd` its rate; zero without those bearings' feedback.
+    /// The loads at `y` are taken from `shared` (made from `y`) where given.
+    pub(crate) fn bearing_shift(
+        &self,
+        y: &[f64],
+        eta_dd: Option<&[f64]>,
+        blocks: &[Block],
+        shared: Option<&SharedMotions>,
+    ) -> [f64; 2] {
+        let mut out = [0.0; 2];
+        let Some(fb) = &self.feedback else {
+            return out;
+        };
+        if blocks.is_empty() {
+            return out;
+        }
+        if let (None, Some(shared)) = (eta_dd, shared) {
+            if let Some(state) = self.bearing_state(y, shared) {
+                for (b, p) in blocks.iter().zip(&state.loads) {
+                    let d = apply(b, *p);
+                    out[0] += d[0];
+                    out[1] += d[1];
+                }
+                return out;
+            }
+        }
+        let (_, eta, w, etad) = self.split(y);
+        let coefficients = |i: usize| self.speed_bearings[i].excess(w);
+        fb.bearing_loads(&self.basis, (eta, etad), eta_dd, coefficients, |i, p| {
+            let d = apply(&blocks[i], p);
+            out[0] += d[0];
+            out[1] += d[1];
+        });
+        out
     }
 
     /// Probe `p`'s motion: the modes' motion, and with the static correction the unbalance
@@ -227,8 +279,15 @@ impl FeTransient {
         let blocks = &c.probe_unbalance[p * nu..(p + 1) * nu];
         let (dq, dqd) = self.unbalance_shift(y, blocks, shared);
         let dl = self.linear_shift(y, &c.probe_linear[6 * p..6 * (p + 1)]);
-        nm.x += dq[0] + dl[0];
-        nm.y += dq[1] + dl[1];
+        let nb = self.speed_bearings.len();
+        let db = self.bearing_shift(
+            y,
+            None,
+            &c.probe_bearing[p * nb..(p + 1) * nb],
+            Some(shared),
+        );
+        nm.x += dq[0] + dl[0] + db[0];
+        nm.y += dq[1] + dl[1] + db[1];
         nm.xd += dqd[0];
         nm.yd += dqd[1];
         for (s, st) in self.fe_stators.iter().enumerate() {
@@ -301,6 +360,11 @@ impl FeTransient {
                 *r +=
                     d(i, etad) + d(2 + i, eta_dd) + w * d(4 + i, eta_dd) + acc[0] * d(4 + i, etad);
             }
+            let nb = self.speed_bearings.len();
+            let blocks = &c.stator_bearing[k * nb..(k + 1) * nb];
+            let db = self.bearing_shift(y, Some(eta_dd), blocks, None);
+            rate[0] += db[0];
+            rate[1] += db[1];
             p += f * (nx * rate[0] + ny * rate[1]);
         }
         p
