@@ -49,9 +49,14 @@ pub(crate) fn run_fe(args: RunArgs, path: PathBuf) -> anyhow::Result<ExitCode> {
         progress: Some(&mut report),
         ..RunControl::default()
     };
-    let result = run_model(&mut model, &run.settings, &mut sink, control)
+    let mut result = run_model(&mut model, &run.settings, &mut sink, control)
         .with_context(|| format!("writing results to {}", dir.display()))?;
     bar.finish();
+    let before = result.summary.warnings.len();
+    run.check_reduction(&model, &mut result.summary);
+    for w in &result.summary.warnings[before..] {
+        eprintln!("warning: {w}");
+    }
     let case_toml = toml::to_string(&run.case.file).context("serialising the case")?;
     sink.finish(&result.summary, &case_toml)?;
     let s = &result.summary;

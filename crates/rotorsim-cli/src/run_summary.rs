@@ -74,6 +74,15 @@ pub(crate) fn print_summary(s: &Summary, model: &SummaryModel, dir: &Path) {
             sci(s.energy.vibration_scale_j, 3)
         ),
     }
+    if let Some(r) = &s.reduction {
+        outln!(
+            "reduction error estimate {} (tolerance {}; {} at {} rpm, steady unbalance response against the full order)",
+            sci(r.relative_error, 2),
+            sci(r.tolerance, 0),
+            r.probe,
+            fixed(r.speed_rpm, 0)
+        );
+    }
     outln!(
         "solver    {} rtol {}: {} steps, {} rejected, {} rhs calls, {} events, {} s",
         s.solver.method,

@@ -10,7 +10,9 @@ use super::shared_rules::{self, Schema};
 use super::validate::{Case, Check};
 use crate::fe::transient::{self, FeStator, FeTransient, Reduction, TransientSpec};
 use crate::fe::FeRotor;
-use crate::simulate::RunSettings;
+use crate::interface::Model;
+use crate::simulate::{RunSettings, Summary};
+use crate::units::rpm_to_rad_s;
 
 /// A finite-element case ready for `rotorsim run`.
 #[derive(Debug, Clone)]
@@ -21,6 +23,8 @@ pub struct FeRun {
     pub spec: TransientSpec,
     /// The driver's settings (tolerances filled in by [`FeRun::model`]).
     pub settings: RunSettings,
+    /// The reduction's error estimate above which a run warns (-).
+    pub reduction_tolerance: f64,
 }
 
 impl FeRun {
@@ -129,6 +133,11 @@ impl FeRun {
                 gyroscopic_correction: s.gyroscopic_correction,
             },
         };
+        let reduction_tolerance = c.positive(
+            "solver.reduction_tolerance",
+            s.reduction_tolerance,
+            "(relative)",
+        )?;
         let stop: StopSection = cf.stop.clone().unwrap_or_default();
         let (runaway, dry_whip) = shared_rules::stop_rules(
             &c,
@@ -166,7 +175,70 @@ impl FeRun {
                 dry_whip_contact_s: dry_whip,
                 warnings,
             },
+            reduction_tolerance,
         })
+    }
+
+    /// The reduction's error estimate for a run of this case that ended with `summary`
+    /// (fe/transient/reduction_error.rs): over 24 speeds up to the highest the run reached
+    /// (its start, its end, each probe's R_max) and at each probe's R_max speed. `None` for
+    /// the full order; `Err` names why it could not be solved.
+    pub fn reduction_error(
+        &self,
+        model: &FeTransient,
+        summary: &Summary,
+    ) -> Option<Result<transient::ReductionError, String>> {
+        if matches!(self.spec.reduction, Reduction::None) {
+            return None;
+        }
+        let start = model.initial_state()[model.basis().m + 1].abs();
+        let peaks: Vec<f64> = summary
+            .probes
+            .iter()
+            .map(|p| rpm_to_rad_s(p.speed_at_r_max_rpm).abs())
+            .collect();
+        let top = peaks.iter().fold(
+            start.max(rpm_to_rad_s(summary.final_speed_rpm).abs()),
+            |a, &b| a.max(b),
+        );
+        if !(top.is_finite() && top > 0.0) {
+            return Some(Err(format!(
+                "no speed to check the reduction at ({top} rad/s)"
+            )));
+        }
+        let grid = 24;
+        let mut speeds: Vec<f64> = (1..=grid).map(|i| top * i as f64 / grid as f64).collect();
+        speeds.extend(peaks.iter().filter(|&&w| w > 0.0));
+        speeds.sort_by(f64::total_cmp);
+        speeds.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * *b);
+        Some(transient::estimate_reduction_error(
+            &self.spec,
+            &speeds,
+            self.reduction_tolerance,
+        ))
+    }
+
+    /// Puts the reduction's error estimate for a run that ended with `summary` into it, with a
+    /// warning when it exceeds `solver.reduction_tolerance` or could not be solved.
+    pub fn check_reduction(&self, model: &FeTransient, summary: &mut Summary) {
+        match self.reduction_error(model, summary) {
+            None => {}
+            Some(Ok(e)) => {
+                if e.exceeds_tolerance {
+                    summary.warnings.push(format!(
+                        "the modal reduction's estimated error {:.2e} (probe {} at {:.0} rpm: the \
+                         reduced model's steady unbalance response against the full model's) \
+                         exceeds solver.reduction_tolerance = {:e}: raise \
+                         solver.modal_cutoff_rad_s, or set solver.reduction = \"none\"",
+                        e.relative_error, e.probe, e.speed_rpm, e.tolerance
+                    ));
+                }
+                summary.reduction = Some(e);
+            }
+            Some(Err(why)) => summary.warnings.push(format!(
+                "the modal reduction's error could not be estimated: {why}"
+            )),
+        }
     }
 
     /// Builds the model, and sets the absolute tolerances for its state layout.

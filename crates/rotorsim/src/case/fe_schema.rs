@@ -164,6 +164,10 @@ pub struct FeSolverSection {
     /// to the kept modes' gyroscopic moments and the dampers (a speed-dependent added mass);
     /// default false (it pays at a cutoff near the forcing, docs/fe_transient.md).
     pub gyroscopic_correction: bool,
+    /// The largest estimated error of the modal reduction (the reduced model's steady
+    /// unbalance response against the full model's, relative, over the run's speeds) that
+    /// passes without a warning (-); default 1e-4.
+    pub reduction_tolerance: f64,
 }
 
 impl Default for FeSolverSection {
@@ -180,6 +184,7 @@ impl Default for FeSolverSection {
             modal_cutoff_rad_s: 10_000.0,
             static_correction: true,
             gyroscopic_correction: false,
+            reduction_tolerance: crate::fe::transient::DEFAULT_REDUCTION_TOLERANCE,
         }
     }
 }

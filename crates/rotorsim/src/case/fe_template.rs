@@ -141,6 +141,7 @@ reduction = "modal"                  # "modal" (default) or "none" (every DOF)
 modal_cutoff_rad_s = 10000.0         # highest natural frequency kept (rotor angle held)
 static_correction = true             # the dropped modes' residual flexibility (default true)
 gyroscopic_correction = false        # their gyroscopic feedback too (default false)
+reduction_tolerance = 1e-4           # warn when the reduction's estimated error exceeds it
 
 [stop]
 runaway_clearance_multiple = 3.0     # stop when R > this multiple of the clearance

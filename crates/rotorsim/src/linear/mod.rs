@@ -33,6 +33,6 @@ pub use spectrum::{Spectrum, AUTO_DENSE_DOFS};
 pub use stability::{stability_scan, StabilityBasis, StabilityScan};
 pub use system::{describe_mode, mac, LinearMode, LinearRotor, SpeedError};
 pub use unbalance::{
-    response_and_rate_at, unbalance_response, Peak, ProbeResponse, UnbalanceOptions,
+    response_and_rate_at, response_at, unbalance_response, Peak, ProbeResponse, UnbalanceOptions,
     UnbalanceResponse, PEAK_RTOL, STABILITY_SPEEDS,
 };

@@ -187,6 +187,7 @@ pub(crate) fn finish<M: Model + ?Sized>(
                 speed_at_r_max_rpm: e.speed_r_max,
             })
             .collect(),
+        reduction: None,
         version: crate::VERSION.into(),
     }
 }

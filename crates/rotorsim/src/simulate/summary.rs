@@ -76,6 +76,10 @@ pub struct Summary {
     /// R_max with its time and speed at each probe (the top-level `r_max_m` keys report the
     /// largest of them).
     pub probes: Vec<ProbeSummary>,
+    /// A finite-element run's estimate of its modal reduction's error (absent for the
+    /// 4-DOF model and the full order).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reduction: Option<crate::fe::transient::ReductionError>,
     /// rotorsim version.
     pub version: String,
 }

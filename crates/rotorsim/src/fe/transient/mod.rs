@@ -20,11 +20,16 @@ mod mass;
 mod model;
 mod moving_stator;
 mod operator;
+mod reduction_error;
 mod residual;
 mod residual_feedback;
 mod runs;
 
 pub use basis::{Basis, BasisError, Reduction};
+pub use reduction_error::{
+    estimate as estimate_reduction_error, linear_model, reduction_error, ReductionError,
+    DEFAULT_REDUCTION_TOLERANCE,
+};
 
 use super::dof;
 use super::rotor::{FeRotor, RotorDescription};
@@ -66,6 +71,28 @@ pub struct TransientSpec {
     pub reduction: Reduction,
     /// Runaway radius as a multiple of the clearance.
     pub runaway_clearance_multiple: f64,
+}
+
+impl TransientSpec {
+    /// The nodes the model records: `probe_nodes`, or when it is empty every disk's and
+    /// stator's node (the middle node when there are none), each once.
+    pub fn resolved_probe_nodes(&self) -> Vec<usize> {
+        let mut probe_nodes = self.probe_nodes.clone();
+        if probe_nodes.is_empty() {
+            probe_nodes.extend(self.rotor.disks.iter().map(|d| d.node));
+            probe_nodes.extend(self.stators.iter().map(|s| s.node));
+            if probe_nodes.is_empty() {
+                probe_nodes.push(self.rotor.shaft.len().div_ceil(2));
+            }
+        }
+        let mut seen = Vec::new();
+        probe_nodes.retain(|n| {
+            let fresh = !seen.contains(n);
+            seen.push(*n);
+            fresh
+        });
+        probe_nodes
+    }
 }
 
 /// Why a transient model could not be built.
@@ -322,20 +349,7 @@ impl FeTransient {
             })
             .collect();
         let stator_sites: Vec<Site> = spec.stators.iter().map(|s| site(s.node)).collect();
-        let mut probe_nodes = spec.probe_nodes.clone();
-        if probe_nodes.is_empty() {
-            probe_nodes.extend(spec.rotor.disks.iter().map(|d| d.node));
-            probe_nodes.extend(spec.stators.iter().map(|s| s.node));
-            if probe_nodes.is_empty() {
-                probe_nodes.push(nodes / 2);
-            }
-        }
-        let mut seen = Vec::new();
-        probe_nodes.retain(|n| {
-            let fresh = !seen.contains(n);
-            seen.push(*n);
-            fresh
-        });
+        let probe_nodes = spec.resolved_probe_nodes();
         let probe_sites: Vec<Site> = probe_nodes.iter().map(|&n| site(n)).collect();
         let probes = probe_nodes
             .iter()
