@@ -6,11 +6,13 @@ mod eigen;
 mod energy;
 mod friction;
 mod linear;
+mod unbalance_peak;
 
 pub use energy::{audited_terms_against_quadrature, free_rotor_energy};
 pub use friction::sliding_law_converges;
 pub use linear::{cross_coupled_growth_rates, cross_coupled_onset_rad_s, eigenfrequencies};
 mod fe;
+mod fe_reduction;
 mod fe_transient;
 
 use crate::case::{paper_case, Case, CaseFile, DriveProfile, ModelName, PAPER_CASES};
@@ -256,6 +258,7 @@ pub fn all_checks() -> Vec<CheckRow> {
     rows.extend(audited_terms_against_quadrature());
     rows.extend(eigenfrequencies());
     rows.extend(cross_coupled_growth_rates());
+    rows.extend(unbalance_peak::rows());
     rows.extend(sliding_law_converges());
     for (n, r) in &runs {
         rows.extend(convergence_rows(n, r));
@@ -267,6 +270,7 @@ pub fn all_checks() -> Vec<CheckRow> {
     rows.extend(fe::jeffcott_fe());
     rows.extend(fe::against_ross());
     rows.extend(fe_transient::rows());
+    rows.extend(fe_reduction::rows());
     rows
 }
 
