@@ -5,7 +5,7 @@
 //! compared by a 64-bit FNV-1a digest of their bytes, `summary.json` field by field (without
 //! the wall time). A change that is meant to move results (a new method, different rounding)
 //! re-records the file with `ROTORSIM_BLESS_GOLDEN=1 cargo test --release -p rotorsim-cli
-//! --test paper_outputs_unchanged` and says why in its commit.
+//! --test integration paper_outputs_unchanged` and says why in its commit.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -10,14 +10,12 @@
 //! for the constant bearing: the transient reproduces that elimination's error, so what
 //! remains is the second-order truncation of the stiff dampers, not the integration.
 
+use crate::support::rotors;
+use crate::support::steady;
 use rotorsim::fe::modes::{modes, ModeKind};
 use rotorsim::fe::transient::Reduction;
 use rotorsim::fe::{BearingLaw, FeRotor, RotorDescription};
 use rotorsim::units::rpm_to_rad_s;
-#[path = "support/rotors.rs"]
-mod rotors;
-#[path = "support/steady.rs"]
-mod steady;
 use steady::{steady_orbit_error, SteadyRun};
 
 /// The damped two-disk rotor (5000 N s/m bearings) with cross-coupled bearing stiffness

@@ -4,13 +4,12 @@
 //! highest kept mode 1102 rad/s) against the same start-up at 10 000 rad/s (20 coordinates,
 //! itself 7e-5 from the full-order model: 2.031582e-5 vs 2.031436e-5 m, 8 s, the docs' table).
 
+use crate::support::rotors;
 use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
 use rotorsim::fe::RotorDescription;
 use rotorsim::model::{Drive, SpeedProfile};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, Summary};
 use rotorsim::units::rpm_to_rad_s;
-#[path = "support/rotors.rs"]
-mod rotors;
 
 /// The two-disk rotor `rotor` with probes at its disks, driven by `drive`, reduced at
 /// `cutoff_rad_s` with the static correction and, if asked, the gyroscopic residual.

@@ -3,15 +3,13 @@
 //! unbalance response (itself matched to ROSS), and the energy balance of a prescribed run-up
 //! with the torque it reports.
 
+use crate::support::rotors;
+use crate::support::steady;
+use rotors::damped_two_disk;
 use rotorsim::fe::transient::{FeTransient, Reduction, TransientSpec};
 use rotorsim::fe::{FeRotor, RotorDescription};
 use rotorsim::model::{Drive, SpeedProfile};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
-#[path = "support/rotors.rs"]
-mod rotors;
-use rotors::damped_two_disk;
-#[path = "support/steady.rs"]
-mod steady;
 
 fn run_prescribed(
     rotor: RotorDescription,
@@ -86,7 +84,7 @@ fn static_correction_brings_the_reduced_steady_orbit_onto_the_unbalance_response
 }
 
 /// The error against the cutoff, with and without the correction, for the docs' table
-/// (`cargo test --release --test fe_prescribed -- --ignored --nocapture cutoff_table`).
+/// (`cargo test --release --test integration fe_prescribed -- --ignored --nocapture cutoff_table`).
 #[test]
 #[ignore]
 fn steady_orbit_error_against_the_cutoff_table() {

@@ -3,6 +3,8 @@
 //! shows on every row of the cross-coupled accuracy table, its warning when the reduction
 //! drops a mode the run passes through, and the tolerance's bad values refused.
 
+use crate::support::rotors;
+use crate::support::steady;
 use rotorsim::case::{apply_fe_overrides, parse_fe_case_text, FeCase, FeRun};
 use rotorsim::fe::transient::{
     linear_model, reduction_error, FeTransient, Reduction, TransientSpec,
@@ -11,10 +13,6 @@ use rotorsim::fe::{BearingLaw, RotorDescription};
 use rotorsim::model::{Drive, SpeedProfile};
 use rotorsim::simulate::{run_model, MemorySink, RunControl};
 use rotorsim::units::rpm_to_rad_s;
-#[path = "support/rotors.rs"]
-mod rotors;
-#[path = "support/steady.rs"]
-mod steady;
 use steady::{steady_orbit_error, SteadyRun};
 
 /// The damped two-disk rotor with kxy = -kyx = 0.2 kxx (tests/fe_cross_coupled.rs).
@@ -177,7 +175,7 @@ fn a_bad_reduction_tolerance_is_refused_with_its_name() {
 }
 
 /// The same rows against the full-order transient itself (a minute: `cargo test --release
-/// --test fe_reduction_error -- --ignored --nocapture full_order`): the reduced run's orbit
+/// --test integration fe_reduction_error -- --ignored --nocapture full_order`): the reduced run's orbit
 /// against the full-order run's on the same times, so that the integration's and the start
 /// transient's share (2.3e-6 of the amplitude against the linear response) cancels.
 #[test]

@@ -4,14 +4,13 @@
 //! force's work on the unbalance's residual shift (`residual_flexibility_work_j`), made large
 //! enough on a spinning pressed rotor that the energy balance cannot close without it.
 
+use crate::support::rotors;
 use faer::linalg::solvers::Solve;
 use faer::Mat;
 use rotorsim::fe::transient::{FeStator, FeTransient, Reduction, TransientSpec};
 use rotorsim::fe::{dof, FeRotor, RotorDescription};
 use rotorsim::model::{ContactDamping, Drive, FrictionLaw, SpeedProfile, Stator};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult, RunSettings};
-#[path = "support/rotors.rs"]
-mod rotors;
 
 /// The stator's node (the first disk), the other probed node (the second disk).
 const NODE: usize = 4;

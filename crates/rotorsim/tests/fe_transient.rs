@@ -3,6 +3,8 @@
 //! exact-rotation formulation (fig8 without rub, fig9 with the stator), the energy balance,
 //! and the modal reduction against the full-order model.
 
+use crate::support::rotors;
+use rotors::example_rotor as example;
 use rotorsim::case::{paper_case, Case, FeCase, FormulationName};
 use rotorsim::fe::transient::{FeStator, FeTransient, Reduction, TransientSpec};
 use rotorsim::fe::RotorDescription;
@@ -10,9 +12,6 @@ use rotorsim::model::{Drive, FrictionLaw, SpeedProfile, Stator};
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
 use rotorsim::units::rpm_to_rad_s;
 use std::path::PathBuf;
-#[path = "support/rotors.rs"]
-mod rotors;
-use rotors::example_rotor as example;
 
 /// The two-disk example on 6 elements (disks at nodes 2 and 4, bearings at 0 and 6), so that
 /// its full-order run stays a test's length.

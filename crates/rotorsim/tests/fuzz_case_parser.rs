@@ -3,7 +3,7 @@
 //! error. A sample of the valid ones is run briefly and must record only finite numbers.
 //!
 //! Iterations default to 3000; run longer with
-//! `ROTORSIM_FUZZ_ITERS=1000000 cargo test --release -p rotorsim --test fuzz_case_parser`.
+//! `ROTORSIM_FUZZ_ITERS=1000000 cargo test --release -p rotorsim --test integration fuzz_case_parser`.
 
 use rotorsim::case::{apply_overrides, default_case_template, parse_case_text, Case};
 use rotorsim::simulate::{self, MemorySink, RunControl};

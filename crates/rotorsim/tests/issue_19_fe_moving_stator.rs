@@ -14,8 +14,7 @@ use rotorsim::interface::Model;
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
 use std::path::PathBuf;
 
-#[path = "support/two_mass.rs"]
-mod two_mass;
+use crate::support::two_mass;
 use two_mass::{assert_audit_closes, off_mode_shape, period, two_mass_modes};
 
 /// Contact stiffness (N/m), ring mass (kg), its support stiffness along x and y (N/m) and the

@@ -11,8 +11,7 @@ use rotorsim::case::{
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunResult};
 use std::path::PathBuf;
 
-#[path = "support/two_mass.rs"]
-mod two_mass;
+use crate::support::two_mass;
 use two_mass::assert_audit_closes;
 
 /// Kelvin-Voigt damping of 20% of critical on the disk mass against k_s = 5e8 N/m (N s/m).

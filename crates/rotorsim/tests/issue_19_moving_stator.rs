@@ -9,8 +9,7 @@ use rotorsim::interface::Model;
 use rotorsim::model::{state, stator_state, MovingStatorSystem, RotorSystem};
 use rotorsim::simulate::{self, MemorySink, RunControl, RunResult};
 
-#[path = "support/two_mass.rs"]
-mod two_mass;
+use crate::support::two_mass;
 use two_mass::{assert_audit_closes, off_mode_shape, period, two_mass_modes};
 
 /// Rotor mass (kg, no unbalance), rotor stiffness, contact stiffness (N/m), stator mass (kg),

@@ -1,0 +1,10 @@
+//! The `rotorsim` binary's end-to-end tests, one module per file beside this one (one
+//! binary, so that a change links one test executable instead of one per file).
+
+mod builtin_and_run_plot;
+mod cli;
+mod demo_sommerfeld;
+mod issue_11_commands;
+mod paper_outputs_unchanged;
+mod plot_command;
+mod sweep_command;
