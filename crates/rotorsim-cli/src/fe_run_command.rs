@@ -43,10 +43,18 @@ pub(crate) fn run_fe(args: RunArgs, path: PathBuf) -> anyhow::Result<ExitCode> {
     let mut sink = FileSink::create(&dir)?;
     let mut bar = progress::Bar::new(args.quiet, run.settings.end_time_s);
     let mut report = |p: simulate::Progress| bar.update(p);
+    // `--plot` draws the orbit at the stator's node (else the first probe) from the dense
+    // output, as for the 4-DOF rotor.
+    let mut dense =
+        rotorsim_report::plot::DenseOrbit::new(rotorsim_report::plot::DENSE_ORBIT_STEP_S);
     let control = RunControl {
         max_wall_s: args.max_wall_s,
         interrupt: Some(interrupt_flag()),
         progress: Some(&mut report),
+        dense_record: args.plot.then_some(simulate::DenseRecord {
+            step_s: dense.step_s,
+            sink: &mut dense,
+        }),
         ..RunControl::default()
     };
     let mut result = run_model(&mut model, &run.settings, &mut sink, control)
@@ -69,7 +77,7 @@ pub(crate) fn run_fe(args: RunArgs, path: PathBuf) -> anyhow::Result<ExitCode> {
         print_summary(s, &fe, &dir);
     }
     if args.plot {
-        crate::run_commands::plot_after_run(&dir, None, args.quiet)?;
+        crate::run_commands::plot_after_run(&dir, Some(dense), args.quiet)?;
     }
     Ok(crate::exit_status(&s.outcome_detail))
 }

@@ -1,6 +1,7 @@
 //! `rotorsim plot` reads run folders by column name: a 4-DOF run gets every figure, a folder
-//! from another model (probe columns, no psi, no case.toml) gets what its columns allow and
+//! from another model (probe columns, no psi, no case.toml) gets its per-probe figures and
 //! says what it skipped, several folders overlay, and a folder that is no run is refused.
+//! (A finite-element rub run's figures: the report crate's tests/fe_plot.rs.)
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -134,14 +135,26 @@ fn plot_draws_what_a_probe_folder_allows_and_names_what_it_skips() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    // Its per-probe figures stand in for the 4-DOF ones: no "skipped" line for x_m, y_m or
+    // psi_rad, one for each probe's missing torsion column.
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
-        stdout.contains("psi_torsion: no psi_rad column"),
+        !stdout.contains("no y_m") && !stdout.contains("no psi_rad"),
         "{stdout}"
     );
-    assert!(stdout.contains("orbit: no x_m and y_m columns"), "{stdout}");
+    assert!(
+        stdout.contains("torsion_node2: no psi_node2_rad column"),
+        "{stdout}"
+    );
     let figs = pngs(&d.join("plots"));
-    for f in ["deflection_node2", "orbit_node2", "orbit_node5", "speed"] {
+    for f in [
+        "deflection_node2",
+        "orbit_node2",
+        "orbit_node5",
+        "radius_node2",
+        "radius_node5",
+        "speed",
+    ] {
         assert!(figs.iter().any(|g| g == f), "{f} missing from {figs:?}");
     }
 }

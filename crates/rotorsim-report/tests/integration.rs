@@ -2,6 +2,7 @@
 //! change links one test executable instead of one per file).
 
 mod analyses;
+mod fe_plot;
 mod paper_report;
 mod render;
 mod sweep_map;

@@ -9,13 +9,17 @@ use rotorsim::simulate::{ContactRecord, RecordSink};
 /// The spacing `run --plot` records the orbit at (s): about ten points per contact period.
 pub const DENSE_ORBIT_STEP_S: f64 = 1e-4;
 
-/// Keeps t, X and Y of every row of the dense grid (columns `t_s`, `x_m`, `y_m`).
+/// Keeps t, X and Y of every row of the dense grid: the columns `x_m`, `y_m` of the 4-DOF
+/// rotor, else the first probe's `x_<probe>_m`, `y_<probe>_m` (a stator's node first, where
+/// the rub is).
 #[derive(Debug, Clone, Default)]
 pub struct DenseOrbit {
     /// The grid spacing (s).
     pub step_s: f64,
     /// (t (s), X (m), Y (m)).
     pub points: Vec<(f64, f64, f64)>,
+    /// The columns recorded (X, Y), once the run has begun.
+    pub columns: Option<(String, String)>,
     index: Option<(usize, usize, usize)>,
 }
 
@@ -29,13 +33,37 @@ impl DenseOrbit {
     }
 }
 
+/// The X and Y columns the dense orbit records among `names`.
+fn orbit_columns(names: &[&str], stators: &[StatorInfo]) -> Option<(String, String)> {
+    if names.contains(&"x_m") && names.contains(&"y_m") {
+        return Some(("x_m".into(), "y_m".into()));
+    }
+    let has = |p: &str| {
+        names.contains(&format!("x_{p}_m").as_str()) && names.contains(&format!("y_{p}_m").as_str())
+    };
+    let at_stator = stators
+        .iter()
+        .filter_map(|s| s.label.split_once('_').map(|(_, p)| p.to_string()))
+        .find(|p| has(p));
+    let first = names
+        .iter()
+        .filter_map(|n| n.strip_prefix("x_")?.strip_suffix("_m"))
+        .find(|p| !p.is_empty() && has(p))
+        .map(String::from);
+    at_stator
+        .or(first)
+        .map(|p| (format!("x_{p}_m"), format!("y_{p}_m")))
+}
+
 impl RecordSink for DenseOrbit {
-    fn begin(&mut self, columns: &[Column], _: &[StatorInfo]) -> std::io::Result<()> {
-        let at = |name: &str| columns.iter().position(|c| c.name == name);
-        self.index = match (at("t_s"), at("x_m"), at("y_m")) {
-            (Some(t), Some(x), Some(y)) => Some((t, x, y)),
-            _ => None,
-        };
+    fn begin(&mut self, columns: &[Column], stators: &[StatorInfo]) -> std::io::Result<()> {
+        let names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
+        let at = |name: &str| names.iter().position(|c| *c == name);
+        self.columns = orbit_columns(&names, stators);
+        self.index = self
+            .columns
+            .as_ref()
+            .and_then(|(x, y)| Some((at("t_s")?, at(x)?, at(y)?)));
         Ok(())
     }
     fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
