@@ -123,6 +123,10 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         Ok(s) => s,
         Err(code) => return Ok(code),
     };
+    let threads = match a.jobs.threads() {
+        Ok(t) => t,
+        Err(code) => return Ok(code),
+    };
     let param = match a.param {
         SweepParam::Speed => SweepParameter::Speed,
         SweepParam::Clearance => SweepParameter::Clearance,
@@ -184,15 +188,14 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
     if a.up_down {
         bar.set_length(2 * values.len() as u64);
     }
-    let (mut points, mut down) = if a.up_down {
-        let (up, down) = sweep_up_down(&case.file, param, &values, &opts, &tick)?;
-        (up, Some(down))
-    } else {
-        (
-            sweep(&case.file, param, &values, &opts, a.continuation, &tick)?,
-            None,
-        )
-    };
+    let (mut points, mut down) = crate::flags::on_threads(threads, || {
+        if a.up_down {
+            sweep_up_down(&case.file, param, &values, &opts, &tick)
+                .map(|(up, down)| (up, Some(down)))
+        } else {
+            sweep(&case.file, param, &values, &opts, a.continuation, &tick).map(|p| (p, None))
+        }
+    })??;
     bar.finish_and_clear();
     let was_interrupted = raised(interrupt);
     if was_interrupted {

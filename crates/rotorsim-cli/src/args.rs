@@ -131,6 +131,8 @@ pub(crate) struct BifurcationArgs {
     /// Overwrite a directory that holds another sweep's results.
     #[arg(long)]
     pub(crate) force: bool,
+    #[command(flatten)]
+    pub(crate) jobs: crate::flags::JobsArg,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]

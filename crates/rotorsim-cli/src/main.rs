@@ -22,6 +22,7 @@ mod args;
 mod demo_command;
 mod fe_commands;
 mod fe_run_command;
+mod flags;
 mod linear_commands;
 mod progress;
 mod run_commands;

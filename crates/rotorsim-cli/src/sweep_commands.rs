@@ -30,9 +30,8 @@ pub(crate) struct SweepArgs {
     /// Start over in a folder written with another sweep file or shard.
     #[arg(long)]
     pub(crate) force: bool,
-    /// Worker threads (default: all cores).
-    #[arg(short = 'j', long)]
-    pub(crate) jobs: Option<usize>,
+    #[command(flatten)]
+    pub(crate) jobs: crate::flags::JobsArg,
     /// No progress bar, no summary on stdout.
     #[arg(short, long)]
     pub(crate) quiet: bool,
@@ -54,14 +53,14 @@ fn status_of(e: &SweepError) -> ExitCode {
 }
 
 pub(crate) fn sweep(args: SweepArgs) -> anyhow::Result<ExitCode> {
+    let threads = match args.jobs.threads() {
+        Ok(t) => t,
+        Err(code) => return Ok(code),
+    };
     let sweep = match Sweep::from_path(&args.sweep) {
         Ok(s) => s,
         Err(e) => return Ok(status_of(&e)),
     };
-    if args.jobs == Some(0) {
-        eprintln!("error: --jobs = 0: must be at least 1");
-        return Ok(ExitCode::from(2));
-    }
     let dir = args.out.unwrap_or_else(|| {
         let stem = args.sweep.file_stem().unwrap_or_default();
         PathBuf::from("out").join(stem)
@@ -88,7 +87,7 @@ pub(crate) fn sweep(args: SweepArgs) -> anyhow::Result<ExitCode> {
         shard,
         keep_timeseries: args.keep == Some(Keep::Timeseries),
         force: args.force,
-        threads: args.jobs,
+        threads,
         interrupt: Some(interrupted),
         progress: Some(&progress),
     };

@@ -1,0 +1,86 @@
+//! `-j/--jobs` is one flag with one range on every command that runs many points (`sweep`,
+//! `bifurcation`): a value out of range is refused by name before anything runs, and the
+//! results do not depend on the thread count (the points are independent runs).
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+}
+
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rotorsim-jobs-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// A four-point speed bifurcation of the default case (fig9) near its critical speed.
+fn bifurcation(out: &std::path::Path, jobs: &str) -> std::process::Output {
+    bin()
+        .args([
+            "bifurcation",
+            "--from",
+            "1500",
+            "--to",
+            "1800",
+            "--steps",
+            "4",
+        ])
+        .args([
+            "--discard-revs",
+            "20",
+            "--revs",
+            "20",
+            "--force",
+            "-j",
+            jobs,
+            "-o",
+        ])
+        .arg(out)
+        .output()
+        .expect("runs")
+}
+
+#[test]
+fn bifurcation_points_are_the_same_on_one_thread_and_on_two() {
+    let (one, two) = (temp("one"), temp("two"));
+    for (dir, jobs) in [(&one, "1"), (&two, "2")] {
+        let out = bifurcation(dir, jobs);
+        assert!(
+            out.status.success(),
+            "-j {jobs}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let a = std::fs::read_to_string(one.join("bifurcation.csv")).expect("csv");
+    let b = std::fs::read_to_string(two.join("bifurcation.csv")).expect("csv");
+    assert!(a.lines().count() > 4 * 20, "{} rows", a.lines().count());
+    assert_eq!(a, b);
+}
+
+#[test]
+fn a_jobs_count_out_of_range_is_refused_by_name_on_every_command() {
+    for jobs in ["0", "-2", "5000"] {
+        let dir = temp(&format!("bad{jobs}"));
+        let out = bifurcation(&dir, jobs);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "bifurcation -j {jobs}: {err}");
+        assert!(
+            err.contains(&format!("--jobs = {jobs}: must be 1 to 1024")),
+            "{err}"
+        );
+        assert!(!dir.join("bifurcation.csv").exists());
+        let sweep = bin()
+            .args(["sweep", "no-such-sweep.toml", "-j", jobs, "-o"])
+            .arg(&dir)
+            .output()
+            .expect("runs");
+        let err = String::from_utf8_lossy(&sweep.stderr);
+        assert_eq!(sweep.status.code(), Some(2), "sweep -j {jobs}: {err}");
+        assert!(
+            err.contains(&format!("--jobs = {jobs}: must be 1 to 1024")),
+            "{err}"
+        );
+    }
+}
