@@ -13,8 +13,9 @@ python3 -m venv --clear "$venv"
 . "$venv/bin/activate"
 python -m pip install -q --upgrade pip
 python -m pip install -q "maturin>=1.7,<2" numpy pandas pytest "dask[distributed]"
-# The crate is not a default member, so the workspace clippy of .ci/run skips it: lint it here.
-(cd "$root" && cargo clippy --release -q -p rotorsim-py --all-targets -- -D warnings)
+# The crate is not a default member: lint it here, with the same packages as .ci/run's clippy
+# (the same features, so after .ci/run this is a no-op).
+(cd "$root" && cargo clippy --workspace --exclude ode-peers --all-targets --release -q -- -D warnings)
 # The CLI the tests compare against (already built by .ci/run: then a no-op).
 (cd "$root" && cargo build --release -q -p rotorsim-cli)
 rm -rf "$here/dist"
