@@ -119,10 +119,17 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
     if let Err(code) = checks {
         return Ok(code);
     }
-    let steps = match crate::args::count_flag("--steps", a.steps, 2, 1_000_000) {
+    let steps = match crate::args::count_flag("--steps", a.steps.unwrap_or(50), 1, 1_000_000) {
         Ok(s) => s,
         Err(code) => return Ok(code),
     };
+    if a.steps.is_some() {
+        eprintln!(
+            "note: --steps counts intervals ({steps} intervals, {} values from --from to --to), as in \
+             campbell and unbalance-response (it used to count values)",
+            steps + 1
+        );
+    }
     let threads = match a.jobs.threads() {
         Ok(t) => t,
         Err(code) => return Ok(code),
@@ -164,8 +171,8 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         }
     }
     let interrupt = interrupt_flag();
-    let values: Vec<f64> = (0..steps)
-        .map(|i| a.from + (a.to - a.from) * i as f64 / (steps - 1) as f64)
+    let values: Vec<f64> = (0..=steps)
+        .map(|i| a.from + (a.to - a.from) * i as f64 / steps as f64)
         .collect();
     let opts = rotorsim::analysis::steady::SteadyOptions {
         speed_rpm: speed,

@@ -105,9 +105,11 @@ pub(crate) struct BifurcationArgs {
     /// Last value.
     #[arg(long, alias = "to-rpm", allow_negative_numbers = true)]
     pub(crate) to: f64,
-    /// Number of values.
-    #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
-    pub(crate) steps: i64,
+    /// Intervals between --from and --to, 1 to 1 000 000 (N + 1 values, both ends included;
+    /// default 50), as --steps counts speed intervals in campbell and unbalance-response.
+    /// It used to be the number of values (a note says so while --steps is given).
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) steps: Option<i64>,
     /// Rotor speed for clearance and friction sweeps (rpm).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) speed_rpm: Option<f64>,

@@ -19,7 +19,7 @@ pub(crate) struct CampbellArgs {
     /// Highest speed (rpm).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) to_rpm: f64,
-    /// Speed intervals from 0.
+    /// Speed intervals from 0 to --to-rpm, 1 to 100 000 (N + 1 speeds, both ends included).
     #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
     pub(crate) steps: i64,
     /// Modes to track (the lowest at 0 rpm).
@@ -46,7 +46,8 @@ pub(crate) struct UnbalanceArgs {
     /// Highest speed (rpm).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) to_rpm: f64,
-    /// Speeds from to_rpm / steps to to_rpm.
+    /// Speed intervals from 0 to --to-rpm, 2 to 1 000 000 (N speeds: the speed 0 is left out,
+    /// where the unbalance force vanishes).
     #[arg(long, default_value_t = 400, allow_negative_numbers = true)]
     pub(crate) steps: i64,
     /// Operating speed range A..B (rpm), for the separation margins.

@@ -5,7 +5,7 @@ mod builtin_and_run_plot;
 mod cli;
 mod demo_sommerfeld;
 mod issue_11_commands;
-mod jobs_flag;
 mod paper_outputs_unchanged;
 mod plot_command;
+mod shared_flags;
 mod sweep_command;

@@ -1,6 +1,8 @@
-//! `-j/--jobs` is one flag with one range on every command that runs many points (`sweep`,
-//! `bifurcation`): a value out of range is refused by name before anything runs, and the
-//! results do not depend on the thread count (the points are independent runs).
+//! Flags that mean one thing on every command: `-j/--jobs` has one range on every command that
+//! runs many points (`sweep`, `bifurcation`), a value out of range refused by name before
+//! anything runs, and the results do not depend on the thread count (the points are
+//! independent runs); `--steps` counts intervals, both ends included, in `bifurcation` as in
+//! `campbell`.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -82,5 +84,36 @@ fn a_jobs_count_out_of_range_is_refused_by_name_on_every_command() {
             err.contains(&format!("--jobs = {jobs}: must be 1 to 1024")),
             "{err}"
         );
+    }
+}
+
+#[test]
+fn bifurcation_steps_count_intervals_with_both_ends_as_campbell_does() {
+    let dir = temp("steps");
+    let out = bifurcation(&dir, "2");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("note: --steps counts intervals (4 intervals, 5 values"),
+        "{err}"
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("bifurcation.json")).expect("json"))
+            .expect("parses");
+    let values: Vec<f64> = doc["points"]
+        .as_array()
+        .expect("points")
+        .iter()
+        .map(|p| p["value"].as_f64().expect("value"))
+        .collect();
+    // --from 1500 --to 1800 --steps 4: 75 rpm apart, both ends included.
+    let expected = [1500.0, 1575.0, 1650.0, 1725.0, 1800.0];
+    assert_eq!(values.len(), expected.len(), "{values:?}");
+    for (v, e) in values.iter().zip(expected) {
+        assert!((v - e).abs() < 1e-9, "{values:?}");
     }
 }
