@@ -161,6 +161,19 @@ fn a_reduction_that_drops_a_mode_the_run_passes_through_warns() {
         .any(|w| w.contains("reduction_tolerance")));
 }
 
+/// A rotor that never turns has no unbalance response to compare: no estimate, no warning.
+#[test]
+fn a_rotor_at_rest_gets_no_estimate_and_no_warning() {
+    let s = two_disk_run(&["drive.target_speed_rpm=0"]);
+    assert!(s.final_speed_rpm.abs() < 1e-9, "{}", s.final_speed_rpm);
+    assert!(s.reduction.is_none(), "{:?}", s.reduction);
+    assert!(
+        s.warnings.iter().all(|w| !w.contains("reduction")),
+        "{:?}",
+        s.warnings
+    );
+}
+
 #[test]
 fn a_bad_reduction_tolerance_is_refused_with_its_name() {
     let text = rotorsim::case::default_fe_case_template();

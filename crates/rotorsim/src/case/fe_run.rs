@@ -182,7 +182,8 @@ impl FeRun {
     /// The reduction's error estimate for a run of this case that ended with `summary`
     /// (fe/transient/reduction_error.rs): over 24 speeds up to the highest the run reached
     /// (its start, its end, each probe's R_max) and at each probe's R_max speed. `None` for
-    /// the full order; `Err` names why it could not be solved.
+    /// the full order and for a rotor that never turned; `Err` names why it could not be
+    /// solved.
     pub fn reduction_error(
         &self,
         model: &FeTransient,
@@ -201,6 +202,10 @@ impl FeRun {
             start.max(rpm_to_rad_s(summary.final_speed_rpm).abs()),
             |a, &b| a.max(b),
         );
+        if top == 0.0 {
+            // The rotor never turned: no unbalance response to compare.
+            return None;
+        }
         if !(top.is_finite() && top > 0.0) {
             return Some(Err(format!(
                 "no speed to check the reduction at ({top} rad/s)"
