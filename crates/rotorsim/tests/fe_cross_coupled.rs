@@ -18,19 +18,6 @@ use rotorsim::fe::{BearingLaw, FeRotor, RotorDescription};
 use rotorsim::units::rpm_to_rad_s;
 use steady::{steady_orbit_error, SteadyRun};
 
-/// The damped two-disk rotor (5000 N s/m bearings) with cross-coupled bearing stiffness
-/// kxy = -kyx = 0.2 kxx.
-fn cross_coupled_two_disk() -> RotorDescription {
-    let mut rotor = rotors::damped_two_disk();
-    for b in &mut rotor.bearings {
-        if let BearingLaw::Constant(c) = &mut b.law {
-            c.kxy = 0.2 * c.kxx;
-            c.kyx = -0.2 * c.kxx;
-        }
-    }
-    rotor
-}
-
 /// The same bearings given as a speed table whose cross-coupling grows with speed, as a
 /// fluid film's does: kxy = -kyx = 0.2 kxx at 3000 rpm, linear in speed from 0 (two rows, at
 /// 0 and 10 000 rpm).
@@ -119,7 +106,7 @@ fn errors(rotor: &RotorDescription, rpm: f64, end_s: f64) -> (f64, f64) {
 /// 5000 N s/m: there the ratio falls to 0.02 near 8000 rpm, with kxy = -kyx = 0.2 kxx still.
 #[test]
 fn cross_coupled_bearings_steady_orbit_with_the_default_reduction() {
-    let rotor = cross_coupled_two_disk();
+    let rotor = rotors::cross_coupled_two_disk();
     let (with, without) = errors(&rotor, 3000.0, 2.0);
     println!("constant cross-coupling, 3000 rpm: {with:e} with the feedback, {without:e} without");
     assert!(with < 1e-4, "with the feedback {with:e}");
@@ -176,7 +163,7 @@ fn speed_table_cross_coupling_steady_orbit_with_the_default_reduction() {
 #[test]
 #[ignore]
 fn cross_coupled_accuracy_table() {
-    let rotor = cross_coupled_two_disk();
+    let rotor = rotors::cross_coupled_two_disk();
     let run = SteadyRun {
         rotor: &rotor,
         rpm: 3000.0,

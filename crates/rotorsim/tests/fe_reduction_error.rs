@@ -9,23 +9,11 @@ use rotorsim::case::{apply_fe_overrides, parse_fe_case_text, FeCase, FeRun};
 use rotorsim::fe::transient::{
     linear_model, reduction_error, FeTransient, Reduction, TransientSpec,
 };
-use rotorsim::fe::{BearingLaw, RotorDescription};
+use rotorsim::fe::RotorDescription;
 use rotorsim::model::{Drive, SpeedProfile};
 use rotorsim::simulate::{run_model, MemorySink, RunControl};
 use rotorsim::units::rpm_to_rad_s;
 use steady::{steady_orbit_error, SteadyRun};
-
-/// The damped two-disk rotor with kxy = -kyx = 0.2 kxx (tests/fe_cross_coupled.rs).
-fn cross_coupled_two_disk() -> RotorDescription {
-    let mut rotor = rotors::damped_two_disk();
-    for b in &mut rotor.bearings {
-        if let BearingLaw::Constant(c) = &mut b.law {
-            c.kxy = 0.2 * c.kxx;
-            c.kyx = -0.2 * c.kxx;
-        }
-    }
-    rotor
-}
 
 fn spec(rotor: &RotorDescription, reduction: Reduction) -> TransientSpec {
     TransientSpec {
@@ -45,6 +33,44 @@ fn spec(rotor: &RotorDescription, reduction: Reduction) -> TransientSpec {
     }
 }
 
+/// The accuracy table's steady run: 3000 rpm, nodes 2, 4 and 8, the last 0.2 s of 2 s.
+fn table_run(rotor: &RotorDescription) -> SteadyRun<'_> {
+    SteadyRun {
+        rotor,
+        rpm: 3000.0,
+        nodes: &[2, 4, 8],
+        end_time_s: 2.0,
+        window_s: 0.2,
+    }
+}
+
+/// The model as it is, or with the dropped modes' feedback switched off.
+fn with_feedback(m: FeTransient, feedback: bool) -> FeTransient {
+    if feedback {
+        m
+    } else {
+        m.without_residual_feedback()
+    }
+}
+
+/// A row of the table, `cutoff` with or without the feedback: its reduction and the estimate
+/// at 3000 rpm.
+fn row_estimate(rotor: &RotorDescription, cutoff: f64, feedback: bool) -> (Reduction, f64) {
+    let reduction = Reduction::Modal {
+        cutoff_rad_s: cutoff,
+        static_correction: true,
+        gyroscopic_correction: false,
+    };
+    let model = with_feedback(
+        linear_model(&spec(rotor, reduction)).expect("model"),
+        feedback,
+    );
+    let estimate = reduction_error(&model, rotor, &[rpm_to_rad_s(3000.0)], 1e-4)
+        .expect("estimate")
+        .relative_error;
+    (reduction, estimate)
+}
+
 /// The full order's own distance from the linear response on these runs (the integration's
 /// and the start transient's share; test `cross_coupled_accuracy_table`): a reduced run's
 /// error below a few times it is not resolved by the comparison with the response.
@@ -60,32 +86,12 @@ const FLOOR: f64 = 2.3e-6;
 /// forcing's phase flipped (b + i c) and with the feedback left out of the estimate's model.
 #[test]
 fn the_estimate_follows_the_measured_error_on_every_row_of_the_accuracy_table() {
-    let rotor = cross_coupled_two_disk();
-    let run = SteadyRun {
-        rotor: &rotor,
-        rpm: 3000.0,
-        nodes: &[2, 4, 8],
-        end_time_s: 2.0,
-        window_s: 0.2,
-    };
+    let rotor = rotors::cross_coupled_two_disk();
+    let run = table_run(&rotor);
     for cutoff in [3_000.0, 10_000.0, 30_000.0] {
         for feedback in [false, true] {
-            let reduction = Reduction::Modal {
-                cutoff_rad_s: cutoff,
-                static_correction: true,
-                gyroscopic_correction: false,
-            };
-            let configure = |m: FeTransient| {
-                if feedback {
-                    m
-                } else {
-                    m.without_residual_feedback()
-                }
-            };
-            let model = configure(linear_model(&spec(&rotor, reduction)).expect("model"));
-            let estimate = reduction_error(&model, &rotor, &[rpm_to_rad_s(3000.0)], 1e-4)
-                .expect("estimate")
-                .relative_error;
+            let (reduction, estimate) = row_estimate(&rotor, cutoff, feedback);
+            let configure = |m: FeTransient| with_feedback(m, feedback);
             let (measured, _) = steady_orbit_error(&run, reduction, configure);
             println!(
                 "cutoff {cutoff} feedback {feedback}: estimate {estimate:e}, measured {measured:e}"
@@ -194,33 +200,13 @@ fn a_bad_reduction_tolerance_is_refused_with_its_name() {
 #[test]
 #[ignore]
 fn the_estimate_against_the_full_order_transient() {
-    let rotor = cross_coupled_two_disk();
-    let run = SteadyRun {
-        rotor: &rotor,
-        rpm: 3000.0,
-        nodes: &[2, 4, 8],
-        end_time_s: 2.0,
-        window_s: 0.2,
-    };
+    let rotor = rotors::cross_coupled_two_disk();
+    let run = table_run(&rotor);
     let full = steady::steady_orbits(&run, Reduction::None, |m| m);
     for cutoff in [3_000.0, 10_000.0, 30_000.0] {
         for feedback in [false, true] {
-            let reduction = Reduction::Modal {
-                cutoff_rad_s: cutoff,
-                static_correction: true,
-                gyroscopic_correction: false,
-            };
-            let configure = |m: FeTransient| {
-                if feedback {
-                    m
-                } else {
-                    m.without_residual_feedback()
-                }
-            };
-            let model = configure(linear_model(&spec(&rotor, reduction)).expect("model"));
-            let estimate = reduction_error(&model, &rotor, &[rpm_to_rad_s(3000.0)], 1e-4)
-                .expect("estimate")
-                .relative_error;
+            let (reduction, estimate) = row_estimate(&rotor, cutoff, feedback);
+            let configure = |m: FeTransient| with_feedback(m, feedback);
             let reduced = steady::steady_orbits(&run, reduction, configure);
             let measured = steady::orbit_difference(&run, &reduced, &full);
             println!("cutoff {cutoff} feedback {feedback}: estimate {estimate:e}, against the full order {measured:e}");

@@ -47,3 +47,16 @@ pub fn damped_two_disk() -> RotorDescription {
     }
     rotor
 }
+
+/// The damped two-disk rotor with kxy = -kyx = 0.2 kxx at both bearings (the cross-coupled
+/// rotor of docs/fe_transient.md's accuracy table).
+pub fn cross_coupled_two_disk() -> RotorDescription {
+    let mut rotor = damped_two_disk();
+    for b in &mut rotor.bearings {
+        if let BearingLaw::Constant(c) = &mut b.law {
+            c.kxy = 0.2 * c.kxx;
+            c.kyx = -0.2 * c.kxx;
+        }
+    }
+    rotor
+}
