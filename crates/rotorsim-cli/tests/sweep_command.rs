@@ -175,3 +175,86 @@ fn a_misspelt_key_is_refused_before_any_point_runs() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A column of a CSV without quoted commas, by header name.
+fn csv_column(path: &Path, name: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(path).expect("csv");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let at = header.iter().position(|h| *h == name).expect(name);
+    lines
+        .map(|l| l.split(',').nth(at).expect("cell").to_string())
+        .collect()
+}
+
+#[test]
+fn a_finite_element_sweep_runs_in_shards_and_merges_to_the_runs_rows() {
+    let dir = temp("fe");
+    let rotor =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/rotors/jeffcott-fe-rub.toml");
+    std::fs::write(
+        dir.join("fe.toml"),
+        format!(
+            "[base]\ncase = {:?}\nset = {{ \"solver.end_time_s\" = 4.0 }}\n[[parameter]]\nkey = \"stator[0].clearance_m\"\nvalues = [1.6e-5, 1.7e-5]\n",
+            rotor.display().to_string()
+        ),
+    )
+    .expect("sweep file");
+    for k in ["1/2", "2/2"] {
+        let out = format!("s{}", &k[..1]);
+        let (code, err) = status(&["sweep", "fe.toml", "--shard", k, "-q", "-o", &out], &dir);
+        assert_eq!(code, 0, "{err}");
+    }
+    let (code, err) = status(&["merge", "s1", "s2", "-o", "all"], &dir);
+    assert_eq!(code, 0, "{err}");
+    let r_max = csv_column(&dir.join("all/sweep.csv"), "r_max_m");
+    assert_eq!(
+        csv_column(&dir.join("all/sweep.csv"), "outcome"),
+        ["completed", "completed"]
+    );
+    // Each row is `rotorsim run` of the base with the row's value set.
+    for (i, clearance) in ["1.6e-5", "1.7e-5"].into_iter().enumerate() {
+        let out = format!("run{i}");
+        let set = format!("stator[0].clearance_m={clearance}");
+        let (code, err) = status(
+            &[
+                "run",
+                &rotor.display().to_string(),
+                "--set",
+                "solver.end_time_s=4.0",
+                "--set",
+                &set,
+                "-q",
+                "-o",
+                &out,
+            ],
+            &dir,
+        );
+        assert_eq!(code, 0, "{err}");
+        let summary: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(dir.join(&out).join("summary.json")).expect("summary"),
+        )
+        .expect("json");
+        let direct = summary["r_max_m"].as_f64().expect("r_max_m");
+        let row: f64 = r_max[i].parse().expect("a number");
+        assert!(
+            (row - direct).abs() <= 1e-15 * direct,
+            "run {i}: sweep {row} vs run {direct}"
+        );
+        assert!(row > 1.6e-5, "the rotor reaches the stator by 4 s");
+    }
+    // A misspelt key of a finite-element case is refused before anything runs.
+    std::fs::write(
+        dir.join("typo.toml"),
+        format!(
+            "[base]\ncase = {:?}\n[[parameter]]\nkey = \"stator[0].clearence_m\"\nvalues = [1.6e-5]\n",
+            rotor.display().to_string()
+        ),
+    )
+    .expect("sweep file");
+    let (code, err) = status(&["sweep", "typo.toml", "-q", "-o", "typo"], &dir);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("`stator[0].clearance_m`"), "{err}");
+    assert!(!dir.join("typo/runs").exists(), "no point ran");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -34,6 +34,13 @@ fn from_text(text: &str, source: &str) -> PyResult<FeCase> {
     validated(&file, source)
 }
 
+impl FeCase {
+    /// The case with its start-up sections (stators, probes, drive, solver, stop) checked.
+    pub fn run(&self) -> PyResult<rcase::FeRun> {
+        rcase::FeRun::from_case(&self.inner).map_err(|e| case_error(&e))
+    }
+}
+
 #[pymethods]
 impl FeCase {
     /// Reads and validates the finite-element case file at `path` (TOML).

@@ -2,15 +2,16 @@
 //! summary as summary.json's text (the Python side parses it, so `result.summary` holds exactly
 //! the file's keys, in its order, and its numbers to the last digit).
 
-use crate::case::Case;
+use crate::case::{case_error, Case};
 use crate::interrupt::interruptible;
 use numpy::{IntoPyArray, PyArray1};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
+use rotorsim::case::AnyCase;
 use rotorsim::interface::ColumnKind;
-use rotorsim::simulate::{self, MemorySink, RunControl, Whirl};
+use rotorsim::simulate::{self, MemorySink, RunControl, RunFailure, Whirl};
 use std::sync::atomic::AtomicBool;
 
 /// One finished run, before it meets Python.
@@ -21,21 +22,36 @@ pub struct Recorded {
     summary_json: String,
 }
 
+/// The case of a `rotorsim.Case` or a `rotorsim.FeCase` (its start-up sections checked).
+pub fn any_case(case: &Bound<'_, PyAny>) -> PyResult<AnyCase> {
+    if let Ok(c) = case.downcast::<Case>() {
+        return Ok(AnyCase::FourDof(Box::new(c.get().inner.clone())));
+    }
+    if let Ok(c) = case.downcast::<crate::fe::FeCase>() {
+        return c.get().run().map(|r| AnyCase::FiniteElement(Box::new(r)));
+    }
+    Err(PyTypeError::new_err(format!(
+        "expected a rotorsim.Case or rotorsim.FeCase, got {}",
+        case.get_type().name()?
+    )))
+}
+
 fn record(
-    case: &rotorsim::case::Case,
+    case: &AnyCase,
     keep: bool,
     max_wall_s: Option<f64>,
     flag: &AtomicBool,
-) -> Recorded {
+) -> PyResult<Recorded> {
     let mut sink = MemorySink::default();
     let control = RunControl {
         max_wall_s,
         interrupt: Some(flag),
         ..RunControl::default()
     };
-    let result = match simulate::run(case, &mut sink, control) {
+    let result = match simulate::run_case(case, &mut sink, control) {
         Ok(r) => r,
-        Err(e) => unreachable!("the in-memory record cannot fail: {e}"),
+        Err(RunFailure::Case(e)) => return Err(case_error(&e)),
+        Err(RunFailure::Output(e)) => unreachable!("the in-memory record cannot fail: {e}"),
     };
     let columns = if keep {
         sink.columns
@@ -52,11 +68,11 @@ fn record(
         Ok(s) => s,
         Err(e) => unreachable!("a summary always serialises: {e}"),
     };
-    Recorded {
+    Ok(Recorded {
         columns,
         contacts: sink.contacts,
         summary_json,
-    }
+    })
 }
 
 /// (names, arrays, summary JSON, contacts dict) for Python.
@@ -106,15 +122,16 @@ fn to_python(py: Python<'_>, r: Recorded) -> PyResult<PyRun> {
     Ok((names, arrays, r.summary_json, contacts.into_any().unbind()))
 }
 
-/// Runs `case` (GIL released; Ctrl-C raises KeyboardInterrupt). Returns the column names,
-/// one numpy array per column, the summary as summary.json text and the contacts.
+/// Runs `case`, a 4-DOF or a finite-element one (GIL released; Ctrl-C raises
+/// KeyboardInterrupt). Returns the column names, one numpy array per column, the summary as
+/// summary.json text and the contacts.
 #[pyfunction]
 #[pyo3(signature = (case, *, max_wall_s = None))]
-pub fn run(py: Python<'_>, case: &Case, max_wall_s: Option<f64>) -> PyResult<PyRun> {
+pub fn run(py: Python<'_>, case: &Bound<'_, PyAny>, max_wall_s: Option<f64>) -> PyResult<PyRun> {
     check_wall(max_wall_s)?;
     let flag = AtomicBool::new(false);
-    let inner = &case.inner;
-    let r = interruptible(py, &flag, |flag| record(inner, true, max_wall_s, flag))?;
+    let inner = any_case(case)?;
+    let r = interruptible(py, &flag, |flag| record(&inner, true, max_wall_s, flag))??;
     to_python(py, r)
 }
 
@@ -124,7 +141,7 @@ pub fn run(py: Python<'_>, case: &Case, max_wall_s: Option<f64>) -> PyResult<PyR
 #[pyo3(signature = (cases, *, keep_series = true, workers = None, max_wall_s = None))]
 pub fn run_many(
     py: Python<'_>,
-    cases: Vec<PyRef<'_, Case>>,
+    cases: Vec<Bound<'_, PyAny>>,
     keep_series: bool,
     workers: Option<usize>,
     max_wall_s: Option<f64>,
@@ -135,10 +152,13 @@ pub fn run_many(
             "workers = 0: must be at least 1 (or None for all cores)",
         ));
     }
-    let inner: Vec<rotorsim::case::Case> = cases.iter().map(|c| c.inner.clone()).collect();
+    let inner = cases
+        .iter()
+        .map(any_case)
+        .collect::<PyResult<Vec<AnyCase>>>()?;
     let flag = AtomicBool::new(false);
     let done = interruptible(py, &flag, |flag| {
-        let all = || -> Vec<Recorded> {
+        let all = || -> PyResult<Vec<Recorded>> {
             inner
                 .par_iter()
                 .map(|c| record(c, keep_series, max_wall_s, flag))
@@ -146,7 +166,7 @@ pub fn run_many(
         };
         crate::on_workers(workers, all)
     })?;
-    let done = done.map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
+    let done = done.map_err(pyo3::exceptions::PyRuntimeError::new_err)??;
     done.into_iter().map(|r| to_python(py, r)).collect()
 }
 

@@ -33,3 +33,25 @@ def test_fe_case_errors_carry_the_cli_message(cli):
     assert str(err.value) == expected
     with pytest.raises(rotorsim.CaseError, match="finite-element"):
         rotorsim.FeCase.from_toml_text(rotorsim.Case.default().to_toml())
+
+
+RUB = ROOT / "examples" / "rotors" / "jeffcott-fe-rub.toml"
+
+
+def test_a_finite_element_run_equals_the_cli_run(cli, tmp_path):
+    sets = {"solver.end_time_s": 4.0, "stator[0].clearance_m": 1.6e-5}
+    args = [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
+    run_cli(cli, "run", str(RUB), *args, "-q", "-o", str(tmp_path))
+    expected = json.loads((tmp_path / "summary.json").read_text())
+    r = rotorsim.run(rotorsim.FeCase.from_toml(RUB).with_(**sets))
+    got = r.summary
+    assert list(got) == list(expected), "the same keys in the same order"
+    for k in ("r_max_m", "contact_count", "max_penetration_m", "final_speed_rpm", "probes", "reduction"):
+        assert got[k] == expected[k], k
+    # The first probe's columns, and the contact flag of any stator.
+    assert r.x is r.columns["x_node4_m"]
+    assert np.max(r.r) <= got["r_max_m"] and np.any(r.in_contact)
+    # The deepest penetration is R_max beyond the clearance set.
+    assert abs(got["max_penetration_m"] - (got["r_max_m"] - 1.6e-5)) < 1e-17
+    with pytest.raises(TypeError, match="rotorsim.Case or rotorsim.FeCase"):
+        rotorsim.run("jeffcott-fe-rub.toml")

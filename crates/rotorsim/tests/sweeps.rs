@@ -517,3 +517,126 @@ fn tables_round_trip_through_csv_text_with_commas_quotes_and_gaps() {
     let back = Table::from_csv(&table.to_csv(), &table.columns, "t.csv").expect("parses");
     assert_eq!(back, table);
 }
+
+/// A finite-element base case: the paper's rotor as 8 elements with the fig9 stator at the
+/// disk, two clearances through the first contacts, 2 shards.
+fn fe_sweep(params: &str) -> Result<Sweep, SweepError> {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/rotors");
+    let text = format!(
+        "[base]\ncase = \"jeffcott-fe-rub.toml\"\nset = {{ \"solver.end_time_s\" = 4.0 }}\n{params}"
+    );
+    Sweep::from_text(&text, &examples.join("fe-sweep.toml"))
+}
+
+#[test]
+fn a_finite_element_sweep_gives_the_rows_of_its_runs() {
+    let sweep =
+        fe_sweep("[[parameter]]\nkey = \"stator[0].clearance_m\"\nvalues = [1.6e-5, 1.7e-5]")
+            .expect("a finite-element base is a sweep's base");
+    let root = tmp("fe-shards");
+    let dirs: Vec<PathBuf> = (1..=2)
+        .map(|k| {
+            let dir = root.join(format!("shard-{k}"));
+            run(&sweep, &dir, Shard { k, n: 2 });
+            dir
+        })
+        .collect();
+    let table = sweep::merge(&dirs, &root.join("merged"))
+        .expect("the shards merge")
+        .table;
+    let col = |name: &str| table.column_index(name).expect(name);
+    let float = |row: &[Cell], name: &str| match row[col(name)] {
+        Cell::Float(v) => v,
+        ref other => panic!("{name}: {other:?}"),
+    };
+    for (i, clearance) in [1.6e-5, 1.7e-5].into_iter().enumerate() {
+        let row = &table.rows[i];
+        assert_eq!(row[col("outcome")], Cell::Text("completed".into()));
+        // The row is the run of the same case with the same override, as `rotorsim run
+        // --set` makes it.
+        let case = rotorsim::case::AnyCaseFile::parse_text(
+            &std::fs::read_to_string(
+                Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../../examples/rotors/jeffcott-fe-rub.toml"),
+            )
+            .expect("the example"),
+            "jeffcott-fe-rub.toml",
+        )
+        .and_then(|c| {
+            c.with_overrides(
+                &[
+                    "solver.end_time_s=4.0".into(),
+                    format!("stator[0].clearance_m={clearance}"),
+                ],
+                "jeffcott-fe-rub.toml",
+            )
+        })
+        .and_then(|c| c.validate("jeffcott-fe-rub.toml"))
+        .expect("the case");
+        let direct = rotorsim::simulate::run_case(
+            &case,
+            &mut rotorsim::simulate::NullSink,
+            rotorsim::simulate::RunControl::default(),
+        )
+        .expect("the run")
+        .summary;
+        assert_eq!(float(row, "r_max_m").to_bits(), direct.r_max_m.to_bits());
+        assert_eq!(
+            row[col("contact_count")],
+            Cell::Int(direct.contact_count as i64)
+        );
+        // The row's varied value is the stator the run saw: the deepest penetration is the
+        // largest radius beyond that clearance (the contact is at the probed disk node).
+        assert!(direct.contact_count > 0, "the clearance is reached by 4 s");
+        let depth = float(row, "r_max_m") - clearance;
+        assert!(
+            (float(row, "max_penetration_m") - depth).abs() < 1e-12 * clearance,
+            "penetration {} vs R_max - clearance {depth}",
+            float(row, "max_penetration_m")
+        );
+    }
+    // A point crosses a process boundary as TOML (Python's executors, Dask) with its
+    // finite-element base, and gives the same row.
+    let point = sweep.point(1);
+    let back = sweep::Point::from_toml(&point.to_toml().expect("TOML")).expect("reads back");
+    assert_eq!(back, point);
+    let sweep::PointResult::Row(row) = back.run(None, None).expect("runs") else {
+        panic!("not interrupted");
+    };
+    assert_eq!(
+        physics_row(&table, &row),
+        physics_row(&table, &table.rows[1])
+    );
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+fn physics_row(table: &Table, row: &[Cell]) -> Vec<Cell> {
+    table
+        .columns
+        .iter()
+        .zip(row)
+        .filter(|(c, _)| !sweep::WALL_CLOCK_COLUMNS.contains(&c.name.as_str()))
+        .map(|(_, v)| v.clone())
+        .collect()
+}
+
+#[test]
+fn a_finite_element_sweep_key_typo_is_refused_with_the_nearest_key() {
+    let e = fe_sweep("[[parameter]]\nkey = \"stator[0].clearence_m\"\nvalues = [1.6e-5]")
+        .expect_err("refused before running");
+    assert!(e.is_bad_input(), "{e}");
+    let e = e.to_string();
+    assert!(
+        e.contains("nearest valid key is `stator[0].clearance_m`"),
+        "{e}"
+    );
+    // A value out of range for the finite-element rules is refused too.
+    let e =
+        fe_sweep("[[parameter]]\nkey = \"stator[0].friction_coefficient\"\nvalues = [0.2, -0.1]")
+            .expect_err("refused")
+            .to_string();
+    assert!(
+        e.contains("parameter[0]") && e.contains("friction_coefficient"),
+        "{e}"
+    );
+}

@@ -79,6 +79,15 @@ def _as_case(case: Optional[Case]) -> Case:
     return case
 
 
+def _as_runnable(case: Union[Case, FeCase, None]) -> Union[Case, FeCase]:
+    """A case of either model for a transient run (the default case when None)."""
+    if case is None:
+        return Case.default()
+    if not isinstance(case, (Case, FeCase)):
+        raise TypeError(f"expected a rotorsim.Case or rotorsim.FeCase, got {type(case).__name__}")
+    return case
+
+
 def _result(case: Case, raw: Any) -> Result:
     names, arrays, summary_json, contacts = raw
     return Result(case, dict(zip(names, arrays)), json.loads(summary_json), contacts)
@@ -92,21 +101,25 @@ def _check(result: Result) -> Result:
     return result
 
 
-def run(case: Optional[Case] = None, *, max_wall_s: Optional[float] = None, check: bool = True) -> Result:
+def run(case: Union[Case, FeCase, None] = None, *, max_wall_s: Optional[float] = None, check: bool = True) -> Result:
     """Runs ``case`` (the default case, the paper's Fig. 9, when None) and returns its Result.
+
+    ``case`` is a :class:`Case` (the paper's 4-DOF rotor) or a :class:`FeCase` (a
+    finite-element rotor: its start-up, as ``rotorsim run`` integrates it, with the same
+    columns and summary keys as its timeseries.csv and summary.json).
 
     ``max_wall_s`` stops the run (outcome ``wall-clock-limit``) after that much wall time.
     With ``check`` (the default) an outcome that is a fault raises :class:`SolverError`
     carrying the outcome description and, as ``err.result``, the partial result; the stop
     rules (runaway, dry whip) are outcomes, not errors. Ctrl-C raises KeyboardInterrupt.
     """
-    case = _as_case(case)
+    case = _as_runnable(case)
     result = _result(case, _native.run(case, max_wall_s=max_wall_s))
     return _check(result) if check else result
 
 
 def run_many(
-    cases: Sequence[Case],
+    cases: Sequence[Union[Case, FeCase]],
     *,
     workers: Optional[int] = None,
     max_wall_s: Optional[float] = None,
@@ -117,7 +130,7 @@ def run_many(
     The results come back in the order of ``cases``, each identical to a single :func:`run`.
     With ``check`` the first result whose outcome is a fault raises :class:`SolverError`.
     """
-    cases = [_as_case(c) for c in cases]
+    cases = [_as_runnable(c) for c in cases]
     raws = _native.run_many(cases, keep_series=True, workers=workers, max_wall_s=max_wall_s)
     results = [_result(c, r) for c, r in zip(cases, raws)]
     if check:

@@ -81,12 +81,13 @@ def builtin_case_names() -> List[Tuple[str, str]]:
     """Names and one-line descriptions of every built-in case, in the order of `rotorsim cases`: the
     paper's seven, `fig4-drive` and the `-scaled` variants."""
 
-def run(case: Case, *, max_wall_s: Optional[float] = None) -> RawRun:
-    """Runs `case` (GIL released; Ctrl-C raises KeyboardInterrupt). Returns the column names, one
-    numpy array per column, the summary as summary.json text and the contacts."""
+def run(case: Union[Case, FeCase], *, max_wall_s: Optional[float] = None) -> RawRun:
+    """Runs `case`, a 4-DOF or a finite-element one (GIL released; Ctrl-C raises
+    KeyboardInterrupt). Returns the column names, one numpy array per column, the summary as
+    summary.json text and the contacts."""
 
 def run_many(
-    cases: Sequence[Case],
+    cases: Sequence[Union[Case, FeCase]],
     *,
     keep_series: bool = True,
     workers: Optional[int] = None,

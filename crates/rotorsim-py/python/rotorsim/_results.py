@@ -57,20 +57,31 @@ class Result:
         """Time (s)."""
         return self.columns["t_s"]
 
+    def _probe(self, quantity: str, unit: str) -> Array:
+        """The 4-DOF column ``<quantity>_<unit>``, or a finite-element run's first probe's
+        ``<quantity>_node<N>_<unit>``."""
+        name = f"{quantity}_{unit}"
+        if name in self.columns:
+            return self.columns[name]
+        for key in self.columns:
+            if key.startswith(f"{quantity}_node") and key.endswith(f"_{unit}"):
+                return self.columns[key]
+        raise KeyError(name)
+
     @property
     def x(self) -> Array:
-        """Lateral deflection X (m)."""
-        return self.columns["x_m"]
+        """Lateral deflection X (m); a finite-element run's first probe's (``x_node<N>_m``)."""
+        return self._probe("x", "m")
 
     @property
     def y(self) -> Array:
-        """Lateral deflection Y (m)."""
-        return self.columns["y_m"]
+        """Lateral deflection Y (m); a finite-element run's first probe's."""
+        return self._probe("y", "m")
 
     @property
     def r(self) -> Array:
-        """Radial deflection R = sqrt(X^2 + Y^2) (m)."""
-        return self.columns["r_m"]
+        """Radial deflection R = sqrt(X^2 + Y^2) (m); a finite-element run's first probe's."""
+        return self._probe("r", "m")
 
     @property
     def speed_rpm(self) -> Array:
@@ -79,13 +90,20 @@ class Result:
 
     @property
     def psi(self) -> Array:
-        """Torsional deflection psi (rad); zero throughout for the lateral model."""
-        return self.columns["psi_rad"]
+        """Torsional deflection psi (rad); zero throughout for the lateral model; a
+        finite-element run's first probe's (``psi_node<N>_rad``)."""
+        return self._probe("psi", "rad")
 
     @property
     def in_contact(self) -> Array:
-        """Whether the rub contact is closed (bool)."""
-        return self.columns["in_contact"]
+        """Whether the rub contact is closed (bool); for a finite-element run, whether any
+        stator's is (each stator's is ``in_contact_stator<K>_node<N>``)."""
+        if "in_contact" in self.columns:
+            return self.columns["in_contact"]
+        flags = [v for k, v in self.columns.items() if k.startswith("in_contact_stator")]
+        if not flags:
+            raise KeyError("in_contact")
+        return np.logical_or.reduce(flags)
 
     def to_pandas(self, what: str = "timeseries") -> "pandas.DataFrame":
         """The time series (``what="timeseries"``, one column per recorded column, as

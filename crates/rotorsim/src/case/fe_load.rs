@@ -8,13 +8,15 @@ use super::error::CaseError;
 use super::fe_schema::FeCaseFile;
 use super::load::{one_line, parse_case_text, read_case_text, set_all};
 use super::schema::CaseFile;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 /// The `model` value that selects the finite-element schema.
 pub const FINITE_ELEMENT_MODEL: &str = "finite-element";
 
-/// A case file of either schema.
-#[derive(Debug, Clone, PartialEq)]
+/// A case file of either schema (as data, `four-dof` or `finite-element` above the case's
+/// own keys).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum AnyCaseFile {
     /// The paper's 4-DOF rotor (`model` = `lateral-torsional` or `lateral`, or absent).
     FourDof(Box<CaseFile>),

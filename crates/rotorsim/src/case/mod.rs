@@ -1,6 +1,7 @@
 //! Case files: the schema a user writes ([`CaseFile`]), the built-in paper cases, `--set`
 //! overrides, and validation into a checked [`Case`] in SI units.
 
+mod any_case;
 mod error;
 mod fe_load;
 mod fe_run;
@@ -16,6 +17,7 @@ mod template;
 mod validate;
 mod validate_options;
 
+pub use any_case::AnyCase;
 pub use error::CaseError;
 pub use fe_load::{
     apply_fe_overrides, is_finite_element_text, load_any_case_file, parse_fe_case_text,

@@ -2,6 +2,7 @@
 //! release, records the 1 ms grid from the dense output, applies the stop rules, and keeps the
 //! energy audit.
 
+mod any;
 mod bookkeeping;
 mod builtin;
 mod driver;
@@ -10,6 +11,7 @@ mod record;
 mod summary;
 
 pub use crate::interface::EnergyAudit;
+pub use any::{run_case, RunFailure};
 pub use builtin::builtin_case;
 pub use driver::{
     run, run_model, DenseRecord, PoincarePoint, Progress, RunControl, RunResult, RunSettings,

@@ -6,7 +6,7 @@ use super::draw::{normal, uniform};
 use super::schema::{DistributionName, ParameterEntry, Scale, SweepFile};
 use super::table::ColumnType;
 use super::SweepError;
-use crate::case::{self, CaseFile};
+use crate::case::{self, AnyCaseFile};
 use std::path::Path;
 
 /// How one parameter gets its values.
@@ -41,8 +41,8 @@ pub struct Parameter {
 /// A checked sweep, ready to run: everything needed to build the case of any run index.
 #[derive(Debug, Clone)]
 pub struct Sweep {
-    /// The base case, before any override.
-    pub base: CaseFile,
+    /// The base case (of either model), before any override.
+    pub base: AnyCaseFile,
     /// Where the base case came from, for messages.
     pub base_source: String,
     /// The base overrides, as `key=value`.
@@ -108,22 +108,18 @@ impl Sweep {
                         &format!("one of {}", case::builtin_case_names()),
                     )
                 })?;
-                (case, format!("built-in case {name}"))
+                (
+                    AnyCaseFile::FourDof(Box::new(case)),
+                    format!("built-in case {name}"),
+                )
             }
             (_, Some(rel), _) => {
                 let full = path.parent().unwrap_or(Path::new("")).join(rel);
                 let case_text = case::read_case_text(&full)?;
-                if case::is_finite_element_text(&case_text) {
-                    return Err(invalid(
-                        "base.case",
-                        full.display().to_string(),
-                        "a 4-DOF case (finite-element cases have no transient run)",
-                    ));
-                }
                 hashed.push(0xff);
                 hashed.extend_from_slice(case_text.as_bytes());
                 let source = full.display().to_string();
-                (case::parse_case_text(&case_text, &source)?, source)
+                (AnyCaseFile::parse_text(&case_text, &source)?, source)
             }
             (None, None, inline) => {
                 let empty = toml::Table::new();
@@ -133,14 +129,14 @@ impl Sweep {
                     file: source.clone(),
                     message: e.to_string(),
                 })?;
-                (case::parse_case_text(&case_text, &source)?, source)
+                (AnyCaseFile::parse_text(&case_text, &source)?, source)
             }
         };
         let base_sets: Vec<String> = b.set.iter().map(|(k, v)| format!("{k}={v}")).collect();
         // The base must be a valid case by itself, so that a bad base is one error, not a
         // table of failed rows.
-        let overridden = case::apply_overrides(&base, &base_sets, &base_source)?;
-        case::Case::from_file(&overridden, &base_source)?;
+        base.with_overrides(&base_sets, &base_source)?
+            .validate(&base_source)?;
 
         let mut parameters = Vec::new();
         let mut axes: Vec<usize> = Vec::new();

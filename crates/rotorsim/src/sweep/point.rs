@@ -5,7 +5,7 @@
 
 use super::expand::Sweep;
 use super::SweepError;
-use crate::case::CaseFile;
+use crate::case::AnyCaseFile;
 use serde::{Deserialize, Serialize};
 
 /// Run `run_id` of a sweep, self-contained.
@@ -23,11 +23,11 @@ pub struct Point {
     /// Per-run wall-clock limit (s).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_wall_s: Option<f64>,
-    /// The dotted keys the base case file wrote (not part of the case schema, but its
+    /// The dotted keys a 4-DOF base case file wrote (not part of the case schema, but its
     /// warnings depend on them: a written field the options ignore is warned about).
     pub written: Vec<String>,
-    /// The base case, before any override.
-    pub base: CaseFile,
+    /// The base case (of either model), before any override.
+    pub base: AnyCaseFile,
 }
 
 impl Sweep {
@@ -39,7 +39,11 @@ impl Sweep {
             values: self.values(index),
             sets: self.sets(index),
             max_wall_s: self.max_wall_s,
-            written: self.base.written.iter().cloned().collect(),
+            written: self
+                .base
+                .four_dof()
+                .map(|c| c.written.iter().cloned().collect())
+                .unwrap_or_default(),
             base: self.base.clone(),
         }
     }
@@ -63,9 +67,11 @@ impl Point {
     }
 
     /// The base case with its written keys, as the sweep read it.
-    pub fn base_case(&self) -> CaseFile {
+    pub fn base_case(&self) -> AnyCaseFile {
         let mut base = self.base.clone();
-        base.written = self.written.iter().cloned().collect();
+        if let AnyCaseFile::FourDof(c) = &mut base {
+            c.written = self.written.iter().cloned().collect();
+        }
         base
     }
 }

@@ -5,7 +5,7 @@
 
 use super::expand::Sweep;
 use super::SweepError;
-use crate::case::{self, nearest, CaseError};
+use crate::case::{nearest, CaseError};
 
 /// Most values of one grid parameter the check tries (its ends among them), so that a grid of
 /// millions of steps is checked in milliseconds (each value is a case validation, ~40 us).
@@ -25,8 +25,9 @@ impl Sweep {
     /// some combination stays the points' own business (an invalid-case row).
     pub fn check_parameters(&self, file: &str) -> Result<(), SweepError> {
         let valid = |sets: &[String]| {
-            case::apply_overrides(&self.base, sets, &self.base_source)
-                .and_then(|c| case::Case::from_file(&c, &self.base_source).map(|_| ()))
+            self.base
+                .with_overrides(sets, &self.base_source)
+                .and_then(|c| c.validate(&self.base_source).map(|_| ()))
         };
         for (n, p) in self.parameters.iter().enumerate() {
             for (index, value) in p.checked_values(CHECKED_SIGMAS, CHECKED_GRID_VALUES) {

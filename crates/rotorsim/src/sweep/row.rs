@@ -3,8 +3,7 @@
 use super::expand::Sweep;
 use super::point::Point;
 use super::table::{Cell, ColumnSpec, ColumnType};
-use crate::case::Case;
-use crate::simulate::{self, NullSink, RunControl, Summary};
+use crate::simulate::{self, NullSink, RunControl, RunFailure, Summary};
 use std::sync::atomic::AtomicBool;
 
 /// The summary's scalars in the table, after `run_id`, the varied values, `outcome` and
@@ -170,16 +169,19 @@ impl Point {
         let mut row = vec![Cell::Int(point.run_id as i64)];
         row.extend(cells_of(point.values.clone()));
         let source = point.source.as_str();
-        let case = crate::case::apply_overrides(&point.base_case(), &point.sets, source)
-            .and_then(|file| Case::from_file(&file, source));
+        let case = point
+            .base_case()
+            .with_overrides(&point.sets, source)
+            .and_then(|file| file.validate(source));
+        let invalid = |mut row: Vec<Cell>, e: &dyn std::fmt::Display| {
+            row.push(Cell::Text(INVALID_CASE.into()));
+            row.push(Cell::Text(e.to_string()));
+            row.extend(SUMMARY_COLUMNS.iter().map(|_| Cell::Null));
+            Ok(PointResult::Row(row))
+        };
         let case = match case {
             Ok(c) => c,
-            Err(e) => {
-                row.push(Cell::Text(INVALID_CASE.into()));
-                row.push(Cell::Text(e.to_string()));
-                row.extend(SUMMARY_COLUMNS.iter().map(|_| Cell::Null));
-                return Ok(PointResult::Row(row));
-            }
+            Err(e) => return invalid(row, &e),
         };
         let control = || RunControl {
             max_wall_s: point.max_wall_s,
@@ -193,14 +195,14 @@ impl Point {
                     source,
                 })?;
                 let mut sink = crate::output::FileSink::create(dir)?;
-                let run = catch(|| simulate::run(&case, &mut sink, control()));
+                let run = catch(|| simulate::run_case(&case, &mut sink, control()));
                 if let Some(Ok(result)) = &run {
-                    let case_toml = toml::to_string(&case.file).unwrap_or_default();
+                    let case_toml = case.case_toml().unwrap_or_default();
                     sink.finish(&result.summary, &case_toml)?;
                 }
                 run
             }
-            None => catch(|| simulate::run(&case, &mut NullSink, control())),
+            None => catch(|| simulate::run_case(&case, &mut NullSink, control())),
         };
         match outcome {
             Some(Ok(result)) => {
@@ -212,7 +214,8 @@ impl Point {
                 row.push(Cell::Text(s.outcome_description.clone()));
                 row.extend(SUMMARY_COLUMNS.iter().map(|(_, _, f)| f(s)));
             }
-            Some(Err(e)) => {
+            Some(Err(RunFailure::Case(e))) => return invalid(row, &e),
+            Some(Err(RunFailure::Output(e))) => {
                 return Err(crate::output::OutputError::Io {
                     path: keep.map(|d| d.display().to_string()).unwrap_or_default(),
                     source: e,
