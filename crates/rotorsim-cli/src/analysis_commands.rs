@@ -3,7 +3,7 @@
 use crate::args::{bad_input, BifurcationArgs, CaseArgs, SteadyArgs, SweepParam};
 use crate::{exit_status, interrupt_flag, load_case};
 use rotorsim::case::Case;
-use rotorsim::simulate::{self, RunControl};
+use rotorsim::simulate;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -45,9 +45,9 @@ fn positive(name: &str, v: f64) -> Result<(), ExitCode> {
 }
 
 pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
-    let case = match load_for_analysis(&a.case) {
+    let (file, source) = match crate::load_any_file(&a.case) {
         Ok(c) => c,
-        Err(code) => return Ok(code),
+        Err(e) => return Ok(bad_input(e)),
     };
     let checks = positive("--speed-rpm", a.speed_rpm)
         .and_then(|()| positive("--revs", a.revs))
@@ -56,6 +56,10 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
     if let Err(code) = checks {
         return Ok(code);
     }
+    let probe_node = match crate::args::probe_node(a.probe_node) {
+        Ok(n) => n,
+        Err(code) => return Ok(code),
+    };
     let interrupt = interrupt_flag();
     let opts = rotorsim::analysis::steady::SteadyOptions {
         speed_rpm: a.speed_rpm,
@@ -66,16 +70,25 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
         interrupt: Some(interrupt),
         ..Default::default()
     };
-    let r = rotorsim::analysis::steady::run_steady(&case.file, &opts, None)?;
+    let r = match rotorsim::analysis::steady::run_steady_any(&file, &source, &opts, probe_node) {
+        Ok(r) => r,
+        Err(e) => return Ok(bad_input(e)),
+    };
     if raised(interrupt) {
         eprintln!("interrupted: the steady run stopped early; nothing written");
         return Ok(ExitCode::from(130));
     }
+    let name = file.name().to_string();
     let dir = a.case.out.clone().unwrap_or_else(|| {
-        PathBuf::from("out").join(format!("{}-steady-{:.0}rpm", case.name, a.speed_rpm))
+        PathBuf::from("out").join(format!("{name}-steady-{:.0}rpm", a.speed_rpm))
     });
-    let clearance = case.eom.params.stator.map(|s| s.clearance_m);
-    rotorsim_report::analyses::write_steady(&r, &case.name, clearance, &dir)?;
+    for w in &r.summary.warnings {
+        eprintln!("warning: {w}");
+    }
+    rotorsim_report::analyses::write_steady(&r, &name, r.clearance_m, &dir)?;
+    if let Some(p) = &r.probe {
+        outln!("probe     {p}");
+    }
     outln!(
         "speed     {:.1} rpm ({:.3} Hz), {} revolutions recorded after {} discarded",
         r.speed_rpm,
@@ -248,37 +261,34 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-pub(crate) fn waterfall(a: CaseArgs) -> anyhow::Result<ExitCode> {
-    let case = match load_for_analysis(&a) {
-        Ok(c) => c,
+pub(crate) fn waterfall(a: crate::args::WaterfallArgs) -> anyhow::Result<ExitCode> {
+    let probe_node = match crate::args::probe_node(a.probe_node) {
+        Ok(n) => n,
         Err(code) => return Ok(code),
     };
-    let dt = case.solver.output_step_s;
-    let window = ((0.5 / dt).round() as usize).max(64);
-    let window_s = window as f64 * dt;
-    let samples = (case.solver.end_time_s / dt).floor() as usize + 1;
-    if samples < window {
-        eprintln!(
-            "error: solver.end_time_s = {} s is shorter than one waterfall window ({window_s} s, {window} output steps of {dt} s): needs solver.end_time_s >= {}",
-            case.solver.end_time_s,
-            (window - 1) as f64 * dt
-        );
-        return Ok(ExitCode::from(2));
-    }
-    let interrupt = interrupt_flag();
-    let control = RunControl {
-        interrupt: Some(interrupt),
-        ..RunControl::default()
+    let case = match crate::load_any_file(&a.case).and_then(|(f, source)| f.validate(&source)) {
+        Ok(c) => c,
+        Err(e) => return Ok(bad_input(e)),
     };
-    let mut sink = rotorsim::simulate::MemorySink::default();
-    let s = simulate::run(&case, &mut sink, control)?.summary;
-    let samples = sink.samples();
-    if samples.len() < window {
+    let interrupt = interrupt_flag();
+    let run = match rotorsim::analysis::waterfall::run_startup_waterfall(
+        &case,
+        probe_node,
+        Some(interrupt),
+    ) {
+        Ok(r) => r,
+        Err(simulate::RunFailure::Case(e)) => return Ok(bad_input(e)),
+        Err(simulate::RunFailure::Output(e)) => return Err(e.into()),
+    };
+    let s = &run.summary;
+    let w = &run.waterfall;
+    if w.time_s.is_empty() {
         eprintln!(
-            "{}: the run ended at t = {} s ({}), before one waterfall window of {window_s} s; nothing written",
+            "{}: the run ended at t = {} s ({}), before one waterfall window of {} s; nothing written",
             if raised(interrupt) { "interrupted" } else { "error" },
             s.stop_time_s,
-            s.outcome_description
+            s.outcome_description,
+            run.window_s
         );
         let code = exit_status(&s.outcome_detail);
         return Ok(if code == ExitCode::SUCCESS {
@@ -287,19 +297,23 @@ pub(crate) fn waterfall(a: CaseArgs) -> anyhow::Result<ExitCode> {
             code
         });
     }
-    let f_max = 4.0 * samples.iter().fold(0.0f64, |m, r| m.max(r.speed_rpm)) / 60.0;
-    let w = rotorsim::analysis::waterfall::waterfall(&samples, window, window / 4, f_max.max(1.0));
+    let name = case.name().to_string();
     let dir = a
+        .case
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-waterfall", case.name)));
-    rotorsim_report::analyses::write_waterfall(&w, &case.name, &dir)?;
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}-waterfall")));
+    rotorsim_report::analyses::write_waterfall(w, &name, &dir)?;
     outln!(
-        "{} windows of {:.3} s up to {:.0} rpm ({}): {}",
+        "{} windows of {:.3} s up to {:.0} rpm ({}){}: {}",
         w.time_s.len(),
-        window as f64 * dt,
+        run.window_s,
         s.final_speed_rpm,
         s.outcome,
+        run.probe
+            .as_ref()
+            .map(|p| format!(" at {p}"))
+            .unwrap_or_default(),
         dir.display()
     );
     if raised(interrupt) {

@@ -8,8 +8,8 @@ use std::process::ExitCode;
 #[derive(clap::Args, Default, Clone)]
 pub(crate) struct CaseArgs {
     /// Case file (TOML): the paper's 4-DOF rotor, or a finite-element rotor where the command
-    /// takes one (`run`, `campbell`, `unbalance-response`, `critical-speeds`). Without it, the
-    /// built-in default (fig9) is used.
+    /// takes one (`run`, `steady`, `campbell`, `unbalance-response`, `critical-speeds`).
+    /// Without it, the built-in default (fig9) is used.
     pub(crate) case: Option<PathBuf>,
     /// A built-in case by name (see `rotorsim cases`).
     #[arg(long, conflicts_with = "case")]
@@ -87,9 +87,36 @@ pub(crate) struct SteadyArgs {
     /// Rotor angle of the Poincare section (rad).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub(crate) section_rad: f64,
-    /// Also compute the largest Lyapunov exponent (a second, perturbed trajectory).
+    /// Also compute the largest Lyapunov exponent (a second, perturbed trajectory; the 4-DOF
+    /// rotor only).
     #[arg(long)]
     pub(crate) lyapunov: bool,
+    /// The node whose probe a finite-element steady run analyses (default: its first probe;
+    /// the disks' and stators' nodes are probes unless [[probe]] names others).
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) probe_node: Option<i64>,
+}
+
+#[derive(clap::Args)]
+pub(crate) struct WaterfallArgs {
+    #[command(flatten)]
+    pub(crate) case: CaseArgs,
+    /// The node whose probe a finite-element start-up's waterfall is taken at (default: its
+    /// first probe).
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) probe_node: Option<i64>,
+}
+
+/// A `--probe-node` value as a node number, or the exit status of its refusal.
+pub(crate) fn probe_node(v: Option<i64>) -> Result<Option<usize>, ExitCode> {
+    match v.map(usize::try_from) {
+        None => Ok(None),
+        Some(Ok(n)) => Ok(Some(n)),
+        Some(Err(_)) => Err(bad_input(format!(
+            "--probe-node = {}: must be a node number >= 0",
+            v.unwrap_or_default()
+        ))),
+    }
 }
 
 #[derive(clap::Args)]

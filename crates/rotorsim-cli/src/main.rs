@@ -74,7 +74,7 @@ enum Command {
     /// Bifurcation diagram: steady runs over a range of speed, clearance or friction.
     Bifurcation(BifurcationArgs),
     /// Waterfall of a start-up: spectra of X + iY against speed.
-    Waterfall(CaseArgs),
+    Waterfall(args::WaterfallArgs),
     /// Plot run folders: deflections, radius with the clearance, orbit, psi, speed, torques
     /// and the speed deficit, read from the files by column name; several folders overlay.
     Plot(PlotArgs),
@@ -229,6 +229,22 @@ pub(crate) fn interrupt_flag() -> &'static AtomicBool {
 /// Loads the 4-DOF case of the case arguments (a file, a built-in or the default).
 pub(crate) fn load_case(args: &CaseArgs) -> Result<Case, CaseError> {
     load(args.case.as_ref(), args.paper_case.as_deref(), &args.sets)
+}
+
+/// The case file of either model named by the arguments, with its overrides, and where it came
+/// from (for messages).
+pub(crate) fn load_any_file(args: &CaseArgs) -> Result<(case::AnyCaseFile, String), CaseError> {
+    match &args.case {
+        Some(p) => {
+            let source = p.display().to_string();
+            let file = case::load_any_case_file(p)?.with_overrides(&args.sets, &source)?;
+            Ok((file, source))
+        }
+        None => {
+            let c = load(None, args.paper_case.as_deref(), &args.sets)?;
+            Ok((case::AnyCaseFile::FourDof(Box::new(c.file)), c.source))
+        }
+    }
 }
 
 /// Loads the case named by the arguments, applies overrides and validates it.

@@ -8,4 +8,5 @@ mod issue_11_commands;
 mod paper_outputs_unchanged;
 mod plot_command;
 mod shared_flags;
+mod steady_fe;
 mod sweep_command;

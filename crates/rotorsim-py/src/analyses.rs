@@ -7,7 +7,7 @@ use numpy::IntoPyArray;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rotorsim::analysis::steady::{run_steady, SteadyOptions};
+use rotorsim::analysis::steady::{run_steady_any, SteadyOptions};
 use rotorsim_report::analyses::{sweep, SweepParameter};
 use std::sync::atomic::AtomicBool;
 
@@ -59,25 +59,31 @@ fn options(
     })
 }
 
-/// A constant-speed run of `case` (as `rotorsim steady`): returns the result as JSON text
-/// (summary, Poincare points, orders, classification, Lyapunov exponent) and a dict of arrays
-/// (the recorded samples t_s, x_m, y_m, psi_rad, and the full spectrum).
+/// A constant-speed run of `case`, a 4-DOF or a finite-element one (as `rotorsim steady`),
+/// analysed at the probe at `probe_node` of a finite-element rotor (its first probe when
+/// None): returns the result as JSON text (summary, Poincare points, orders, classification,
+/// Lyapunov exponent) and a dict of arrays (the recorded samples t_s, x_m, y_m, psi_rad, and
+/// the full spectrum).
 #[pyfunction]
-#[pyo3(signature = (case, speed_rpm, *, discard_revs = 200.0, revs = 200.0, section_rad = 0.0, lyapunov = false))]
+#[pyo3(signature = (case, speed_rpm, *, discard_revs = 200.0, revs = 200.0, section_rad = 0.0, lyapunov = false, probe_node = None))]
+#[allow(clippy::too_many_arguments)] // a Python signature with keyword defaults
 pub fn steady(
     py: Python<'_>,
-    case: &Case,
+    case: &Bound<'_, PyAny>,
     speed_rpm: f64,
     discard_revs: f64,
     revs: f64,
     section_rad: f64,
     lyapunov: bool,
+    probe_node: Option<usize>,
 ) -> PyResult<(String, PyObject)> {
     let flag = static_flag();
     let opts = options(speed_rpm, discard_revs, revs, section_rad, lyapunov, flag)?;
-    let file = &case.inner.file;
-    let r =
-        interruptible(py, flag, |_| run_steady(file, &opts, None))?.map_err(|e| case_error(&e))?;
+    let (file, source) = crate::run::any_file(case)?;
+    let r = interruptible(py, flag, |_| {
+        run_steady_any(&file, &source, &opts, probe_node)
+    })?
+    .map_err(|e| case_error(&e))?;
     let arrays = PyDict::new(py);
     let s = &r.samples;
     let col = |f: fn(&rotorsim::simulate::Sample) -> f64| s.iter().map(f).collect::<Vec<f64>>();

@@ -39,6 +39,11 @@ impl FeCase {
     pub fn run(&self) -> PyResult<rcase::FeRun> {
         rcase::FeRun::from_case(&self.inner).map_err(|e| case_error(&e))
     }
+
+    /// The case file, and where it came from.
+    pub fn file(&self) -> (&FeCaseFile, &str) {
+        (&self.inner.file, &self.inner.source)
+    }
 }
 
 #[pymethods]

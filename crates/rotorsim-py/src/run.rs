@@ -9,7 +9,7 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
-use rotorsim::case::AnyCase;
+use rotorsim::case::{AnyCase, AnyCaseFile};
 use rotorsim::interface::ColumnKind;
 use rotorsim::simulate::{self, MemorySink, RunControl, RunFailure, Whirl};
 use std::sync::atomic::AtomicBool;
@@ -29,6 +29,28 @@ pub fn any_case(case: &Bound<'_, PyAny>) -> PyResult<AnyCase> {
     }
     if let Ok(c) = case.downcast::<crate::fe::FeCase>() {
         return c.get().run().map(|r| AnyCase::FiniteElement(Box::new(r)));
+    }
+    Err(PyTypeError::new_err(format!(
+        "expected a rotorsim.Case or rotorsim.FeCase, got {}",
+        case.get_type().name()?
+    )))
+}
+
+/// The case file of a `rotorsim.Case` or a `rotorsim.FeCase`, and where it came from.
+pub fn any_file(case: &Bound<'_, PyAny>) -> PyResult<(AnyCaseFile, String)> {
+    if let Ok(c) = case.downcast::<Case>() {
+        let c = &c.get().inner;
+        return Ok((
+            AnyCaseFile::FourDof(Box::new(c.file.clone())),
+            c.source.clone(),
+        ));
+    }
+    if let Ok(c) = case.downcast::<crate::fe::FeCase>() {
+        let (file, source) = c.get().file();
+        return Ok((
+            AnyCaseFile::FiniteElement(Box::new(file.clone())),
+            source.into(),
+        ));
     }
     Err(PyTypeError::new_err(format!(
         "expected a rotorsim.Case or rotorsim.FeCase, got {}",

@@ -55,3 +55,18 @@ def test_a_finite_element_run_equals_the_cli_run(cli, tmp_path):
     assert abs(got["max_penetration_m"] - (got["r_max_m"] - 1.6e-5)) < 1e-17
     with pytest.raises(TypeError, match="rotorsim.Case or rotorsim.FeCase"):
         rotorsim.run("jeffcott-fe-rub.toml")
+
+
+def test_a_finite_element_steady_run_equals_the_cli_steady_json_at_the_named_probe(cli, tmp_path):
+    args = ["--speed-rpm", "3000", "--discard-revs", "300", "--revs", "20", "--probe-node", "8"]
+    run_cli(cli, "steady", str(TWO_DISK), *args, "-o", str(tmp_path))
+    expected = json.loads((tmp_path / "steady.json").read_text())
+    got = rotorsim.steady(rotorsim.FeCase.from_toml(TWO_DISK), 3000, discard_revs=300, revs=20, probe_node=8)
+    assert got.data["probe"] == expected["probe"] == "node8"
+    assert got.data["orders"] == expected["orders"]
+    assert got.data["poincare"] == expected["poincare"]
+    # The 1X amplitude at node 8 is the linear unbalance response's there.
+    run_cli(cli, "unbalance-response", str(TWO_DISK), "--to-rpm", "3000", "--steps", "2", "-o", str(tmp_path / "ur"))
+    rows = [l.split(",") for l in (tmp_path / "ur" / "unbalance_response.csv").read_text().splitlines()[1:]]
+    linear = next(float(r[2]) for r in rows if r[1] == "8" and abs(float(r[0]) - 3000) < 1e-9)
+    assert abs(got.data["orders"][0][1] - linear) < 1e-5 * linear

@@ -34,6 +34,7 @@ mod linear_analyses;
 mod linear_ross;
 mod linear_speed;
 mod physics;
+mod steady_fe;
 mod steady_summary_window;
 mod summary_without_rows;
 mod sweeps;

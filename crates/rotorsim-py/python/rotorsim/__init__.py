@@ -254,27 +254,31 @@ def sweep(
 
 
 def steady(
-    case: Case,
+    case: Union[Case, FeCase, None],
     speed_rpm: float,
     *,
     discard_revs: float = 200.0,
     revs: float = 200.0,
     section_rad: float = 0.0,
     lyapunov: bool = False,
+    probe_node: Optional[int] = None,
 ) -> SteadyResult:
     """A constant-speed run of ``case`` at ``speed_rpm``, as ``rotorsim steady``.
 
     ``discard_revs`` revolutions are discarded as transient and ``revs`` recorded, with a
     Poincare section where the rotor angle passes ``section_rad``; ``lyapunov`` adds the
-    largest Lyapunov exponent (Benettin's method). Returns a :class:`SteadyResult`.
+    largest Lyapunov exponent (Benettin's method; the 4-DOF rotor only). A :class:`FeCase` is
+    analysed at the probe at ``probe_node`` (its first probe when None). Returns a
+    :class:`SteadyResult`.
     """
     text, arrays = _native.steady(
-        _as_case(case),
+        _as_runnable(case),
         float(speed_rpm),
         discard_revs=float(discard_revs),
         revs=float(revs),
         section_rad=float(section_rad),
         lyapunov=lyapunov,
+        probe_node=probe_node,
     )
     return SteadyResult(json.loads(text), arrays)
 

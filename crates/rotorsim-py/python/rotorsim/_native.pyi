@@ -97,17 +97,20 @@ def run_many(
     `keep_series=False` keeps only the summaries and contacts."""
 
 def steady(
-    case: Case,
+    case: Union[Case, FeCase],
     speed_rpm: float,
     *,
     discard_revs: float = 200.0,
     revs: float = 200.0,
     section_rad: float = 0.0,
     lyapunov: bool = False,
+    probe_node: Optional[int] = None,
 ) -> Tuple[str, Dict[str, np.ndarray]]:
-    """A constant-speed run of `case` (as `rotorsim steady`): returns the result as JSON text
-    (summary, Poincare points, orders, classification, Lyapunov exponent) and a dict of arrays (the
-    recorded samples t_s, x_m, y_m, psi_rad, and the full spectrum)."""
+    """A constant-speed run of `case`, a 4-DOF or a finite-element one (as `rotorsim steady`),
+    analysed at the probe at `probe_node` of a finite-element rotor (its first probe when None):
+    returns the result as JSON text (summary, Poincare points, orders, classification, Lyapunov
+    exponent) and a dict of arrays (the recorded samples t_s, x_m, y_m, psi_rad, and the full
+    spectrum)."""
 
 def bifurcation(
     case: Case,

@@ -6,4 +6,5 @@ pub mod classify;
 pub mod lyapunov;
 pub mod spectrum;
 pub mod steady;
+pub mod steady_fe;
 pub mod waterfall;

@@ -8,7 +8,7 @@
 use super::classify::{classify, contact_pattern, ContactPattern, ResponseKind};
 use super::lyapunov::{largest_exponent, LyapunovEstimate, Twin};
 use super::spectrum::{full_spectrum, order_amplitudes, Spectrum};
-use crate::case::{Case, CaseError, CaseFile, DriveProfile};
+use crate::case::{AnyCaseFile, Case, CaseError, CaseFile, DriveProfile};
 use crate::model::{state, RotorSystem, SwitchingFunction};
 use crate::simulate::{
     self, ContactRecord, Outcome, PoincarePoint, RecordSink, RunControl, Sample, Summary, Whirl,
@@ -78,6 +78,13 @@ pub struct SteadyResult {
     pub record_contacts: usize,
     /// The largest Lyapunov exponent, if computed (1/s).
     pub lyapunov: Option<LyapunovEstimate>,
+    /// The probe analysed, for a finite-element rotor (`node4`); none for the 4-DOF rotor's
+    /// one station.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub probe: Option<String>,
+    /// The clearance of the stator at the analysed station, if one is there (m).
+    #[serde(skip)]
+    pub clearance_m: Option<f64>,
     /// The run's summary.
     pub summary: Summary,
     /// State at the end (for continuation).
@@ -123,13 +130,9 @@ impl RecordSink for After {
     }
 }
 
-/// Runs `base` at constant speed and analyses the recorded part. `initial` continues from a
-/// given state (a parameter sweep's previous point).
-pub fn run_steady(
-    base: &CaseFile,
-    opts: &SteadyOptions,
-    initial: Option<Vec<f64>>,
-) -> Result<SteadyResult, CaseError> {
+/// The options a steady run of either model refuses: a section angle that is not finite, a
+/// speed that is not finite and > 0.
+pub(crate) fn check_options(opts: &SteadyOptions) -> Result<(), CaseError> {
     if !opts.section_rad.is_finite() {
         return Err(CaseError::Invalid {
             file: "steady run".into(),
@@ -146,6 +149,44 @@ pub fn run_steady(
             allowed: "must be a finite speed > 0 (rpm)".into(),
         });
     }
+    Ok(())
+}
+
+/// Runs `base`, a case of either model (read from `source`), at constant speed and analyses
+/// the record: at the probe at `probe_node` of a finite-element rotor (its first probe when
+/// `None`), at the 4-DOF rotor's disk (which has no other station: a node is refused).
+pub fn run_steady_any(
+    base: &AnyCaseFile,
+    source: &str,
+    opts: &SteadyOptions,
+    probe_node: Option<usize>,
+) -> Result<SteadyResult, CaseError> {
+    match base {
+        AnyCaseFile::FourDof(c) => {
+            if let Some(n) = probe_node {
+                return Err(CaseError::Invalid {
+                    file: source.into(),
+                    field: "--probe-node".into(),
+                    value: n.to_string(),
+                    allowed: "only for a finite-element rotor (the 4-DOF rotor has one station, its disk)".into(),
+                });
+            }
+            run_steady(c, opts, None)
+        }
+        AnyCaseFile::FiniteElement(c) => {
+            super::steady_fe::run_steady_fe(c, source, opts, probe_node)
+        }
+    }
+}
+
+/// Runs `base` at constant speed and analyses the recorded part. `initial` continues from a
+/// given state (a parameter sweep's previous point).
+pub fn run_steady(
+    base: &CaseFile,
+    opts: &SteadyOptions,
+    initial: Option<Vec<f64>>,
+) -> Result<SteadyResult, CaseError> {
+    check_options(opts)?;
     let file = steady_case(base, opts);
     let case = Case::from_file(&file, "steady run")?;
     let moving_stator = case.eom.params.stator_support.is_some();
@@ -189,6 +230,61 @@ pub fn run_steady(
         Ok(r) => r,
         Err(e) => panic!("the in-memory record cannot fail: {e}"),
     };
+    let clearance_m = case.eom.params.stator.map(|s| s.clearance_m);
+    let y_end = result.final_state.clone();
+    let lyapunov = |summary: &Summary| {
+        if opts.lyapunov && summary.outcome == "completed" {
+            rotor_lyapunov(
+                &case,
+                &y_end,
+                summary.stop_time_s,
+                f_rot,
+                opts.record_revs.round() as usize,
+                opts.interrupt,
+            )
+            .ok()
+        } else {
+            None
+        }
+    };
+    let mut r = analyse(
+        Recorded {
+            samples: sink.samples,
+            contacts: sink.contacts,
+            result,
+            output_step_s: case.solver.output_step_s,
+        },
+        opts,
+        lyapunov,
+    );
+    r.clearance_m = clearance_m;
+    Ok(r)
+}
+
+/// What a steady run recorded after its transient: the grid samples at the analysed probe,
+/// the contacts, and the run's result (Poincare points, summary, final state).
+pub(crate) struct Recorded {
+    pub(crate) samples: Vec<Sample>,
+    pub(crate) contacts: Vec<ContactRecord>,
+    pub(crate) result: simulate::RunResult,
+    pub(crate) output_step_s: f64,
+}
+
+/// The analysis of a steady run's record: its Poincare set, full spectrum, orders, whirl,
+/// contact pattern, classification and (when `lyapunov` gives one) the largest exponent.
+pub(crate) fn analyse(
+    recorded: Recorded,
+    opts: &SteadyOptions,
+    lyapunov: impl FnOnce(&Summary) -> Option<LyapunovEstimate>,
+) -> SteadyResult {
+    let Recorded {
+        samples,
+        contacts,
+        result,
+        output_step_s: dt,
+    } = recorded;
+    let f_rot = opts.speed_rpm / 60.0;
+    let t0 = opts.discard_revs / f_rot;
     let poincare: Vec<PoincarePoint> = result
         .poincare
         .iter()
@@ -196,14 +292,12 @@ pub fn run_steady(
         .filter(|p| p.t_s >= t0)
         .collect();
     let pts: Vec<[f64; 2]> = poincare.iter().map(|p| [p.x_m, p.y_m]).collect();
-    let t: Vec<f64> = sink.samples.iter().map(|s| s.t_s).collect();
-    let x: Vec<f64> = sink.samples.iter().map(|s| s.x_m).collect();
-    let y: Vec<f64> = sink.samples.iter().map(|s| s.y_m).collect();
-    let dt = case.solver.output_step_s;
+    let t: Vec<f64> = samples.iter().map(|s| s.t_s).collect();
+    let x: Vec<f64> = samples.iter().map(|s| s.x_m).collect();
+    let y: Vec<f64> = samples.iter().map(|s| s.y_m).collect();
     let spectrum = full_spectrum(&x, &y, dt);
     let orders = order_amplitudes(&t, &x, &y, f_rot);
-    let whirl_sum: f64 = sink
-        .samples
+    let whirl_sum: f64 = samples
         .iter()
         .map(|s| s.x_m * s.y_dot_m_s - s.y_m * s.x_dot_m_s)
         .sum();
@@ -212,27 +306,14 @@ pub fn run_steady(
     } else {
         Whirl::Backward
     };
-    let duration = sink.samples.last().map_or(0.0, |s| s.t_s) - t0;
-    let in_contact: f64 = sink
-        .contacts
+    let duration = samples.last().map_or(0.0, |s| s.t_s) - t0;
+    let in_contact: f64 = contacts
         .iter()
         .map(|c| c.end_s.min(t0 + duration) - c.start_s.max(t0))
         .sum();
-    let pattern = contact_pattern(sink.contacts.len(), in_contact, duration.max(0.0));
+    let pattern = contact_pattern(contacts.len(), in_contact, duration.max(0.0));
     let mut summary = result.summary;
-    let lyapunov = if opts.lyapunov && summary.outcome == "completed" {
-        rotor_lyapunov(
-            &case,
-            &result.final_state,
-            summary.stop_time_s,
-            f_rot,
-            opts.record_revs.round() as usize,
-            opts.interrupt,
-        )
-        .ok()
-    } else {
-        None
-    };
+    let lyapunov = lyapunov(&summary);
     // Interrupted while estimating the exponent: the run ends as interrupted, without one.
     let lyapunov = match lyapunov {
         Some(l) if l.interrupted => {
@@ -252,22 +333,24 @@ pub fn run_steady(
         l
     });
     let response = classify(&pts);
-    Ok(SteadyResult {
+    SteadyResult {
         speed_rpm: opts.speed_rpm,
         rotation_hz: f_rot,
         record_start_s: t0,
-        record_contacts: sink.contacts.iter().filter(|c| c.start_s >= t0).count(),
+        record_contacts: contacts.iter().filter(|c| c.start_s >= t0).count(),
         poincare,
-        samples: sink.samples,
+        samples,
         spectrum,
         orders,
         response,
         whirl,
         contact_pattern: pattern,
         lyapunov,
+        probe: None,
+        clearance_m: None,
         summary,
         final_state: result.final_state,
-    })
+    }
 }
 
 /// Two copies of the rotor, each switching its own contact.

@@ -45,3 +45,147 @@ pub fn waterfall(samples: &[Sample], window: usize, hop: usize, f_max_hz: f64) -
     }
     w
 }
+
+/// A start-up's waterfall at one station, with the run it came from.
+#[derive(Debug, Clone)]
+pub struct StartupWaterfall {
+    /// The spectra (empty when the run ended before one window).
+    pub waterfall: Waterfall,
+    /// Output steps per window.
+    pub window: usize,
+    /// Window length (s).
+    pub window_s: f64,
+    /// The station analysed: a finite-element rotor's probe (`node4`); none for the 4-DOF
+    /// rotor's disk.
+    pub probe: Option<String>,
+    /// The run's summary.
+    pub summary: crate::simulate::Summary,
+}
+
+/// Windows of 0.5 s (at least 64 output steps), a quarter window apart.
+fn window_of(output_step_s: f64) -> usize {
+    ((0.5 / output_step_s).round() as usize).max(64)
+}
+
+/// Runs the start-up of `case` (either model) and forms its waterfall at the station: the
+/// probe at `probe_node` of a finite-element rotor (its first probe when `None`), the 4-DOF
+/// rotor's disk. Frequencies within +-4 times the highest speed's rotation frequency. A run
+/// whose end time is shorter than one window is refused before it runs; one that stops early
+/// (a stop rule, an interruption) before one window gives an empty waterfall.
+pub fn run_startup_waterfall(
+    case: &crate::case::AnyCase,
+    probe_node: Option<usize>,
+    interrupt: Option<&std::sync::atomic::AtomicBool>,
+) -> Result<StartupWaterfall, crate::simulate::RunFailure> {
+    use crate::case::{AnyCase, CaseError};
+    let (dt, end, probe) = match case {
+        AnyCase::FourDof(c) => {
+            if let Some(n) = probe_node {
+                return Err(CaseError::Invalid {
+                    file: c.source.clone(),
+                    field: "--probe-node".into(),
+                    value: n.to_string(),
+                    allowed: "only for a finite-element rotor (the 4-DOF rotor has one station, its disk)".into(),
+                }
+                .into());
+            }
+            (c.solver.output_step_s, c.solver.end_time_s, None)
+        }
+        AnyCase::FiniteElement(r) => {
+            let nodes = r.spec.resolved_probe_nodes();
+            let node = match probe_node {
+                Some(n) if !nodes.contains(&n) => {
+                    return Err(CaseError::Invalid {
+                        file: r.case.source.clone(),
+                        field: "--probe-node".into(),
+                        value: n.to_string(),
+                        allowed: format!(
+                            "a probed node: one of {nodes:?} (add a [[probe]] for another)"
+                        ),
+                    }
+                    .into())
+                }
+                Some(n) => n,
+                None => *nodes.first().ok_or_else(|| CaseError::Invalid {
+                    file: r.case.source.clone(),
+                    field: "probe".into(),
+                    value: "none".into(),
+                    allowed: "a node to analyse: a [[probe]], a [[disk]] or a [[stator]]".into(),
+                })?,
+            };
+            (
+                r.settings.output_step_s,
+                r.settings.end_time_s,
+                Some(format!("node{node}")),
+            )
+        }
+    };
+    let window = window_of(dt);
+    let window_s = window as f64 * dt;
+    if ((end / dt).floor() as usize + 1) < window {
+        let source = match case {
+            AnyCase::FourDof(c) => c.source.clone(),
+            AnyCase::FiniteElement(r) => r.case.source.clone(),
+        };
+        return Err(CaseError::Invalid {
+            file: source,
+            field: "solver.end_time_s".into(),
+            value: format!("{end} s"),
+            allowed: format!(
+                "must be at least one waterfall window ({window_s} s, {window} output steps of {dt} s): solver.end_time_s >= {}",
+                (window - 1) as f64 * dt
+            ),
+        }
+        .into());
+    }
+    let mut sink = crate::simulate::MemorySink::default();
+    let control = crate::simulate::RunControl {
+        interrupt,
+        ..crate::simulate::RunControl::default()
+    };
+    let summary = crate::simulate::run_case(case, &mut sink, control)?.summary;
+    let samples = match &probe {
+        None => sink.samples(),
+        Some(label) => probe_samples(&sink, label),
+    };
+    let f_max = 4.0 * samples.iter().fold(0.0f64, |m, r| m.max(r.speed_rpm)) / 60.0;
+    Ok(StartupWaterfall {
+        waterfall: waterfall(&samples, window, window / 4, f_max.max(1.0)),
+        window,
+        window_s,
+        probe,
+        summary,
+    })
+}
+
+/// The time, speed and motion at probe `label` of a finite-element run's rows, as samples
+/// (the fields a waterfall reads; the rest zero).
+fn probe_samples(sink: &crate::simulate::MemorySink, label: &str) -> Vec<Sample> {
+    let at = |name: String| sink.columns.iter().position(|c| c.name == name);
+    let (Some(t), Some(speed), Some(x), Some(y)) = (
+        at("t_s".into()),
+        at("speed_rpm".into()),
+        at(format!("x_{label}_m")),
+        at(format!("y_{label}_m")),
+    ) else {
+        return Vec::new();
+    };
+    sink.rows()
+        .map(|r| Sample {
+            t_s: r[t],
+            speed_rpm: r[speed],
+            x_m: r[x],
+            y_m: r[y],
+            r_m: r[x].hypot(r[y]),
+            theta_rad: 0.0,
+            psi_rad: 0.0,
+            psi_dot_rad_s: 0.0,
+            x_dot_m_s: 0.0,
+            y_dot_m_s: 0.0,
+            in_contact: false,
+            normal_force_n: 0.0,
+            motor_torque_nm: 0.0,
+            friction_torque_nm: 0.0,
+        })
+        .collect()
+}

@@ -54,6 +54,14 @@ impl AnyCaseFile {
         })
     }
 
+    /// The case's name.
+    pub fn name(&self) -> &str {
+        match self {
+            Self::FourDof(c) => &c.name,
+            Self::FiniteElement(c) => &c.name,
+        }
+    }
+
     /// The 4-DOF case, if it is one.
     pub fn four_dof(&self) -> Option<&CaseFile> {
         match self {

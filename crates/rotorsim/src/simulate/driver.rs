@@ -37,6 +37,8 @@ pub struct RunControl<'a> {
     /// Record the state each time the rotor passes this angle (rad, modulo 2 pi): a
     /// Poincare section, located as an event.
     pub poincare_section_rad: Option<f64>,
+    /// The probe (index into `Model::probes`) whose state the Poincare section records.
+    pub poincare_probe: usize,
     /// Start from this state (the model's layout) instead of rest, for continuation.
     pub initial_state: Option<Vec<f64>>,
     /// Count the summary (extremes, contacts, the energy audit) from this time on (s): a
@@ -92,7 +94,8 @@ impl RunSettings {
     }
 }
 
-/// The state at one pass through the Poincare section (at the first probe).
+/// The state at one pass through the Poincare section (at `RunControl::poincare_probe`, the
+/// first probe unless set).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct PoincarePoint {
     /// Time (s).
@@ -364,7 +367,7 @@ pub fn run_model<M: Model>(
                                 .poincare_section_rad
                                 .is_some_and(|p| (model.rotor_angle_rad(&buf) - p).cos() > 0.0) =>
                     {
-                        let p = model.probe(&buf, 0);
+                        let p = model.probe(&buf, control.poincare_probe);
                         poincare.push(PoincarePoint {
                             t_s: t,
                             x_m: p.x_m,

@@ -216,6 +216,8 @@ pub struct FeTransient {
     pub(crate) stators: Vec<StatorInfo>,
     pub(crate) psi_max_rad: f64,
     pub(crate) poincare_section_rad: Option<f64>,
+    /// Whether each probe's velocities are columns too (`with_probe_velocities`).
+    pub(crate) probe_velocities: bool,
 }
 
 /// Scratch vectors of one right-hand side evaluation.
@@ -508,7 +510,16 @@ impl FeTransient {
             stators,
             psi_max_rad: 0.0,
             poincare_section_rad: None,
+            probe_velocities: false,
         })
+    }
+
+    /// The model recording each probe's velocities too, after every other column:
+    /// `x_dot_<probe>_m_s`, `y_dot_<probe>_m_s`, `psi_dot_<probe>_rad_s` (what a steady
+    /// run's whirl direction and torsional rate need).
+    pub fn with_probe_velocities(mut self) -> Self {
+        self.probe_velocities = true;
+        self
     }
 
     /// The model without the dropped modes' feedback on the kept modes (`residual_feedback.rs`):

@@ -371,6 +371,14 @@ impl Model for FeTransient {
                 c.push(Column::real(format!("stator_y_{}_m", s.label)));
             }
         }
+        if self.probe_velocities {
+            for p in &self.probes {
+                let l = &p.label;
+                c.push(Column::real(format!("x_dot_{l}_m_s")));
+                c.push(Column::real(format!("y_dot_{l}_m_s")));
+                c.push(Column::real(format!("psi_dot_{l}_rad_s")));
+            }
+        }
         c
     }
     fn record(&self, t: f64, y: &[f64], row: &mut [f64]) {
@@ -383,10 +391,14 @@ impl Model for FeTransient {
         row[3] = motor;
         let mut k = 4;
         let shared = self.shared_motions(y);
+        let mut rates = Vec::new();
         for p in 0..self.probe_sites.len() {
             let nm = self.probe_motion(y, p, &shared);
             row[k..k + 4].copy_from_slice(&[nm.x, nm.y, nm.x.hypot(nm.y), nm.psi]);
             k += 4;
+            if self.probe_velocities {
+                rates.extend([nm.xd, nm.yd, nm.psid]);
+            }
         }
         for (i, c) in contacts.iter().enumerate() {
             row[k] = f64::from(u8::from(self.closed[i]));
@@ -399,6 +411,7 @@ impl Model for FeTransient {
             row[k + 1] = y[*i + 1];
             k += 2;
         }
+        row[k..k + rates.len()].copy_from_slice(&rates);
     }
     fn observe(&mut self, _t: f64, y: &[f64]) {
         for i in 0..self.probe_sites.len() {
