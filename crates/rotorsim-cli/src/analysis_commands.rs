@@ -1,8 +1,7 @@
 //! `steady`, `bifurcation` and `waterfall`.
 
-use crate::args::{bad_input, BifurcationArgs, CaseArgs, SteadyArgs, SweepParam};
-use crate::{exit_status, interrupt_flag, load_case};
-use rotorsim::case::Case;
+use crate::args::{bad_input, BifurcationArgs, SteadyArgs, SweepParam};
+use crate::{exit_status, interrupt_flag};
 use rotorsim::simulate;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -28,11 +27,6 @@ fn non_negative(name: &str, v: f64) -> Result<(), ExitCode> {
         eprintln!("error: {name} = {v}: must be a finite number >= 0");
         Err(ExitCode::from(2))
     }
-}
-
-/// Loads the case of `a`, or prints the error and returns the exit status.
-fn load_for_analysis(a: &CaseArgs) -> Result<Case, ExitCode> {
-    load_case(a).map_err(bad_input)
 }
 
 fn positive(name: &str, v: f64) -> Result<(), ExitCode> {
@@ -118,13 +112,24 @@ pub(crate) fn steady(a: SteadyArgs) -> anyhow::Result<ExitCode> {
 }
 
 pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
-    use rotorsim_report::analyses::{
-        sweep, sweep_up_down, write_sweep, write_sweep_up_down, SweepParameter,
-    };
-    let case = match load_for_analysis(&a.case) {
+    use rotorsim::analysis::bifurcation::{sweep, sweep_up_down, Base, SweepParameter};
+    use rotorsim_report::analyses::{write_sweep, write_sweep_up_down};
+    let (file, source) = match crate::load_any_file(&a.case)
+        .and_then(|(f, source)| f.validate(&source).map(|_| (f, source)))
+    {
         Ok(c) => c,
+        Err(e) => return Ok(bad_input(e)),
+    };
+    let probe_node = match crate::args::probe_node(a.probe_node) {
+        Ok(n) => n,
         Err(code) => return Ok(code),
     };
+    let base = Base {
+        file: &file,
+        source: &source,
+        probe_node,
+    };
+    let name = file.name().to_string();
     let checks = finite("--from", a.from)
         .and_then(|()| finite("--to", a.to))
         .and_then(|()| positive("--revs", a.revs))
@@ -175,10 +180,10 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         }
     };
     let dir = a.case.out.clone().unwrap_or_else(|| {
-        PathBuf::from("out").join(format!("{}-bifurcation-{}", case.name, param.name()))
+        PathBuf::from("out").join(format!("{name}-bifurcation-{}", param.name()))
     });
     if !a.force {
-        if let Some(msg) = rotorsim_report::analyses::other_sweep_in(&dir, &case.name, param) {
+        if let Some(msg) = rotorsim_report::analyses::other_sweep_in(&dir, &name, param) {
             eprintln!("error: {msg}");
             return Ok(ExitCode::from(2));
         }
@@ -208,14 +213,20 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
     if a.up_down {
         bar.set_length(2 * values.len() as u64);
     }
-    let (mut points, mut down) = crate::flags::on_threads(threads, || {
+    let run = crate::flags::on_threads(threads, || {
         if a.up_down {
-            sweep_up_down(&case.file, param, &values, &opts, &tick)
-                .map(|(up, down)| (up, Some(down)))
+            sweep_up_down(&base, param, &values, &opts, &tick).map(|(up, down)| (up, Some(down)))
         } else {
-            sweep(&case.file, param, &values, &opts, a.continuation, &tick).map(|p| (p, None))
+            sweep(&base, param, &values, &opts, a.continuation, &tick).map(|p| (p, None))
         }
-    })??;
+    })?;
+    let (mut points, mut down) = match run {
+        Ok(r) => r,
+        Err(e) => {
+            bar.finish_and_clear();
+            return Ok(bad_input(e));
+        }
+    };
     bar.finish_and_clear();
     let was_interrupted = raised(interrupt);
     if was_interrupted {
@@ -230,8 +241,8 @@ pub(crate) fn bifurcation(a: BifurcationArgs) -> anyhow::Result<ExitCode> {
         }
     }
     match &down {
-        Some(d) => write_sweep_up_down(&points, d, param, &case.name, &dir)?,
-        None => write_sweep(&points, param, &case.name, &dir)?,
+        Some(d) => write_sweep_up_down(&points, d, param, &name, &dir)?,
+        None => write_sweep(&points, param, &name, &dir)?,
     }
     // The down branch's points count with the up branch's below.
     points.extend(down.unwrap_or_default());

@@ -162,6 +162,10 @@ pub(crate) struct BifurcationArgs {
     pub(crate) force: bool,
     #[command(flatten)]
     pub(crate) jobs: crate::flags::JobsArg,
+    /// The node whose probe a finite-element rotor's points are analysed at (default: its
+    /// first probe).
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) probe_node: Option<i64>,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]

@@ -169,3 +169,100 @@ fn waterfall_of_a_finite_element_start_up_at_a_named_probe() {
     assert!(!dir.join("bad/waterfall.csv").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_finite_element_speed_bifurcation_sits_on_the_unbalance_response() {
+    let dir = temp("bifurcation");
+    let out = bin()
+        .args([
+            "bifurcation",
+            &two_disk(),
+            "--from",
+            "1000",
+            "--to",
+            "3000",
+            "--steps",
+            "2",
+        ])
+        .args([
+            "--discard-revs",
+            "300",
+            "--revs",
+            "10",
+            "--probe-node",
+            "8",
+            "-o",
+        ])
+        .arg(dir.join("b"))
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = bin()
+        .args([
+            "unbalance-response",
+            &two_disk(),
+            "--to-rpm",
+            "3000",
+            "--steps",
+            "3",
+            "-o",
+        ])
+        .arg(dir.join("ur"))
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let linear: Vec<Vec<f64>> = std::fs::read_to_string(dir.join("ur/unbalance_response.csv"))
+        .expect("csv")
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect())
+        .filter(|r: &Vec<f64>| r[1].to_bits() == 8.0f64.to_bits())
+        .collect();
+    let text = std::fs::read_to_string(dir.join("b/bifurcation.csv")).expect("bifurcation.csv");
+    let mut seen = 0;
+    for line in text.lines().skip(1) {
+        let c: Vec<&str> = line.split(',').collect();
+        let rpm: f64 = c[0].parse().expect("speed");
+        let (x, y): (f64, f64) = (c[1].parse().expect("x"), c[2].parse().expect("y"));
+        assert_eq!(c[3], "period-1", "{line}");
+        // At the section (angle 0) the orbit x = |Q_x| cos(arg Q_x), y likewise, at node 8.
+        let l = linear
+            .iter()
+            .find(|r| (r[0] - rpm).abs() < 1e-6)
+            .expect("the speed in the linear table");
+        let (xl, yl) = (l[2] * l[3].cos(), l[4] * l[5].cos());
+        let err = (x - xl).abs().max((y - yl).abs()) / l[6];
+        assert!(
+            err < 1e-5,
+            "{rpm} rpm: section ({x:e}, {y:e}) vs ({xl:e}, {yl:e}): {err:.1e}"
+        );
+        seen += 1;
+    }
+    assert_eq!(seen, 30, "3 speeds of 10 section points each");
+    // Continuation starts a point from the previous one's 4-DOF state: refused in words.
+    let out = bin()
+        .args([
+            "bifurcation",
+            &two_disk(),
+            "--from",
+            "1000",
+            "--to",
+            "3000",
+            "--continue",
+            "-o",
+        ])
+        .arg(dir.join("c"))
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--continue"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,14 +1,14 @@
 //! `steady` and `bifurcation`: the constant-speed analyses of `rotorsim steady` and
 //! `rotorsim bifurcation`, their results as JSON text (parsed on the Python side) and arrays.
 
-use crate::case::{case_error, Case};
+use crate::case::case_error;
 use crate::interrupt::interruptible;
 use numpy::IntoPyArray;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use rotorsim::analysis::bifurcation::{sweep, Base, SweepParameter};
 use rotorsim::analysis::steady::{run_steady_any, SteadyOptions};
-use rotorsim_report::analyses::{sweep, SweepParameter};
 use std::sync::atomic::AtomicBool;
 
 /// A flag for `SteadyOptions::interrupt`, which takes one that lives for the whole program:
@@ -105,13 +105,15 @@ pub fn steady(
 
 /// A bifurcation sweep of `case` over `param` (speed, clearance or friction), one steady run
 /// per value, in parallel (or, with `continuation`, in order from the previous final state).
-/// Returns the points as JSON text.
+/// Returns the points as JSON text. `case` is a 4-DOF or a finite-element one (analysed at
+/// the probe at `probe_node`, its first when None; its clearance and friction are its first
+/// stator's; no continuation).
 #[pyfunction]
-#[pyo3(signature = (case, param, values, *, speed_rpm = 3000.0, discard_revs = 200.0, revs = 200.0, section_rad = 0.0, lyapunov = false, continuation = false))]
+#[pyo3(signature = (case, param, values, *, speed_rpm = 3000.0, discard_revs = 200.0, revs = 200.0, section_rad = 0.0, lyapunov = false, continuation = false, probe_node = None))]
 #[allow(clippy::too_many_arguments)] // a Python signature with keyword defaults
 pub fn bifurcation(
     py: Python<'_>,
-    case: &Case,
+    case: &Bound<'_, PyAny>,
     param: &str,
     values: Vec<f64>,
     speed_rpm: f64,
@@ -120,6 +122,7 @@ pub fn bifurcation(
     section_rad: f64,
     lyapunov: bool,
     continuation: bool,
+    probe_node: Option<usize>,
 ) -> PyResult<String> {
     let param = match param {
         "speed" => SweepParameter::Speed,
@@ -143,9 +146,14 @@ pub fn bifurcation(
         speed_rpm
     };
     let opts = options(first, discard_revs, revs, section_rad, lyapunov, flag)?;
-    let file = &case.inner.file;
+    let (file, source) = crate::run::any_file(case)?;
+    let base = Base {
+        file: &file,
+        source: &source,
+        probe_node,
+    };
     let points = interruptible(py, flag, |_| {
-        sweep(file, param, &values, &opts, continuation, &|| {})
+        sweep(&base, param, &values, &opts, continuation, &|| {})
     })?
     .map_err(|e| case_error(&e))?;
     json(&points)

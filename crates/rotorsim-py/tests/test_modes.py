@@ -70,3 +70,15 @@ def test_a_finite_element_steady_run_equals_the_cli_steady_json_at_the_named_pro
     rows = [l.split(",") for l in (tmp_path / "ur" / "unbalance_response.csv").read_text().splitlines()[1:]]
     linear = next(float(r[2]) for r in rows if r[1] == "8" and abs(float(r[0]) - 3000) < 1e-9)
     assert abs(got.data["orders"][0][1] - linear) < 1e-5 * linear
+
+
+def test_a_finite_element_bifurcation_equals_the_cli_at_the_named_probe(cli, tmp_path):
+    run_cli(cli, "bifurcation", str(TWO_DISK), "--from", "2000", "--to", "3000", "--steps", "1",
+            "--discard-revs", "300", "--revs", "5", "--probe-node", "8", "-o", str(tmp_path))
+    rows = [l.split(",") for l in (tmp_path / "bifurcation.csv").read_text().splitlines()[1:]]
+    got = rotorsim.bifurcation(rotorsim.FeCase.from_toml(TWO_DISK), "speed", [2000, 3000],
+                               discard_revs=300, revs=5, probe_node=8)
+    xs = [x for p in got.points for x, _ in p["section"]]
+    assert xs == [float(r[1]) for r in rows]
+    with pytest.raises(rotorsim.CaseError, match="--continue"):
+        rotorsim.bifurcation(rotorsim.FeCase.from_toml(TWO_DISK), "speed", [2000, 3000], continuation=True)

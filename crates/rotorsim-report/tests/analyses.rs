@@ -1,12 +1,11 @@
 //! The analysis outputs: a steady run, a short sweep and a waterfall write their files.
 
+use rotorsim::analysis::bifurcation::{sweep, Base, SweepParameter};
 use rotorsim::analysis::steady::{run_steady, SteadyOptions};
 use rotorsim::analysis::waterfall::waterfall;
 use rotorsim::case::{paper_case, Case};
 use rotorsim::simulate::{self, MemorySink, RunControl};
-use rotorsim_report::analyses::{
-    sweep, write_steady, write_sweep, write_waterfall, SweepParameter,
-};
+use rotorsim_report::analyses::{write_steady, write_sweep, write_waterfall};
 
 fn temp(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("rotorsim-analyses-{name}-{}", std::process::id()));
@@ -56,7 +55,13 @@ fn steady_sweep_and_waterfall_write_their_data_and_plots() {
     let tick = || {
         count.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     };
-    let points = sweep(&base, SweepParameter::Speed, &values, &opts, false, &tick).expect("sweep");
+    let file = rotorsim::case::AnyCaseFile::FourDof(Box::new(base.clone()));
+    let any = Base {
+        file: &file,
+        source: "fig9",
+        probe_node: None,
+    };
+    let points = sweep(&any, SweepParameter::Speed, &values, &opts, false, &tick).expect("sweep");
     assert_eq!(points.len(), 3);
     assert_eq!(count.load(std::sync::atomic::Ordering::Relaxed), 3);
     assert!(points.iter().all(|p| !p.section.is_empty()));
@@ -66,7 +71,7 @@ fn steady_sweep_and_waterfall_write_their_data_and_plots() {
         points[0].response
     );
     let cont =
-        sweep(&base, SweepParameter::Speed, &values, &opts, true, &|| {}).expect("continuation");
+        sweep(&any, SweepParameter::Speed, &values, &opts, true, &|| {}).expect("continuation");
     assert_eq!(cont.len(), 3);
     let dir = temp("sweep");
     write_sweep(&points, SweepParameter::Speed, "fig9", &dir).expect("written");

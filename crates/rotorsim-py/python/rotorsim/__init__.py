@@ -284,7 +284,7 @@ def steady(
 
 
 def bifurcation(
-    case: Case,
+    case: Union[Case, FeCase, None],
     param: str,
     values: Sequence[float],
     *,
@@ -294,17 +294,20 @@ def bifurcation(
     section_rad: float = 0.0,
     lyapunov: bool = False,
     continuation: bool = False,
+    probe_node: Optional[int] = None,
 ) -> BifurcationResult:
     """A bifurcation sweep, as ``rotorsim bifurcation``: one steady run per value of ``param``.
 
     ``param`` is ``"speed"`` (rpm; ``speed_rpm`` is then unused), ``"clearance"`` (m) or
     ``"friction"`` (coefficient) at ``speed_rpm``. The points run in parallel, or with
     ``continuation`` one after another, each from the previous point's final state (run it
-    up and down to see hysteresis). Returns a :class:`BifurcationResult`.
+    up and down to see hysteresis; the 4-DOF rotor only). A :class:`FeCase` is analysed at the
+    probe at ``probe_node`` (its first when None), its clearance and friction its first
+    stator's. Returns a :class:`BifurcationResult`.
     """
     values = [float(v) for v in values]
     text = _native.bifurcation(
-        _as_case(case),
+        _as_runnable(case),
         param,
         values,
         speed_rpm=float(speed_rpm),
@@ -313,6 +316,7 @@ def bifurcation(
         section_rad=float(section_rad),
         lyapunov=lyapunov,
         continuation=continuation,
+        probe_node=probe_node,
     )
     return BifurcationResult(param, json.loads(text))
 

@@ -113,7 +113,7 @@ def steady(
     spectrum)."""
 
 def bifurcation(
-    case: Case,
+    case: Union[Case, FeCase],
     param: str,
     values: Sequence[float],
     *,
@@ -123,10 +123,13 @@ def bifurcation(
     section_rad: float = 0.0,
     lyapunov: bool = False,
     continuation: bool = False,
+    probe_node: Optional[int] = None,
 ) -> str:
     """A bifurcation sweep of `case` over `param` (speed, clearance or friction), one steady run per
     value, in parallel (or, with `continuation`, in order from the previous final state). Returns
-    the points as JSON text."""
+    the points as JSON text. `case` is a 4-DOF or a finite-element one (analysed at the probe at
+    `probe_node`, its first when None; its clearance and friction are its first stator's; no
+    continuation)."""
 
 def modes(case: FeCase, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray]]:
     """The damped modes of `case` at `speed_rpm`: modes.json's content as JSON text (the same keys

@@ -2,6 +2,7 @@
 //! amplitudes, Poincare sections and response classification, the largest Lyapunov exponent,
 //! constant-speed (steady) runs and start-up waterfalls.
 
+pub mod bifurcation;
 pub mod classify;
 pub mod lyapunov;
 pub mod spectrum;
