@@ -22,9 +22,10 @@ pub(crate) struct CampbellArgs {
     /// Speed intervals from 0 to --to-rpm, 1 to 100 000 (N + 1 speeds, both ends included).
     #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
     pub(crate) steps: i64,
-    /// Modes to track (the lowest at 0 rpm).
-    #[arg(long, default_value_t = 8, allow_negative_numbers = true)]
-    pub(crate) modes: i64,
+    /// Modes to track (the lowest at 0 rpm; default 8, or every mode of a rotor with fewer
+    /// DOFs, as the 4-DOF rotor's 4).
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) modes: Option<i64>,
     /// Solve every mode densely at each speed (default: densely up to 100 DOFs, otherwise
     /// the lowest 2 x --modes modes by shift-invert Arnoldi, full order).
     #[arg(long, conflicts_with = "modal_basis")]
@@ -130,7 +131,8 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     };
     let mut opts = linear::CampbellOptions::up_to(rpm_to_rad_s(args.to_rpm), args.steps as usize);
     let dofs = loaded.rotor().dofs();
-    opts.modes = match crate::args::count_flag("--modes", args.modes, 1, dofs) {
+    let modes = args.modes.unwrap_or(8.min(dofs as i64));
+    opts.modes = match crate::args::count_flag("--modes", modes, 1, dofs) {
         Ok(n) => n,
         Err(code) => return Ok(code),
     };

@@ -117,3 +117,50 @@ fn bifurcation_steps_count_intervals_with_both_ends_as_campbell_does() {
         assert!((v - e).abs() < 1e-9, "{values:?}");
     }
 }
+
+#[test]
+fn campbell_of_the_four_dof_rotor_runs_with_its_defaults_and_finds_the_closed_form_criticals() {
+    let dir = temp("campbell-4dof");
+    let out = bin()
+        .args([
+            "campbell",
+            "--paper-case",
+            "fig9-torsion-stiff-rub",
+            "--to-rpm",
+            "5000",
+            "-o",
+        ])
+        .arg(&dir)
+        .output()
+        .expect("runs");
+    // The default --modes (8) is more than the 4-DOF rotor has: every mode is tracked.
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("campbell.json")).expect("campbell.json"),
+    )
+    .expect("json");
+    let criticals = json["campbell"]["critical_speeds"]
+        .as_array()
+        .expect("list");
+    let at = |kind: &str, whirl: &str| {
+        criticals
+            .iter()
+            .find(|c| c["harmonic"] == 1 && c["kind"] == kind && c["whirl"] == whirl)
+            .and_then(|c| c["speed_rad_s"].as_f64())
+            .expect("a 1X critical")
+    };
+    // Table 1: k = 5e5 N/m, M + m_u = 16.4701 kg, zeta_l = 0.0175; the 1X line meets the
+    // damped lateral frequency omega_n sqrt(1 - zeta^2).
+    let (w_n, zeta) = ((5e5f64 / 16.4701).sqrt(), 0.0175f64);
+    let expected = w_n * (1.0 - zeta * zeta).sqrt();
+    let got = at("lateral", "forward");
+    assert!(
+        (got - expected).abs() < 1e-5 * expected,
+        "{got} vs {expected}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
