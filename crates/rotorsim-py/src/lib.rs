@@ -11,6 +11,7 @@ mod analyses;
 mod case;
 mod fe;
 mod interrupt;
+mod linear;
 mod run;
 mod sweep;
 
@@ -66,5 +67,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analyses::steady, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::bifurcation, m)?)?;
     m.add_function(wrap_pyfunction!(fe::modes, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::campbell, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::unbalance_response, m)?)?;
+    m.add_class::<linear::CampbellStudyHandle>()?;
+    m.add_class::<linear::UnbalanceStudyHandle>()?;
     Ok(())
 }

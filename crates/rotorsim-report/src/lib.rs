@@ -14,4 +14,5 @@ pub use charts::{
     Series,
 };
 pub mod analyses;
+pub mod linear_files;
 pub mod plot;

@@ -31,7 +31,7 @@ import numpy as np
 
 from . import _native
 from ._native import Case, CaseError, FeCase, SolverError, Sweep
-from ._results import BifurcationResult, ModesResult, Result, SteadyResult
+from ._results import BifurcationResult, CampbellResult, ModesResult, Result, SteadyResult, UnbalanceResult
 from ._sweep import run_point, run_sweep, sweep_file
 
 __version__: str = _native.VERSION
@@ -46,6 +46,10 @@ __all__ = [
     "SteadyResult",
     "BifurcationResult",
     "ModesResult",
+    "CampbellResult",
+    "UnbalanceResult",
+    "campbell",
+    "unbalance_response",
     "paper_cases",
     "run",
     "run_many",
@@ -328,3 +332,58 @@ def modes(case: FeCase, speed_rpm: float = 0.0) -> ModesResult:
         raise TypeError(f"expected a rotorsim.FeCase, got {type(case).__name__}")
     text, arrays = _native.modes(case, float(speed_rpm))
     return ModesResult(json.loads(text), arrays)
+
+
+def campbell(
+    case: Union[Case, FeCase, None],
+    to_rpm: float,
+    *,
+    steps: int = 50,
+    modes: Optional[int] = None,
+    all_modes: bool = False,
+    modal_basis: Optional[int] = None,
+    stability_over_spectrum: bool = False,
+) -> CampbellResult:
+    """The Campbell diagram of ``case`` (a :class:`Case` or :class:`FeCase`) from 0 to
+    ``to_rpm`` in ``steps`` intervals, as ``rotorsim campbell`` computes it (the same options,
+    checks and messages: a bad value raises ValueError). ``modes`` tracked (default 8, or every
+    mode of a smaller rotor). Returns a :class:`CampbellResult`; its ``write(dir)`` writes the
+    CLI's files.
+    """
+    return CampbellResult(
+        _native.campbell(
+            _as_runnable(case),
+            float(to_rpm),
+            steps=int(steps),
+            modes=modes,
+            all_modes=all_modes,
+            modal_basis=modal_basis,
+            stability_over_spectrum=stability_over_spectrum,
+        )
+    )
+
+
+def unbalance_response(
+    case: Union[Case, FeCase, None],
+    to_rpm: float,
+    *,
+    steps: int = 400,
+    operating_rpm: Optional[Sequence[float]] = None,
+    nodes: Optional[Sequence[int]] = None,
+) -> UnbalanceResult:
+    """The steady unbalance response of ``case`` (a :class:`Case` or :class:`FeCase`) at
+    ``steps`` speeds up to ``to_rpm``, as ``rotorsim unbalance-response`` computes it:
+    amplitudes and phases at ``nodes`` (default the disks' nodes; the 4-DOF rotor's station 0),
+    peaks with amplification factors and, with ``operating_rpm = (A, B)``, separation margins.
+    Returns an :class:`UnbalanceResult`; its ``write(dir)`` writes the CLI's files.
+    """
+    operating = None if operating_rpm is None else (float(operating_rpm[0]), float(operating_rpm[1]))
+    return UnbalanceResult(
+        _native.unbalance_response(
+            _as_runnable(case),
+            float(to_rpm),
+            steps=int(steps),
+            operating_rpm=operating,
+            nodes=None if nodes is None else [int(n) for n in nodes],
+        )
+    )

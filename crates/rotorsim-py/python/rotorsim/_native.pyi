@@ -175,3 +175,47 @@ def run_point(point: str) -> List[Any]:
 def run_points(sweep: Sweep, run_ids: Sequence[int], *, workers: Optional[int] = None) -> List[List[Any]]:
     """Runs the points `run_ids` of `sweep` on `workers` threads (all cores when None), rows in the
     order given, as `rotorsim sweep` runs them."""
+
+class CampbellStudyHandle:
+    """A Campbell diagram (`rotorsim campbell`): `json()` is campbell.json's text, `write(dir)`
+    writes the CLI's files (campbell.json, campbell.csv, the Campbell and stability plots)."""
+
+    def json(self) -> str:
+        """campbell.json's content as JSON text."""
+    def write(self, dir: str) -> None:
+        """Writes campbell.json, campbell.csv and the plots into `dir` (created if missing)."""
+
+class UnbalanceStudyHandle:
+    """An unbalance response (`rotorsim unbalance-response`): `json()` is
+    unbalance_response.json's text, `write(dir)` writes the CLI's files."""
+
+    def json(self) -> str:
+        """unbalance_response.json's content as JSON text."""
+    def write(self, dir: str) -> None:
+        """Writes unbalance_response.json and .csv, the Bode plots and the peaks' shapes into
+        `dir` (created if missing)."""
+
+def campbell(
+    case: Union[Case, FeCase],
+    to_rpm: float,
+    *,
+    steps: int = 50,
+    modes: Optional[int] = None,
+    all_modes: bool = False,
+    modal_basis: Optional[int] = None,
+    stability_over_spectrum: bool = False,
+) -> CampbellStudyHandle:
+    """The Campbell diagram of `case` (a 4-DOF or a finite-element one) from 0 to `to_rpm`, as
+    `rotorsim campbell` computes it; a bad option raises ValueError with the CLI's message."""
+
+def unbalance_response(
+    case: Union[Case, FeCase],
+    to_rpm: float,
+    *,
+    steps: int = 400,
+    operating_rpm: Optional[Tuple[float, float]] = None,
+    nodes: Optional[Sequence[int]] = None,
+) -> UnbalanceStudyHandle:
+    """The steady unbalance response of `case` (a 4-DOF or a finite-element one) at `steps`
+    speeds up to `to_rpm`, as `rotorsim unbalance-response` computes it; a bad option raises
+    ValueError with the CLI's message."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+import os
 from typing import TYPE_CHECKING, Any, Dict, List, Optional, Union
 
 import numpy as np
@@ -314,3 +316,90 @@ class ModesResult:
         import pandas as pd
 
         return pd.DataFrame({**self.arrays, "whirl": self.whirl, "kind": self.kind})
+
+
+class CampbellResult:
+    """A Campbell diagram (``rotorsim campbell``): damped natural frequencies against speed,
+    tracked modes, critical speeds (1X and 2X crossings) and the onset of instability.
+
+    Attributes:
+        data: campbell.json's content: ``case``, ``dofs``, ``to_rpm``, ``steps``, ``campbell``
+            (``speeds_rad_s``, ``tracks`` with their points, ``critical_speeds``,
+            ``onset_of_instability_rpm``, ...), ``wall_time_s``, ``version``.
+    """
+
+    def __init__(self, handle: Any):
+        self._handle = handle
+        self.data: Dict[str, Any] = json.loads(handle.json())
+
+    def __repr__(self) -> str:
+        return f"<rotorsim.CampbellResult {self.data['case']!r}: {len(self.tracks)} modes to {self.data['to_rpm']} rpm>"
+
+    @property
+    def speeds_rpm(self) -> Array:
+        """The speeds (rpm), float64."""
+        return np.asarray(self.data["campbell"]["speeds_rad_s"], dtype=np.float64) * 30.0 / np.pi
+
+    @property
+    def tracks(self) -> List[Dict[str, Any]]:
+        """One dict per tracked mode: ``track``, ``points`` (one per speed)."""
+        return self.data["campbell"]["tracks"]
+
+    def damped_frequency_rad_s(self, track: int) -> Array:
+        """The damped natural frequency of mode ``track`` at each speed (rad/s), float64."""
+        return np.asarray([p["damped_frequency_rad_s"] for p in self.tracks[track]["points"]], dtype=np.float64)
+
+    @property
+    def critical_speeds(self) -> List[Dict[str, Any]]:
+        """The crossings of the 1X and 2X lines: ``speed_rpm``, ``harmonic``, ``track``,
+        ``whirl``, ``kind``, ``log_decrement``."""
+        return self.data["campbell"]["critical_speeds"]
+
+    @property
+    def onset_of_instability_rpm(self) -> Optional[float]:
+        """The lowest speed at which a mode becomes unstable (rpm), if any in the range."""
+        return self.data["campbell"]["onset_of_instability_rpm"]
+
+    def write(self, directory: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the CLI's files into ``directory``: campbell.json, campbell.csv and the
+        Campbell and stability plots."""
+        self._handle.write(str(directory))
+
+
+class UnbalanceResult:
+    """A steady unbalance response (``rotorsim unbalance-response``): amplitude and phase at each
+    reported station against speed, peaks with amplification factors and separation margins.
+
+    Attributes:
+        data: unbalance_response.json's content: ``case``, ``operating_rpm``, ``response``
+            (``speeds_rpm``, ``probes`` with amplitudes, phases and peaks, ``stability``,
+            ``onset_of_instability_rpm``), ``version``.
+    """
+
+    def __init__(self, handle: Any):
+        self._handle = handle
+        self.data: Dict[str, Any] = json.loads(handle.json())
+
+    def __repr__(self) -> str:
+        nodes = [p["station"] for p in self.data["response"]["probes"]]
+        return f"<rotorsim.UnbalanceResult {self.data['case']!r} at nodes {nodes}>"
+
+    @property
+    def speeds_rpm(self) -> Array:
+        """The speeds (rpm), float64."""
+        return np.asarray(self.data["response"]["speeds_rpm"], dtype=np.float64)
+
+    def probe(self, node: int) -> Dict[str, Any]:
+        """The response at station ``node``: ``x_amplitude_m``, ``x_phase_rad``,
+        ``y_amplitude_m``, ``y_phase_rad``, ``major_m`` (float64 arrays) and ``peaks``."""
+        for p in self.data["response"]["probes"]:
+            if p["station"] == node:
+                out: Dict[str, Any] = {k: np.asarray(p[k], dtype=np.float64) for k in ("x_amplitude_m", "x_phase_rad", "y_amplitude_m", "y_phase_rad", "major_m")}
+                out["peaks"] = p["peaks"]
+                return out
+        raise KeyError(f"node {node} is not reported (reported: {[p['station'] for p in self.data['response']['probes']]})")
+
+    def write(self, directory: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the CLI's files into ``directory``: unbalance_response.json and .csv, the Bode
+        plots and each peak's deflected shape."""
+        self._handle.write(str(directory))

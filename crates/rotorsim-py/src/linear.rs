@@ -1,0 +1,149 @@
+//! `campbell` and `unbalance_response` on a case of either model: the options checked by the
+//! library's requests (the CLI's checks), the results as native objects holding the study,
+//! whose `json()` is the CLI's JSON file and whose `write(dir)` writes the CLI's folder.
+
+use crate::interrupt::interruptible;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use rotorsim::linear::{self, AnyLinearRotor, CampbellRequest, UnbalanceRequest};
+use rotorsim_report::linear_files::{CampbellStudy, UnbalanceStudy};
+use std::sync::atomic::AtomicBool;
+
+fn linear_rotor(case: &Bound<'_, PyAny>) -> PyResult<(AnyLinearRotor, String)> {
+    let (file, source) = crate::run::any_file(case)?;
+    AnyLinearRotor::of_file(&file, &source).map_err(|e| crate::case::case_error(&e))
+}
+
+fn json_text(v: &serde_json::Value) -> PyResult<String> {
+    serde_json::to_string(v).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+fn written(r: Result<(), rotorsim_report::paper::PaperError>) -> PyResult<()> {
+    r.map_err(|e| pyo3::exceptions::PyOSError::new_err(e.to_string()))
+}
+
+/// A Campbell diagram (`rotorsim campbell`): `json()` is campbell.json's text, `write(dir)`
+/// writes the CLI's files (campbell.json, campbell.csv, the Campbell and stability plots).
+#[pyclass(module = "rotorsim", frozen)]
+pub struct CampbellStudyHandle {
+    study: CampbellStudy,
+}
+
+#[pymethods]
+impl CampbellStudyHandle {
+    /// campbell.json's content as JSON text.
+    fn json(&self) -> PyResult<String> {
+        json_text(&self.study.json())
+    }
+
+    /// Writes campbell.json, campbell.csv and the plots into `dir` (created if missing).
+    fn write(&self, dir: std::path::PathBuf) -> PyResult<()> {
+        written(self.study.write(&dir))
+    }
+}
+
+/// An unbalance response (`rotorsim unbalance-response`): `json()` is
+/// unbalance_response.json's text, `write(dir)` writes the CLI's files.
+#[pyclass(module = "rotorsim", frozen)]
+pub struct UnbalanceStudyHandle {
+    study: UnbalanceStudy,
+}
+
+#[pymethods]
+impl UnbalanceStudyHandle {
+    /// unbalance_response.json's content as JSON text.
+    fn json(&self) -> PyResult<String> {
+        json_text(&self.study.json())
+    }
+
+    /// Writes unbalance_response.json and .csv, the Bode plots and the peaks' shapes into
+    /// `dir` (created if missing).
+    fn write(&self, dir: std::path::PathBuf) -> PyResult<()> {
+        written(self.study.write(&dir))
+    }
+}
+
+/// The Campbell diagram of `case` (a 4-DOF or a finite-element one) from 0 to `to_rpm`, as
+/// `rotorsim campbell` computes it; a bad option raises ValueError with the CLI's message.
+#[pyfunction]
+#[pyo3(signature = (case, to_rpm, *, steps = 50, modes = None, all_modes = false, modal_basis = None, stability_over_spectrum = false))]
+#[allow(clippy::too_many_arguments)] // a Python signature with keyword defaults
+pub fn campbell(
+    py: Python<'_>,
+    case: &Bound<'_, PyAny>,
+    to_rpm: f64,
+    steps: i64,
+    modes: Option<i64>,
+    all_modes: bool,
+    modal_basis: Option<i64>,
+    stability_over_spectrum: bool,
+) -> PyResult<CampbellStudyHandle> {
+    let request = CampbellRequest {
+        to_rpm,
+        steps,
+        modes,
+        all_modes,
+        modal_basis,
+        stability_over_spectrum,
+    };
+    let (rotor, name) = linear_rotor(case)?;
+    let dofs = rotor.rotor().dofs();
+    let opts = request
+        .options(dofs)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let flag = AtomicBool::new(false);
+    let (res, wall) = interruptible(py, &flag, |_| {
+        let t0 = std::time::Instant::now();
+        let res = linear::campbell(rotor.rotor(), &opts);
+        (res, t0.elapsed().as_secs_f64())
+    })?;
+    let res = res.map_err(|e| crate::SolverError::new_err(e.to_string()))?;
+    Ok(CampbellStudyHandle {
+        study: CampbellStudy {
+            case: name,
+            dofs,
+            to_rpm,
+            steps: opts.speeds_rad_s.len() - 1,
+            campbell: res,
+            wall_time_s: wall,
+        },
+    })
+}
+
+/// The steady unbalance response of `case` (a 4-DOF or a finite-element one) at `steps`
+/// speeds up to `to_rpm`, as `rotorsim unbalance-response` computes it; a bad option raises
+/// ValueError with the CLI's message.
+#[pyfunction]
+#[pyo3(signature = (case, to_rpm, *, steps = 400, operating_rpm = None, nodes = None))]
+pub fn unbalance_response(
+    py: Python<'_>,
+    case: &Bound<'_, PyAny>,
+    to_rpm: f64,
+    steps: i64,
+    operating_rpm: Option<(f64, f64)>,
+    nodes: Option<Vec<usize>>,
+) -> PyResult<UnbalanceStudyHandle> {
+    let request = UnbalanceRequest {
+        to_rpm,
+        steps,
+        operating_rpm,
+        nodes: nodes.unwrap_or_default(),
+    };
+    let (rotor, name) = linear_rotor(case)?;
+    let opts = request
+        .options(&rotor)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let flag = AtomicBool::new(false);
+    let res = interruptible(py, &flag, |_| {
+        linear::unbalance_response(rotor.rotor(), &opts)
+    })?
+    .map_err(|e| crate::SolverError::new_err(e.to_string()))?;
+    Ok(UnbalanceStudyHandle {
+        study: UnbalanceStudy {
+            case: name,
+            operating_rpm,
+            response: res,
+            positions_m: rotor.rotor().station_positions_m(),
+        },
+    })
+}

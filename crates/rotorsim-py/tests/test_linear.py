@@ -1,0 +1,49 @@
+"""campbell and unbalance_response from Python: the CLI's JSON to the last digit, the CLI's
+files from write(dir), either model, the CLI's checks."""
+
+import json
+import math
+
+import pytest
+
+import rotorsim
+from conftest import ROOT, run_cli
+
+TWO_DISK = ROOT / "examples" / "rotors" / "two-disk.toml"
+
+
+def test_campbell_equals_the_cli_campbell_json_and_writes_its_files(cli, tmp_path):
+    run_cli(cli, "campbell", str(TWO_DISK), "--to-rpm", "6000", "--steps", "20", "-o", str(tmp_path / "cli"))
+    expected = json.loads((tmp_path / "cli" / "campbell.json").read_text())
+    got = rotorsim.campbell(rotorsim.FeCase.from_toml(TWO_DISK), 6000, steps=20)
+    strip = lambda d: {k: v for k, v in d.items() if k != "wall_time_s"}
+    assert strip(got.data) == strip(expected)
+    assert got.speeds_rpm[-1] == pytest.approx(6000, rel=1e-12)
+    got.write(tmp_path / "py")
+    for name in ("campbell.json", "campbell.csv", "campbell.png", "stability.png"):
+        assert (tmp_path / "py" / name).exists(), name
+    assert (tmp_path / "py" / "campbell.csv").read_text() == (tmp_path / "cli" / "campbell.csv").read_text()
+
+
+def test_campbell_of_the_paper_rotor_meets_1x_at_its_damped_lateral_frequency():
+    got = rotorsim.campbell(rotorsim.Case.paper("fig9-torsion-stiff-rub"), 5000)
+    c = next(c for c in got.critical_speeds if c["harmonic"] == 1 and c["kind"] == "lateral" and c["whirl"] == "forward")
+    w_n, zeta = math.sqrt(5e5 / 16.4701), 0.0175
+    assert c["speed_rad_s"] == pytest.approx(w_n * math.sqrt(1 - zeta**2), rel=1e-5)
+
+
+def test_unbalance_response_equals_the_cli_json_and_checks_like_it(cli, tmp_path):
+    run_cli(cli, "unbalance-response", str(TWO_DISK), "--to-rpm", "4000", "--steps", "40",
+            "--operating-rpm", "2500..3500", "-o", str(tmp_path / "cli"))
+    expected = json.loads((tmp_path / "cli" / "unbalance_response.json").read_text())
+    got = rotorsim.unbalance_response(rotorsim.FeCase.from_toml(TWO_DISK), 4000, steps=40, operating_rpm=(2500, 3500))
+    assert got.data == expected
+    assert got.probe(8)["major_m"].shape == (40,)
+    got.write(tmp_path / "py")
+    assert (tmp_path / "py" / "unbalance_response.csv").read_text() == (tmp_path / "cli" / "unbalance_response.csv").read_text()
+    with pytest.raises(ValueError, match=r"to_rpm = -1: must be a finite speed > 0"):
+        rotorsim.unbalance_response(rotorsim.FeCase.from_toml(TWO_DISK), -1)
+    with pytest.raises(ValueError, match=r"nodes = 99: node 99 does not exist"):
+        rotorsim.unbalance_response(rotorsim.FeCase.from_toml(TWO_DISK), 3000, nodes=[99])
+    with pytest.raises(ValueError, match=r"modes = 9: must be 1 to 4"):
+        rotorsim.campbell(rotorsim.Case.default(), 3000, modes=9)

@@ -1,0 +1,319 @@
+//! The files of the linear studies, as `rotorsim campbell` and `rotorsim unbalance-response`
+//! write them and Python's `write(dir)` does: JSON (every number), CSV (one row per point)
+//! and the figures.
+
+use crate::paper::PaperError;
+use crate::{render_line_chart, LineChart, Series};
+use rotorsim::linear::{Campbell, UnbalanceResponse};
+use rotorsim::output::write_atomic;
+use rotorsim::units::rad_s_to_rpm;
+use std::path::Path;
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> PaperError + '_ {
+    move |source| PaperError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+fn write_json(path: &Path, v: &serde_json::Value) -> Result<(), PaperError> {
+    let text = serde_json::to_string_pretty(v).map_err(|e| PaperError::Io {
+        path: path.display().to_string(),
+        source: std::io::Error::other(e),
+    })?;
+    write_atomic(path, text.as_bytes())?;
+    Ok(())
+}
+
+/// A Campbell diagram with what it was run on.
+#[derive(Debug, Clone)]
+pub struct CampbellStudy {
+    /// Case name.
+    pub case: String,
+    /// The rotor's DOFs.
+    pub dofs: usize,
+    /// Highest speed (rpm).
+    pub to_rpm: f64,
+    /// Speed intervals.
+    pub steps: usize,
+    /// The diagram.
+    pub campbell: Campbell,
+    /// Wall time of the computation (s).
+    pub wall_time_s: f64,
+}
+
+impl CampbellStudy {
+    /// campbell.json's content.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "case": self.case,
+            "dofs": self.dofs,
+            "to_rpm": self.to_rpm,
+            "steps": self.steps,
+            "campbell": self.campbell,
+            "wall_time_s": self.wall_time_s,
+            "version": rotorsim::VERSION,
+        })
+    }
+
+    /// Writes campbell.json, campbell.csv and the Campbell and stability figures into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<(), PaperError> {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        write_json(&dir.join("campbell.json"), &self.json())?;
+        write_atomic(
+            &dir.join("campbell.csv"),
+            campbell_csv(&self.campbell).as_bytes(),
+        )?;
+        plot_campbell(dir, &self.case, &self.campbell)
+    }
+}
+
+/// An unbalance response with what it was run on.
+#[derive(Debug, Clone)]
+pub struct UnbalanceStudy {
+    /// Case name.
+    pub case: String,
+    /// The operating speed range (rpm), if given.
+    pub operating_rpm: Option<(f64, f64)>,
+    /// The response.
+    pub response: UnbalanceResponse,
+    /// Axial position of each station (m), for the deflected shapes.
+    pub positions_m: Vec<f64>,
+}
+
+impl UnbalanceStudy {
+    /// unbalance_response.json's content.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "case": self.case,
+            "operating_rpm": self.operating_rpm,
+            "response": self.response,
+            "version": rotorsim::VERSION,
+        })
+    }
+
+    /// Writes unbalance_response.json and .csv, the Bode plots and each peak's deflected
+    /// shape into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<(), PaperError> {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let (name, res, positions) = (&self.case, &self.response, &self.positions_m);
+        write_json(&dir.join("unbalance_response.json"), &self.json())?;
+        let mut csv = String::from(
+        "speed_rpm,node,x_amplitude_m,x_phase_rad,y_amplitude_m,y_phase_rad,major_semi_axis_m\n",
+    );
+        for p in &res.probes {
+            for (i, r) in res.speeds_rpm.iter().enumerate() {
+                csv.push_str(&format!(
+                    "{r},{},{},{},{},{},{}\n",
+                    p.station,
+                    p.x_amplitude_m[i],
+                    p.x_phase_rad[i],
+                    p.y_amplitude_m[i],
+                    p.y_phase_rad[i],
+                    p.major_m[i]
+                ));
+            }
+        }
+        write_atomic(&dir.join("unbalance_response.csv"), csv.as_bytes())?;
+        let (mut amp, mut phase) = (Vec::new(), Vec::new());
+        for (k, p) in res.probes.iter().enumerate() {
+            let c = COLORS[k % COLORS.len()];
+            let pts = |v: &[f64], f: f64| -> Vec<(f64, f64)> {
+                res.speeds_rpm
+                    .iter()
+                    .zip(v)
+                    .map(|(&r, &y)| (r, f * y))
+                    .collect()
+            };
+            amp.push(Series {
+                label: format!("node {} major semi-axis", p.station),
+                points: pts(&p.major_m, 1e6),
+                color: c,
+            });
+            phase.push(Series {
+                label: format!("node {} x phase", p.station),
+                points: pts(&p.x_phase_rad, 180.0 / std::f64::consts::PI),
+                color: c,
+            });
+        }
+        let marks: Vec<f64> = res
+            .probes
+            .iter()
+            .flat_map(|p| p.peaks.iter().map(|k| k.speed_rpm))
+            .chain(res.onset_of_instability_rpm)
+            .collect();
+        let onset_note = res.onset_of_instability_rpm.map_or(String::new(), |r| {
+            format!(
+                "; onset of instability {r:.0} rpm marked, the response beyond it is not steady"
+            )
+        });
+        render_line_chart(
+            &LineChart {
+                title: format!("{name}: unbalance response (peaks marked{onset_note})"),
+                x_label: "speed (rpm)".into(),
+                y_label: "amplitude (µm)".into(),
+                series: amp,
+                marks_x: marks.clone(),
+                size: (1000, 500),
+            },
+            &dir.join("bode_amplitude"),
+        )?;
+        render_line_chart(
+            &LineChart {
+                title: format!("{name}: unbalance response phase"),
+                x_label: "speed (rpm)".into(),
+                y_label: "phase of x (deg)".into(),
+                series: phase,
+                marks_x: marks,
+                size: (1000, 400),
+            },
+            &dir.join("bode_phase"),
+        )?;
+        for p in &res.probes {
+            for (j, pk) in p.peaks.iter().enumerate() {
+                let shape = |comp: usize, color| Series {
+                    label: if comp == 0 {
+                        "x (in phase)".into()
+                    } else {
+                        "y (in phase)".into()
+                    },
+                    points: positions
+                        .iter()
+                        .zip(&pk.shape)
+                        .map(|(&z, s)| (z, 1e6 * s[comp][0]))
+                        .collect(),
+                    color,
+                };
+                render_line_chart(
+                    &LineChart {
+                        title: format!(
+                            "{name}: deflected shape at the peak {:.1} rpm (node {})",
+                            pk.speed_rpm, p.station
+                        ),
+                        x_label: "axial position (m)".into(),
+                        y_label: "deflection (µm)".into(),
+                        series: vec![shape(0, COLORS[0]), shape(1, COLORS[1])],
+                        marks_x: vec![],
+                        size: (900, 450),
+                    },
+                    &dir.join(format!("peak_node{}_{j}_shape", p.station)),
+                )?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Line colours, one per mode or station.
+pub const COLORS: [(u8, u8, u8); 8] = [
+    (31, 119, 180),
+    (255, 127, 14),
+    (44, 160, 44),
+    (214, 39, 40),
+    (148, 103, 189),
+    (140, 86, 75),
+    (227, 119, 194),
+    (127, 127, 127),
+];
+
+/// An enum's variant as lower-case text (`Forward` -> `forward`).
+pub fn label(v: impl std::fmt::Debug) -> String {
+    format!("{v:?}").to_lowercase()
+}
+
+fn campbell_csv(res: &Campbell) -> String {
+    let mut s = String::from(
+        "speed_rpm,track,damped_frequency_rad_s,natural_frequency_rad_s,real_part_1_s,damping_ratio,log_decrement,whirl,kind,mac\n",
+    );
+    for t in &res.tracks {
+        for p in &t.points {
+            s.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{},{}\n",
+                rad_s_to_rpm(p.speed_rad_s),
+                t.track,
+                p.damped_frequency_rad_s,
+                p.natural_frequency_rad_s,
+                p.eigenvalue[0],
+                p.damping_ratio,
+                p.log_decrement.map(|v| v.to_string()).unwrap_or_default(),
+                label(p.whirl),
+                label(p.kind),
+                p.mac
+            ));
+        }
+    }
+    s
+}
+
+fn plot_campbell(dir: &Path, name: &str, res: &Campbell) -> Result<(), PaperError> {
+    let top = res.speeds_rad_s.last().copied().unwrap_or(0.0);
+    let mut freq = Vec::new();
+    let mut logdec = Vec::new();
+    for (k, t) in res.tracks.iter().enumerate() {
+        let c = COLORS[k % COLORS.len()];
+        let whirl = label(
+            t.points
+                .last()
+                .map_or(rotorsim::fe::Whirl::None, |p| p.whirl),
+        );
+        let lbl = format!("mode {} ({}, {whirl})", t.track, label(t.points[0].kind));
+        freq.push(Series {
+            label: lbl.clone(),
+            points: t
+                .points
+                .iter()
+                .map(|p| (rad_s_to_rpm(p.speed_rad_s), p.damped_frequency_rad_s))
+                .collect(),
+            color: c,
+        });
+        logdec.push(Series {
+            label: lbl,
+            points: t
+                .points
+                .iter()
+                .filter_map(|p| Some((rad_s_to_rpm(p.speed_rad_s), p.log_decrement?)))
+                .collect(),
+            color: c,
+        });
+    }
+    for h in [1.0, 2.0] {
+        freq.push(Series {
+            label: format!("{h}X"),
+            points: vec![(0.0, 0.0), (rad_s_to_rpm(top), h * top)],
+            color: (0, 0, 0),
+        });
+    }
+    let crit: Vec<f64> = res.critical_speeds.iter().map(|c| c.speed_rpm).collect();
+    render_line_chart(
+        &LineChart {
+            title: format!("{name}: Campbell diagram (critical speeds marked)"),
+            x_label: "speed (rpm)".into(),
+            y_label: "damped natural frequency (rad/s)".into(),
+            series: freq,
+            marks_x: crit,
+            size: (1000, 600),
+        },
+        &dir.join("campbell"),
+    )?;
+    logdec.push(Series {
+        label: "stability limit".into(),
+        points: vec![(0.0, 0.0), (rad_s_to_rpm(top), 0.0)],
+        color: (0, 0, 0),
+    });
+    render_line_chart(
+        &LineChart {
+            title: format!(
+                "{name}: log decrement against speed{}",
+                res.onset_of_instability_rpm
+                    .map_or(String::new(), |r| format!(" (onset {r:.1} rpm marked)"))
+            ),
+            x_label: "speed (rpm)".into(),
+            y_label: "log decrement (-)".into(),
+            series: logdec,
+            marks_x: res.onset_of_instability_rpm.into_iter().collect(),
+            size: (1000, 600),
+        },
+        &dir.join("stability"),
+    )?;
+    Ok(())
+}
