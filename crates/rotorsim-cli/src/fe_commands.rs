@@ -220,32 +220,11 @@ pub(crate) fn static_deflection(args: FeCaseArgs) -> anyhow::Result<ExitCode> {
         Err(e) => return Ok(bad_input(format!("{}: {e}", case.source))),
     };
     let dir = out_dir(&args, &case.name, "static")?;
-    let json =
-        serde_json::json!({ "case": case.name, "static": res, "version": rotorsim::VERSION });
-    write_atomic(
-        &dir.join("static.json"),
-        &serde_json::to_string_pretty(&json)?,
-    )?;
-    render_line_chart(
-        &LineChart {
-            title: format!("{}: static deflection under gravity", case.name),
-            x_label: "axial position (m)".into(),
-            y_label: "y deflection (µm)".into(),
-            series: vec![Series {
-                label: "y".into(),
-                points: res
-                    .position_m
-                    .iter()
-                    .zip(&res.y_m)
-                    .map(|(&z, &y)| (z, 1e6 * y))
-                    .collect(),
-                color: BLUE,
-            }],
-            marks_x: vec![],
-            size: (900, 450),
-        },
-        &dir.join("static_deflection"),
-    )?;
+    rotorsim_report::linear_files::StaticStudy {
+        case: case.name.clone(),
+        result: res.clone(),
+    }
+    .write(&dir)?;
     let (i, ymin) = res.y_m.iter().enumerate().fold(
         (0, 0.0),
         |acc, (i, &y)| if y < acc.1 { (i, y) } else { acc },

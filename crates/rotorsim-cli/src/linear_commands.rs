@@ -1,12 +1,10 @@
 //! `campbell`, `unbalance-response` and `critical-speeds`: linear analyses of finite-element
 //! rotors and of the paper's 4-DOF rotor linearised about steady rotation.
 
-use crate::args::{analysis_dir, bad_input, write_atomic, CaseArgs};
+use crate::args::{analysis_dir, bad_input, CaseArgs};
 use rotorsim::case::CaseError;
 use rotorsim::linear::{self, AnyLinearRotor};
-use rotorsim::units::rpm_to_rad_s;
-use rotorsim_report::linear_files::{label, COLORS};
-use rotorsim_report::{render_line_chart, LineChart, Series};
+use rotorsim_report::linear_files::label;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -269,73 +267,25 @@ pub(crate) fn critical_speeds(args: CriticalArgs) -> anyhow::Result<ExitCode> {
     };
     let map = linear::critical_speed_map(&rotor, &opts)?;
     let dir = out_dir(&args.case, &name, "critical-speeds")?;
-    let json = serde_json::json!({ "case": name, "map": map, "version": rotorsim::VERSION });
-    write_atomic(
-        &dir.join("critical_speeds.json"),
-        &serde_json::to_string_pretty(&json)?,
-    )?;
-    let mut csv = String::from("stiffness_n_per_m,index,speed_rpm,whirl\n");
-    for (k, row) in map.stiffnesses_n_per_m.iter().zip(&map.critical_speeds) {
-        for (i, p) in row.iter().enumerate() {
-            csv.push_str(&format!("{k},{i},{},{}\n", p.speed_rpm, label(p.whirl)));
-        }
+    rotorsim_report::linear_files::CriticalSpeedStudy {
+        case: name.clone(),
+        map: map.clone(),
+        bearings: rotor.description().bearings.clone(),
     }
-    write_atomic(&dir.join("critical_speeds.csv"), &csv)?;
-    let mut series = Vec::new();
-    for i in 0..opts.count {
-        series.push(Series {
-            label: format!("critical speed {i}"),
-            points: map
-                .stiffnesses_n_per_m
-                .iter()
-                .zip(&map.critical_speeds)
-                .filter_map(|(k, r)| Some((k.log10(), r.get(i)?.speed_rpm)))
-                .collect(),
-            color: COLORS[i % COLORS.len()],
-        });
-    }
-    let top = map
-        .critical_speeds
-        .iter()
-        .flatten()
-        .map(|p| p.speed_rpm)
-        .fold(0.0, f64::max);
-    for (b, brg) in rotor.description().bearings.iter().enumerate() {
-        for (axis, pick) in [("kxx", 0usize), ("kyy", 1)] {
-            let pts: Vec<(f64, f64)> = (0..=50)
-                .map(|s| top * s as f64 / 50.0)
-                .filter_map(|r| {
-                    let c = brg.coefficients(rpm_to_rad_s(r));
-                    let k = if pick == 0 { c.kxx } else { c.kyy };
-                    (k > 0.0).then(|| (k.log10(), r))
-                })
-                .collect();
-            if !pts.is_empty() {
-                series.push(Series {
-                    label: format!("bearing {b} {axis}"),
-                    points: pts,
-                    color: (0, 0, 0),
-                });
-            }
-        }
-    }
-    render_line_chart(
-        &LineChart {
-            title: format!("{name}: undamped critical speed map, bearing stiffness overlaid"),
-            x_label: "log10 bearing stiffness (N/m)".into(),
-            y_label: "critical speed (rpm)".into(),
-            series,
-            marks_x: vec![],
-            size: (1000, 600),
-        },
-        &dir.join("critical_speed_map"),
-    )?;
+    .write(&dir)?;
     outln!(
         "case      {name}: {} stiffnesses from {:.0e} to {:.0e} N/m",
         map.stiffnesses_n_per_m.len(),
         map.stiffnesses_n_per_m[0],
         map.stiffnesses_n_per_m.last().copied().unwrap_or(0.0)
     );
+    for (i, p) in map.at_bearing_stiffness.iter().enumerate() {
+        outln!(
+            "critical  {i}  {:10.2} rpm  {} (undamped, at the bearings' direct stiffness)",
+            p.speed_rpm,
+            label(p.whirl)
+        );
+    }
     outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -69,7 +69,10 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fe::modes, m)?)?;
     m.add_function(wrap_pyfunction!(linear::campbell, m)?)?;
     m.add_function(wrap_pyfunction!(linear::unbalance_response, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::critical_speeds, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::static_deflection, m)?)?;
     m.add_class::<linear::CampbellStudyHandle>()?;
+    m.add_class::<linear::FileStudyHandle>()?;
     m.add_class::<linear::UnbalanceStudyHandle>()?;
     Ok(())
 }

@@ -6,7 +6,9 @@ use crate::interrupt::interruptible;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rotorsim::linear::{self, AnyLinearRotor, CampbellRequest, UnbalanceRequest};
-use rotorsim_report::linear_files::{CampbellStudy, UnbalanceStudy};
+use rotorsim_report::linear_files::{
+    CampbellStudy, CriticalSpeedStudy, StaticStudy, UnbalanceStudy,
+};
 use std::sync::atomic::AtomicBool;
 
 fn linear_rotor(case: &Bound<'_, PyAny>) -> PyResult<(AnyLinearRotor, String)> {
@@ -61,6 +63,89 @@ impl UnbalanceStudyHandle {
     fn write(&self, dir: std::path::PathBuf) -> PyResult<()> {
         written(self.study.write(&dir))
     }
+}
+
+/// Writes a study's files into a folder.
+type WriteFiles =
+    dyn Fn(&std::path::Path) -> Result<(), rotorsim_report::paper::PaperError> + Send + Sync;
+
+/// A critical speed map (`rotorsim critical-speeds`) or a static deflection (`rotorsim
+/// static`): `json()` is its JSON file's text, `write(dir)` writes the CLI's files.
+#[pyclass(module = "rotorsim", frozen)]
+pub struct FileStudyHandle {
+    json: serde_json::Value,
+    write: Box<WriteFiles>,
+}
+
+#[pymethods]
+impl FileStudyHandle {
+    /// The JSON file's content as JSON text.
+    fn json(&self) -> PyResult<String> {
+        json_text(&self.json)
+    }
+
+    /// Writes the CLI's files into `dir` (created if missing).
+    fn write(&self, dir: std::path::PathBuf) -> PyResult<()> {
+        written((self.write)(&dir))
+    }
+}
+
+fn finite_element(case: &Bound<'_, PyAny>, what: &str) -> PyResult<rotorsim::fe::FeRotor> {
+    match linear_rotor(case)? {
+        (AnyLinearRotor::FiniteElement(r), _) => Ok(*r),
+        (AnyLinearRotor::FourDof(_), name) => Err(PyValueError::new_err(format!(
+            "{name}: {what} needs a finite-element rotor (a rotorsim.FeCase)"
+        ))),
+    }
+}
+
+/// The undamped critical speed map of a finite-element `case` (as `rotorsim critical-speeds`),
+/// `count` critical speeds per stiffness, with the critical speeds at the bearings' own
+/// stiffness.
+#[pyfunction]
+#[pyo3(signature = (case, *, count = 4))]
+pub fn critical_speeds(
+    py: Python<'_>,
+    case: &Bound<'_, PyAny>,
+    count: i64,
+) -> PyResult<FileStudyHandle> {
+    let count = usize::try_from(count)
+        .ok()
+        .filter(|c| (1..=1000).contains(c))
+        .ok_or_else(|| PyValueError::new_err(format!("count = {count}: must be 1 to 1000")))?;
+    let name = linear_rotor(case)?.1;
+    let rotor = finite_element(case, "the critical speed map (its bearings are swept)")?;
+    let opts = linear::MapOptions {
+        count,
+        ..linear::MapOptions::default()
+    };
+    let flag = AtomicBool::new(false);
+    let map = interruptible(py, &flag, |_| linear::critical_speed_map(&rotor, &opts))?
+        .map_err(|e| crate::SolverError::new_err(e.to_string()))?;
+    let study = CriticalSpeedStudy {
+        case: name,
+        map,
+        bearings: rotor.description().bearings.clone(),
+    };
+    Ok(FileStudyHandle {
+        json: study.json(),
+        write: Box::new(move |dir| study.write(dir)),
+    })
+}
+
+/// The static deflection under gravity of a finite-element `case` and its bearings'
+/// reactions (as `rotorsim static`).
+#[pyfunction]
+pub fn static_deflection(case: &Bound<'_, PyAny>) -> PyResult<FileStudyHandle> {
+    let name = linear_rotor(case)?.1;
+    let rotor = finite_element(case, "the static deflection")?;
+    let result = rotorsim::fe::static_deflection(&rotor)
+        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    let study = StaticStudy { case: name, result };
+    Ok(FileStudyHandle {
+        json: study.json(),
+        write: Box::new(move |dir| study.write(dir)),
+    })
 }
 
 /// The Campbell diagram of `case` (a 4-DOF or a finite-element one) from 0 to `to_rpm`, as

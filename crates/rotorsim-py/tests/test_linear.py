@@ -47,3 +47,21 @@ def test_unbalance_response_equals_the_cli_json_and_checks_like_it(cli, tmp_path
         rotorsim.unbalance_response(rotorsim.FeCase.from_toml(TWO_DISK), 3000, nodes=[99])
     with pytest.raises(ValueError, match=r"modes = 9: must be 1 to 4"):
         rotorsim.campbell(rotorsim.Case.default(), 3000, modes=9)
+
+
+def test_critical_speeds_and_static_equal_the_cli_files(cli, tmp_path):
+    fe = rotorsim.FeCase.from_toml(TWO_DISK)
+    run_cli(cli, "critical-speeds", str(TWO_DISK), "-o", str(tmp_path / "cs"))
+    got = rotorsim.critical_speeds(fe)
+    assert got.data == json.loads((tmp_path / "cs" / "critical_speeds.json").read_text())
+    assert len(got.data["map"]["at_bearing_stiffness"]) == 4
+    got.write(tmp_path / "py-cs")
+    assert (tmp_path / "py-cs" / "critical_speeds.csv").read_text() == (tmp_path / "cs" / "critical_speeds.csv").read_text()
+    run_cli(cli, "static", str(TWO_DISK), "-o", str(tmp_path / "st"))
+    s = rotorsim.static_deflection(fe)
+    assert s.data == json.loads((tmp_path / "st" / "static.json").read_text())
+    # The bearings carry the weight.
+    reactions = sum(r["fy_n"] for r in s.data["static"]["reactions"])
+    assert reactions == pytest.approx(s.data["static"]["weight_n"], rel=1e-9)
+    with pytest.raises(ValueError, match="needs a finite-element rotor"):
+        rotorsim.critical_speeds(rotorsim.Case.default())

@@ -4,9 +4,10 @@
 
 use crate::paper::PaperError;
 use crate::{render_line_chart, LineChart, Series};
-use rotorsim::linear::{Campbell, UnbalanceResponse};
+use rotorsim::fe::{Bearing, StaticResults};
+use rotorsim::linear::{Campbell, CriticalSpeedMap, UnbalanceResponse};
 use rotorsim::output::write_atomic;
-use rotorsim::units::rad_s_to_rpm;
+use rotorsim::units::{rad_s_to_rpm, rpm_to_rad_s};
 use std::path::Path;
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> PaperError + '_ {
@@ -200,6 +201,134 @@ impl UnbalanceStudy {
                 )?;
             }
         }
+        Ok(())
+    }
+}
+
+/// An undamped critical speed map with what it was run on.
+#[derive(Debug, Clone)]
+pub struct CriticalSpeedStudy {
+    /// Case name.
+    pub case: String,
+    /// The map (and the critical speeds at the bearings' own stiffness).
+    pub map: CriticalSpeedMap,
+    /// The rotor's bearings, whose stiffness against speed the map's figure overlays.
+    pub bearings: Vec<Bearing>,
+}
+
+impl CriticalSpeedStudy {
+    /// critical_speeds.json's content.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({ "case": self.case, "map": self.map, "version": rotorsim::VERSION })
+    }
+
+    /// Writes critical_speeds.json and .csv and the map with the bearings' stiffness overlaid
+    /// into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<(), PaperError> {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let (name, map) = (&self.case, &self.map);
+        let count = map.critical_speeds.iter().map(Vec::len).max().unwrap_or(0);
+        write_json(&dir.join("critical_speeds.json"), &self.json())?;
+        let mut csv = String::from("stiffness_n_per_m,index,speed_rpm,whirl\n");
+        for (k, row) in map.stiffnesses_n_per_m.iter().zip(&map.critical_speeds) {
+            for (i, p) in row.iter().enumerate() {
+                csv.push_str(&format!("{k},{i},{},{}\n", p.speed_rpm, label(p.whirl)));
+            }
+        }
+        write_atomic(&dir.join("critical_speeds.csv"), csv.as_bytes())?;
+        let mut series = Vec::new();
+        for i in 0..count {
+            series.push(Series {
+                label: format!("critical speed {i}"),
+                points: map
+                    .stiffnesses_n_per_m
+                    .iter()
+                    .zip(&map.critical_speeds)
+                    .filter_map(|(k, r)| Some((k.log10(), r.get(i)?.speed_rpm)))
+                    .collect(),
+                color: COLORS[i % COLORS.len()],
+            });
+        }
+        let top = map
+            .critical_speeds
+            .iter()
+            .flatten()
+            .map(|p| p.speed_rpm)
+            .fold(0.0, f64::max);
+        for (b, brg) in self.bearings.iter().enumerate() {
+            for (axis, pick) in [("kxx", 0usize), ("kyy", 1)] {
+                let pts: Vec<(f64, f64)> = (0..=50)
+                    .map(|s| top * s as f64 / 50.0)
+                    .filter_map(|r| {
+                        let c = brg.coefficients(rpm_to_rad_s(r));
+                        let k = if pick == 0 { c.kxx } else { c.kyy };
+                        (k > 0.0).then(|| (k.log10(), r))
+                    })
+                    .collect();
+                if !pts.is_empty() {
+                    series.push(Series {
+                        label: format!("bearing {b} {axis}"),
+                        points: pts,
+                        color: (0, 0, 0),
+                    });
+                }
+            }
+        }
+        render_line_chart(
+            &LineChart {
+                title: format!("{name}: undamped critical speed map, bearing stiffness overlaid"),
+                x_label: "log10 bearing stiffness (N/m)".into(),
+                y_label: "critical speed (rpm)".into(),
+                series,
+                marks_x: vec![],
+                size: (1000, 600),
+            },
+            &dir.join("critical_speed_map"),
+        )?;
+        Ok(())
+    }
+}
+
+/// A static deflection under gravity with what it was run on.
+#[derive(Debug, Clone)]
+pub struct StaticStudy {
+    /// Case name.
+    pub case: String,
+    /// The deflection and the bearings' reactions.
+    pub result: StaticResults,
+}
+
+impl StaticStudy {
+    /// static.json's content.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({ "case": self.case, "static": self.result, "version": rotorsim::VERSION })
+    }
+
+    /// Writes static.json and the deflection's figure into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<(), PaperError> {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        write_json(&dir.join("static.json"), &self.json())?;
+        let res = &self.result;
+        render_line_chart(
+            &LineChart {
+                title: format!("{}: static deflection under gravity", self.case),
+                x_label: "axial position (m)".into(),
+                y_label: "y deflection (µm)".into(),
+                series: vec![Series {
+                    label: "y".into(),
+                    points: res
+                        .position_m
+                        .iter()
+                        .zip(&res.y_m)
+                        .map(|(&z, &y)| (z, 1e6 * y))
+                        .collect(),
+                    color: COLORS[0],
+                }],
+                marks_x: vec![],
+                size: (900, 450),
+            },
+            &dir.join("static_deflection"),
+        )?;
         Ok(())
     }
 }

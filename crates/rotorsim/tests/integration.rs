@@ -7,6 +7,7 @@ mod support;
 mod analysis;
 mod bad_case_corpus;
 mod bad_input;
+mod critical_speeds;
 mod dense_record;
 mod drives;
 mod equations_of_motion;

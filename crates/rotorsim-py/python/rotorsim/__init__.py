@@ -31,7 +31,7 @@ import numpy as np
 
 from . import _native
 from ._native import Case, CaseError, FeCase, SolverError, Sweep
-from ._results import BifurcationResult, CampbellResult, ModesResult, Result, SteadyResult, UnbalanceResult
+from ._results import BifurcationResult, CampbellResult, ModesResult, Result, SteadyResult, StudyResult, UnbalanceResult
 from ._sweep import run_point, run_sweep, sweep_file
 
 __version__: str = _native.VERSION
@@ -50,6 +50,9 @@ __all__ = [
     "UnbalanceResult",
     "campbell",
     "unbalance_response",
+    "critical_speeds",
+    "static_deflection",
+    "StudyResult",
     "paper_cases",
     "run",
     "run_many",
@@ -387,3 +390,20 @@ def unbalance_response(
             nodes=None if nodes is None else [int(n) for n in nodes],
         )
     )
+
+
+def critical_speeds(case: FeCase, *, count: int = 4) -> StudyResult:
+    """The undamped critical speed map of a finite-element ``case``, as ``rotorsim
+    critical-speeds``: ``count`` critical speeds per bearing stiffness from 1e5 to 1e10 N/m, and
+    (``data["map"]["at_bearing_stiffness"]``) the critical speeds at the bearings' own direct
+    stiffness. Returns a :class:`StudyResult`; its ``write(dir)`` writes the CLI's files.
+    """
+    return StudyResult(_native.critical_speeds(case, count=int(count)))
+
+
+def static_deflection(case: FeCase) -> StudyResult:
+    """The static deflection under gravity of a finite-element ``case`` and its bearings'
+    reactions, as ``rotorsim static``. Returns a :class:`StudyResult` (``data["static"]``);
+    its ``write(dir)`` writes the CLI's files.
+    """
+    return StudyResult(_native.static_deflection(case))

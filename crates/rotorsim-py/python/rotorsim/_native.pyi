@@ -219,3 +219,21 @@ def unbalance_response(
     """The steady unbalance response of `case` (a 4-DOF or a finite-element one) at `steps`
     speeds up to `to_rpm`, as `rotorsim unbalance-response` computes it; a bad option raises
     ValueError with the CLI's message."""
+
+class FileStudyHandle:
+    """A critical speed map (`rotorsim critical-speeds`) or a static deflection (`rotorsim
+    static`): `json()` is its JSON file's text, `write(dir)` writes the CLI's files."""
+
+    def json(self) -> str:
+        """The JSON file's content as JSON text."""
+    def write(self, dir: str) -> None:
+        """Writes the CLI's files into `dir` (created if missing)."""
+
+def critical_speeds(case: FeCase, *, count: int = 4) -> FileStudyHandle:
+    """The undamped critical speed map of a finite-element `case` (as `rotorsim critical-speeds`),
+    `count` critical speeds per stiffness, with the critical speeds at the bearings' own
+    stiffness."""
+
+def static_deflection(case: FeCase) -> FileStudyHandle:
+    """The static deflection under gravity of a finite-element `case` and its bearings'
+    reactions (as `rotorsim static`)."""

@@ -403,3 +403,26 @@ class UnbalanceResult:
         """Writes the CLI's files into ``directory``: unbalance_response.json and .csv, the Bode
         plots and each peak's deflected shape."""
         self._handle.write(str(directory))
+
+
+class StudyResult:
+    """A critical speed map (``rotorsim critical-speeds``) or a static deflection (``rotorsim
+    static``) of a finite-element rotor.
+
+    Attributes:
+        data: the CLI's JSON file's content (critical_speeds.json: ``case``, ``map`` with
+            ``stiffnesses_n_per_m``, ``critical_speeds`` per stiffness and
+            ``at_bearing_stiffness``; static.json: ``case``, ``static`` with positions,
+            deflections, weight and the bearings' reactions).
+    """
+
+    def __init__(self, handle: Any):
+        self._handle = handle
+        self.data: Dict[str, Any] = json.loads(handle.json())
+
+    def __repr__(self) -> str:
+        return f"<rotorsim.StudyResult {self.data['case']!r}: {', '.join(k for k in self.data if k not in ('case', 'version'))}>"
+
+    def write(self, directory: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the CLI's files (JSON, CSV where it has one, figures) into ``directory``."""
+        self._handle.write(str(directory))

@@ -47,14 +47,21 @@ pub struct CriticalSpeedMap {
     pub stiffnesses_n_per_m: Vec<f64>,
     /// Per stiffness, the lowest critical speeds (forward and backward, by speed).
     pub critical_speeds: Vec<Vec<MapPoint>>,
+    /// The lowest critical speeds with the rotor's own bearings (their direct stiffnesses
+    /// kxx and kyy at the critical speed itself; cross terms and damping dropped): where the
+    /// map's curves meet the bearings' stiffness.
+    pub at_bearing_stiffness: Vec<MapPoint>,
 }
 
 /// An eigensolver failure.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("the eigenvalue solver did not converge at bearing stiffness {stiffness_n_per_m} N/m")]
-pub struct MapError {
-    /// The stiffness.
-    pub stiffness_n_per_m: f64,
+pub enum MapError {
+    /// At one stiffness of the map (N/m).
+    #[error("the eigenvalue solver did not converge at bearing stiffness {0} N/m")]
+    AtStiffness(f64),
+    /// With the rotor's own bearings.
+    #[error("the eigenvalue solver did not converge with the rotor's own bearing stiffness")]
+    OwnBearings,
 }
 
 /// The undamped critical speed map of `rotor`: every bearing with stiffness becomes an
@@ -65,37 +72,83 @@ pub fn critical_speed_map(
 ) -> Result<CriticalSpeedMap, MapError> {
     let mut out = Vec::new();
     for &k in &opts.stiffnesses_n_per_m {
-        let mut desc = rotor.description().clone();
-        desc.bearings = desc
-            .bearings
-            .iter()
-            .filter(|b| {
-                let c = b.coefficients(0.0);
-                c.kxx != 0.0 || c.kyy != 0.0
-            })
-            .map(|b| Bearing {
-                node: b.node,
-                law: BearingLaw::Constant(Coefficients {
-                    kxx: k,
-                    kyy: k,
-                    ..Coefficients::default()
-                }),
-            })
-            .collect();
-        desc.motor = None;
-        for sh in &mut desc.shaft {
-            sh.rayleigh_alpha_per_s = 0.0;
-            sh.rayleigh_beta_s = 0.0;
-        }
-        let r = FeRotor::new(desc);
-        out.push(synchronous(&r, opts.count).map_err(|_| MapError {
-            stiffness_n_per_m: k,
-        })?);
+        let r = undamped_with(rotor, |_| (k, k));
+        out.push(synchronous(&r, opts.count).map_err(|_| MapError::AtStiffness(k))?);
     }
+    let at_bearing_stiffness =
+        at_bearing_stiffness(rotor, opts.count).map_err(|_| MapError::OwnBearings)?;
     Ok(CriticalSpeedMap {
         stiffnesses_n_per_m: opts.stiffnesses_n_per_m.clone(),
         critical_speeds: out,
+        at_bearing_stiffness,
     })
+}
+
+/// The undamped rotor of `rotor` with each stiff bearing as `law`'s direct stiffness: no
+/// damping, no cross terms, no motor, no Rayleigh damping; pure dampers dropped.
+fn undamped_with(rotor: &FeRotor, stiffness: impl Fn(&Bearing) -> (f64, f64)) -> FeRotor {
+    let mut desc = rotor.description().clone();
+    desc.bearings = desc
+        .bearings
+        .iter()
+        .filter(|b| {
+            let c = b.coefficients(0.0);
+            c.kxx != 0.0 || c.kyy != 0.0
+        })
+        .map(|b| {
+            let (kxx, kyy) = stiffness(b);
+            Bearing {
+                node: b.node,
+                law: BearingLaw::Constant(Coefficients {
+                    kxx,
+                    kyy,
+                    ..Coefficients::default()
+                }),
+            }
+        })
+        .collect();
+    desc.motor = None;
+    for sh in &mut desc.shaft {
+        sh.rayleigh_alpha_per_s = 0.0;
+        sh.rayleigh_beta_s = 0.0;
+    }
+    FeRotor::new(desc)
+}
+
+/// The lowest `count` undamped synchronous critical speeds with the rotor's own bearings, their
+/// direct stiffnesses taken at the critical speed itself: for speed-dependent bearings each
+/// critical speed is the fixed point Omega = Omega_i(K(Omega)), iterated from the speed at
+/// rest to 1e-10 (at most 100 steps; a critical speed whose iteration does not settle is
+/// left out).
+fn at_bearing_stiffness(rotor: &FeRotor, count: usize) -> Result<Vec<MapPoint>, ()> {
+    let at = |w: f64| {
+        undamped_with(rotor, |b| {
+            let c = b.coefficients(w);
+            (c.kxx, c.kyy)
+        })
+    };
+    let rest = synchronous(&at(0.0), count)?;
+    let mut out = Vec::with_capacity(rest.len());
+    for (i, p) in rest.into_iter().enumerate() {
+        let mut point = p;
+        let mut settled = false;
+        for _ in 0..100 {
+            let w = crate::units::rpm_to_rad_s(point.speed_rpm);
+            let Some(next) = synchronous(&at(w), count)?.into_iter().nth(i) else {
+                break;
+            };
+            let done = (next.speed_rpm - point.speed_rpm).abs() <= 1e-10 * next.speed_rpm;
+            point = next;
+            if done {
+                settled = true;
+                break;
+            }
+        }
+        if settled {
+            out.push(point);
+        }
+    }
+    Ok(out)
 }
 
 fn synchronous(rotor: &FeRotor, count: usize) -> Result<Vec<MapPoint>, ()> {
