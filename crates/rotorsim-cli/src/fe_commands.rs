@@ -25,7 +25,7 @@ pub(crate) struct FeCaseArgs {
 #[derive(clap::Args)]
 pub(crate) struct ModesArgs {
     #[command(flatten)]
-    pub(crate) case: FeCaseArgs,
+    pub(crate) case: crate::args::CaseArgs,
     /// Rotor speed (rpm).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub(crate) speed_rpm: f64,
@@ -58,13 +58,20 @@ pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
         Ok(n) => n,
         Err(code) => return Ok(code),
     };
-    let case = match load_fe(&args.case.case, &args.case.sets) {
+    let (file, source) = match crate::load_any_file(&args.case) {
         Ok(c) => c,
         Err(e) => return Ok(bad_input(e)),
     };
+    let case = match &file {
+        case::AnyCaseFile::FiniteElement(f) => match FeCase::from_file(f, &source) {
+            Ok(c) => c,
+            Err(e) => return Ok(bad_input(e)),
+        },
+        case::AnyCaseFile::FourDof(_) => return four_dof_modes(&args, &file, &source),
+    };
     let rotor = FeRotor::new(case.rotor.clone());
     let res = fe::modes(&rotor, rpm_to_rad_s(args.speed_rpm))?;
-    let dir = out_dir(&args.case, &case.name, "modes")?;
+    let dir = analysis_dir(args.case.out.as_deref(), &case.name, "modes")?;
     let json = serde_json::json!({
         "case": case.name,
         "speed_rpm": args.speed_rpm,
@@ -105,6 +112,91 @@ pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
         outln!("    ... {} modes in all", res.modes.len());
     }
     outln!("rigid-body modes: {}", res.rigid_body_modes.len());
+    outln!("results   {}", dir.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `modes` of the paper's 4-DOF rotor: its linearised modes at the speed (no node shapes: it
+/// has one station), modes.json and modes.csv with the finite-element columns.
+fn four_dof_modes(
+    args: &ModesArgs,
+    file: &case::AnyCaseFile,
+    source: &str,
+) -> anyhow::Result<ExitCode> {
+    let (rotor, name) = match rotorsim::linear::AnyLinearRotor::of_file(file, source) {
+        Ok(r) => r,
+        Err(e) => return Ok(bad_input(e)),
+    };
+    let all = rotorsim::linear::modes_at(rotor.rotor(), rpm_to_rad_s(args.speed_rpm))?;
+    // The free rotation (theta) is a double root at 0: a rigid-body mode, as fe::modes splits
+    // them off.
+    let highest = all
+        .iter()
+        .map(|m| m.natural_frequency_rad_s)
+        .fold(0.0, f64::max);
+    let rigid = fe::modes::RIGID_BODY_RAD_S.max(fe::modes::RIGID_BODY_RELATIVE * highest);
+    let (modes, rigid_body): (Vec<_>, Vec<_>) = all
+        .into_iter()
+        .partition(|m| m.natural_frequency_rad_s >= rigid);
+    let row = |m: &rotorsim::linear::LinearMode| {
+        serde_json::json!({
+            "eigenvalue": [m.eigenvalue.re, m.eigenvalue.im],
+            "natural_frequency_rad_s": m.natural_frequency_rad_s,
+            "damped_frequency_rad_s": m.damped_frequency_rad_s,
+            "damping_ratio": m.damping_ratio,
+            "log_decrement": m.log_decrement,
+            "whirl": format!("{:?}", m.whirl).to_lowercase(),
+            "kind": format!("{:?}", m.kind).to_lowercase(),
+        })
+    };
+    let dir = analysis_dir(args.case.out.as_deref(), &name, "modes")?;
+    let json = serde_json::json!({
+        "case": name,
+        "model": "lateral-torsional 4-DOF, linearised about steady rotation",
+        "speed_rpm": args.speed_rpm,
+        "speed_rad_s": rpm_to_rad_s(args.speed_rpm),
+        "dofs": rotor.rotor().dofs(),
+        "modes": modes.iter().map(row).collect::<Vec<_>>(),
+        "rigid_body_modes": rigid_body.iter().map(row).collect::<Vec<_>>(),
+        "version": rotorsim::VERSION,
+    });
+    write_atomic(
+        &dir.join("modes.json"),
+        &serde_json::to_string_pretty(&json)?,
+    )?;
+    let mut csv = String::from(
+        "mode,natural_frequency_rad_s,damped_frequency_rad_s,damping_ratio,log_decrement,whirl,kind\n",
+    );
+    for (k, m) in modes.iter().enumerate() {
+        csv.push_str(&format!(
+            "{k},{},{},{},{},{},{}\n",
+            m.natural_frequency_rad_s,
+            m.damped_frequency_rad_s,
+            m.damping_ratio,
+            m.log_decrement.map(|v| v.to_string()).unwrap_or_default(),
+            format!("{:?}", m.whirl).to_lowercase(),
+            format!("{:?}", m.kind).to_lowercase(),
+        ));
+    }
+    write_atomic(&dir.join("modes.csv"), &csv)?;
+    outln!(
+        "case      {name} at {} rpm ({} DOFs, the 4-DOF rotor linearised about steady rotation)",
+        args.speed_rpm,
+        rotor.rotor().dofs()
+    );
+    outln!("  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind");
+    for (k, m) in modes.iter().enumerate() {
+        outln!(
+            "{k:3} {:14.4} {:15.4} {:14.3e} {:9.4}  {:9} {}",
+            m.natural_frequency_rad_s,
+            m.damped_frequency_rad_s,
+            m.damping_ratio,
+            m.log_decrement.unwrap_or(f64::NAN),
+            format!("{:?}", m.whirl).to_lowercase(),
+            format!("{:?}", m.kind).to_lowercase(),
+        );
+    }
+    outln!("rigid-body modes: {} (the free rotation)", rigid_body.len());
     outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -12,13 +12,17 @@ use std::process::ExitCode;
 pub(crate) struct CampbellArgs {
     #[command(flatten)]
     pub(crate) case: CaseArgs,
+    /// Lowest speed (rpm).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub(crate) from_rpm: f64,
     /// Highest speed (rpm).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) to_rpm: f64,
-    /// Speed intervals from 0 to --to-rpm, 1 to 100 000 (N + 1 speeds, both ends included).
+    /// Speed intervals from --from-rpm to --to-rpm, 1 to 100 000 (N + 1 speeds, both ends
+    /// included).
     #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
     pub(crate) steps: i64,
-    /// Modes to track (the lowest at 0 rpm; default 8, or every mode of a rotor with fewer
+    /// Modes to track (the lowest at the first speed; default 8, or every mode of a rotor with fewer
     /// DOFs, as the 4-DOF rotor's 4).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) modes: Option<i64>,
@@ -40,11 +44,14 @@ pub(crate) struct CampbellArgs {
 pub(crate) struct UnbalanceArgs {
     #[command(flatten)]
     pub(crate) case: CaseArgs,
+    /// Lowest speed (rpm).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub(crate) from_rpm: f64,
     /// Highest speed (rpm).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) to_rpm: f64,
-    /// Speed intervals from 0 to --to-rpm, 2 to 1 000 000 (N speeds: the speed 0 is left out,
-    /// where the unbalance force vanishes).
+    /// Speed intervals from --from-rpm to --to-rpm, 2 to 1 000 000 (N + 1 speeds, both ends;
+    /// the speed 0 is left out, where the unbalance force vanishes).
     #[arg(long, default_value_t = 400, allow_negative_numbers = true)]
     pub(crate) steps: i64,
     /// Operating speed range A..B (rpm), for the separation margins.
@@ -80,6 +87,7 @@ fn bad(msg: impl std::fmt::Display) -> anyhow::Result<ExitCode> {
 
 pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     let request = linear::CampbellRequest {
+        from_rpm: args.from_rpm,
         to_rpm: args.to_rpm,
         steps: args.steps,
         modes: args.modes,
@@ -89,7 +97,7 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     };
     // The speed range first, so that a bad flag is named before the case is read.
     if let Err(e) = request.options(usize::MAX) {
-        if e.option == "to_rpm" || e.option == "steps" {
+        if ["from_rpm", "to_rpm", "steps"].contains(&e.option.as_str()) {
             return bad(e.as_flag());
         }
     }
@@ -108,6 +116,7 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     rotorsim_report::linear_files::CampbellStudy {
         case: name.clone(),
         dofs: loaded.rotor().dofs(),
+        from_rpm: args.from_rpm,
         to_rpm: args.to_rpm,
         steps: opts.speeds_rad_s.len() - 1,
         campbell: res.clone(),
@@ -115,8 +124,9 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     }
     .write(&dir)?;
     outln!(
-        "case      {name} ({} DOFs), 0 to {} rpm in {} steps, {wall:.3} s",
+        "case      {name} ({} DOFs), {} to {} rpm in {} steps, {wall:.3} s",
         loaded.rotor().dofs(),
+        args.from_rpm,
         args.to_rpm,
         args.steps
     );
@@ -155,7 +165,7 @@ pub(crate) fn campbell(args: CampbellArgs) -> anyhow::Result<ExitCode> {
     }
     match res.onset_of_instability_rpm {
         Some(r) => outln!("onset of instability {r:.4} rpm"),
-        None if res.unstable_at_first_speed => outln!("unstable from 0 rpm"),
+        None if res.unstable_at_first_speed => outln!("unstable from {} rpm", args.from_rpm),
         None => outln!("stable up to {} rpm", args.to_rpm),
     }
     outln!("results   {}", dir.display());
@@ -181,6 +191,7 @@ pub(crate) fn unbalance_response(args: UnbalanceArgs) -> anyhow::Result<ExitCode
         None => None,
     };
     let request = linear::UnbalanceRequest {
+        from_rpm: args.from_rpm,
         to_rpm: args.to_rpm,
         steps: args.steps,
         operating_rpm: operating,

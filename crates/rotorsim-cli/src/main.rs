@@ -81,7 +81,8 @@ enum Command {
     /// Demonstrations: `sommerfeld`, a weak motor captured below the critical speed.
     #[command(subcommand)]
     Demo(DemoCommand),
-    /// Damped modes of a finite-element rotor at a speed: modes.json, modes.csv, plots.
+    /// Damped modes at a speed: modes.json, modes.csv and, for a finite-element rotor, mode
+    /// shape plots (the 4-DOF rotor: its modes linearised about steady rotation).
     Modes(fe_commands::ModesArgs),
     /// Static deflection of a finite-element rotor under gravity, with bearing reactions.
     Static(fe_commands::FeCaseArgs),

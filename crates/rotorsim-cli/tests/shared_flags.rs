@@ -164,3 +164,52 @@ fn campbell_of_the_four_dof_rotor_runs_with_its_defaults_and_finds_the_closed_fo
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn modes_of_the_four_dof_rotor_are_table_1s_lateral_and_torsional_modes() {
+    let dir = temp("modes-4dof");
+    let out = bin()
+        .args([
+            "modes",
+            "--paper-case",
+            "fig9-torsion-stiff-rub",
+            "--speed-rpm",
+            "1000",
+            "-o",
+        ])
+        .arg(&dir)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("modes.json")).expect("modes.json"))
+            .expect("json");
+    let modes = json["modes"].as_array().expect("modes");
+    let find = |kind: &str, whirl: &str| {
+        modes
+            .iter()
+            .find(|m| m["kind"] == kind && m["whirl"] == whirl)
+            .expect("the mode")
+    };
+    // Table 1: omega_L = sqrt(k / (M + m_u)), zeta_l = 0.0175, for either whirl (no
+    // gyroscopic coupling in the paper's rotor); the free rotation is the rigid-body pair.
+    let w_l = (5e5f64 / 16.4701).sqrt();
+    for whirl in ["forward", "backward"] {
+        let m = find("lateral", whirl);
+        let w = m["natural_frequency_rad_s"].as_f64().expect("frequency");
+        assert!((w - w_l).abs() < 1e-6 * w_l, "{whirl}: {w} vs {w_l}");
+        let zeta = m["damping_ratio"].as_f64().expect("zeta");
+        assert!((zeta - 0.0175).abs() < 1e-9, "{zeta}");
+    }
+    // Torsion: 451.419 rad/s (README, k_T / J_red), zeta_T = 1.23e-3.
+    let t = find("torsional", "none");
+    let w_t = t["natural_frequency_rad_s"].as_f64().expect("frequency");
+    assert!((w_t - 451.419).abs() < 1e-3, "{w_t}");
+    assert_eq!(json["rigid_body_modes"].as_array().map(Vec::len), Some(2));
+    assert_eq!(modes.len(), 3);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -148,10 +148,10 @@ pub fn static_deflection(case: &Bound<'_, PyAny>) -> PyResult<FileStudyHandle> {
     })
 }
 
-/// The Campbell diagram of `case` (a 4-DOF or a finite-element one) from 0 to `to_rpm`, as
+/// The Campbell diagram of `case` (a 4-DOF or a finite-element one) from `from_rpm` to `to_rpm`, as
 /// `rotorsim campbell` computes it; a bad option raises ValueError with the CLI's message.
 #[pyfunction]
-#[pyo3(signature = (case, to_rpm, *, steps = 50, modes = None, all_modes = false, modal_basis = None, stability_over_spectrum = false))]
+#[pyo3(signature = (case, to_rpm, *, steps = 50, modes = None, all_modes = false, modal_basis = None, stability_over_spectrum = false, from_rpm = 0.0))]
 #[allow(clippy::too_many_arguments)] // a Python signature with keyword defaults
 pub fn campbell(
     py: Python<'_>,
@@ -162,8 +162,10 @@ pub fn campbell(
     all_modes: bool,
     modal_basis: Option<i64>,
     stability_over_spectrum: bool,
+    from_rpm: f64,
 ) -> PyResult<CampbellStudyHandle> {
     let request = CampbellRequest {
+        from_rpm,
         to_rpm,
         steps,
         modes,
@@ -187,6 +189,7 @@ pub fn campbell(
         study: CampbellStudy {
             case: name,
             dofs,
+            from_rpm,
             to_rpm,
             steps: opts.speeds_rad_s.len() - 1,
             campbell: res,
@@ -199,7 +202,7 @@ pub fn campbell(
 /// speeds up to `to_rpm`, as `rotorsim unbalance-response` computes it; a bad option raises
 /// ValueError with the CLI's message.
 #[pyfunction]
-#[pyo3(signature = (case, to_rpm, *, steps = 400, operating_rpm = None, nodes = None))]
+#[pyo3(signature = (case, to_rpm, *, steps = 400, operating_rpm = None, nodes = None, from_rpm = 0.0))]
 pub fn unbalance_response(
     py: Python<'_>,
     case: &Bound<'_, PyAny>,
@@ -207,8 +210,10 @@ pub fn unbalance_response(
     steps: i64,
     operating_rpm: Option<(f64, f64)>,
     nodes: Option<Vec<usize>>,
+    from_rpm: f64,
 ) -> PyResult<UnbalanceStudyHandle> {
     let request = UnbalanceRequest {
+        from_rpm,
         to_rpm,
         steps,
         operating_rpm,

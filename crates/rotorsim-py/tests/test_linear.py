@@ -65,3 +65,20 @@ def test_critical_speeds_and_static_equal_the_cli_files(cli, tmp_path):
     assert reactions == pytest.approx(s.data["static"]["weight_n"], rel=1e-9)
     with pytest.raises(ValueError, match="needs a finite-element rotor"):
         rotorsim.critical_speeds(rotorsim.Case.default())
+
+
+def test_a_speed_range_from_above_zero_finds_the_same_critical_speeds_and_peaks():
+    fe = rotorsim.FeCase.from_toml(TWO_DISK)
+    full, part = rotorsim.campbell(fe, 6000, steps=60), rotorsim.campbell(fe, 6000, steps=50, from_rpm=1000)
+    assert part.speeds_rpm[0] == pytest.approx(1000, rel=1e-12) and len(part.speeds_rpm) == 51
+    assert part.data["from_rpm"] == 1000
+    # Critical speeds are located on the exact spectrum (to 1e-10), not on the grid: those
+    # above 1000 rpm are the same on either grid.
+    above = lambda c: sorted((x["harmonic"], x["whirl"], round(x["speed_rpm"], 4)) for x in c.critical_speeds if x["speed_rpm"] > 1050)
+    assert above(part) == above(full) and above(full)
+    u_full, u_part = rotorsim.unbalance_response(fe, 4000, steps=400), rotorsim.unbalance_response(fe, 4000, steps=100, from_rpm=2000)
+    assert u_part.speeds_rpm[0] == pytest.approx(2000, rel=1e-12) and len(u_part.speeds_rpm) == 101
+    peak = lambda u: [p["speed_rpm"] for p in u.probe(4)["peaks"] if p["speed_rpm"] > 2100]
+    assert peak(u_part) == pytest.approx(peak(u_full), rel=1e-9) and peak(u_full)
+    with pytest.raises(ValueError, match=r"from_rpm = 7000: must be a finite speed >= 0 below to_rpm = 6000"):
+        rotorsim.campbell(fe, 6000, from_rpm=7000)

@@ -33,6 +33,8 @@ pub struct CampbellStudy {
     pub case: String,
     /// The rotor's DOFs.
     pub dofs: usize,
+    /// Lowest speed (rpm).
+    pub from_rpm: f64,
     /// Highest speed (rpm).
     pub to_rpm: f64,
     /// Speed intervals.
@@ -49,6 +51,7 @@ impl CampbellStudy {
         serde_json::json!({
             "case": self.case,
             "dofs": self.dofs,
+            "from_rpm": self.from_rpm,
             "to_rpm": self.to_rpm,
             "steps": self.steps,
             "campbell": self.campbell,

@@ -346,9 +346,10 @@ def campbell(
     all_modes: bool = False,
     modal_basis: Optional[int] = None,
     stability_over_spectrum: bool = False,
+    from_rpm: float = 0.0,
 ) -> CampbellResult:
-    """The Campbell diagram of ``case`` (a :class:`Case` or :class:`FeCase`) from 0 to
-    ``to_rpm`` in ``steps`` intervals, as ``rotorsim campbell`` computes it (the same options,
+    """The Campbell diagram of ``case`` (a :class:`Case` or :class:`FeCase`) from ``from_rpm``
+    to ``to_rpm`` in ``steps`` intervals, as ``rotorsim campbell`` computes it (the same options,
     checks and messages: a bad value raises ValueError). ``modes`` tracked (default 8, or every
     mode of a smaller rotor). Returns a :class:`CampbellResult`; its ``write(dir)`` writes the
     CLI's files.
@@ -362,6 +363,7 @@ def campbell(
             all_modes=all_modes,
             modal_basis=modal_basis,
             stability_over_spectrum=stability_over_spectrum,
+            from_rpm=float(from_rpm),
         )
     )
 
@@ -373,9 +375,10 @@ def unbalance_response(
     steps: int = 400,
     operating_rpm: Optional[Sequence[float]] = None,
     nodes: Optional[Sequence[int]] = None,
+    from_rpm: float = 0.0,
 ) -> UnbalanceResult:
-    """The steady unbalance response of ``case`` (a :class:`Case` or :class:`FeCase`) at
-    ``steps`` speeds up to ``to_rpm``, as ``rotorsim unbalance-response`` computes it:
+    """The steady unbalance response of ``case`` (a :class:`Case` or :class:`FeCase`) over
+    ``steps`` speed intervals from ``from_rpm`` to ``to_rpm`` (the speed 0 left out), as ``rotorsim unbalance-response`` computes it:
     amplitudes and phases at ``nodes`` (default the disks' nodes; the 4-DOF rotor's station 0),
     peaks with amplification factors and, with ``operating_rpm = (A, B)``, separation margins.
     Returns an :class:`UnbalanceResult`; its ``write(dir)`` writes the CLI's files.
@@ -388,6 +391,7 @@ def unbalance_response(
             steps=int(steps),
             operating_rpm=operating,
             nodes=None if nodes is None else [int(n) for n in nodes],
+            from_rpm=float(from_rpm),
         )
     )
 

@@ -204,8 +204,9 @@ def campbell(
     all_modes: bool = False,
     modal_basis: Optional[int] = None,
     stability_over_spectrum: bool = False,
+    from_rpm: float = 0.0,
 ) -> CampbellStudyHandle:
-    """The Campbell diagram of `case` (a 4-DOF or a finite-element one) from 0 to `to_rpm`, as
+    """The Campbell diagram of `case` (a 4-DOF or a finite-element one) from `from_rpm` to `to_rpm`, as
     `rotorsim campbell` computes it; a bad option raises ValueError with the CLI's message."""
 
 def unbalance_response(
@@ -215,6 +216,7 @@ def unbalance_response(
     steps: int = 400,
     operating_rpm: Optional[Tuple[float, float]] = None,
     nodes: Optional[Sequence[int]] = None,
+    from_rpm: float = 0.0,
 ) -> UnbalanceStudyHandle:
     """The steady unbalance response of `case` (a 4-DOF or a finite-element one) at `steps`
     speeds up to `to_rpm`, as `rotorsim unbalance-response` computes it; a bad option raises

@@ -104,6 +104,19 @@ fn top_speed(to_rpm: f64) -> Result<f64, OptionError> {
     }
 }
 
+/// The lowest speed (rad/s): finite, >= 0 and below the highest.
+fn bottom_speed(from_rpm: f64, to_rpm: f64) -> Result<f64, OptionError> {
+    if from_rpm.is_finite() && from_rpm >= 0.0 && from_rpm < to_rpm {
+        Ok(rpm_to_rad_s(from_rpm))
+    } else {
+        Err(OptionError::new(
+            "from_rpm",
+            from_rpm,
+            format!("must be a finite speed >= 0 below to_rpm = {to_rpm} (rpm)"),
+        ))
+    }
+}
+
 fn count(option: &str, value: i64, lo: usize, hi: usize) -> Result<usize, OptionError> {
     match usize::try_from(value) {
         Ok(v) if (lo..=hi).contains(&v) => Ok(v),
@@ -118,9 +131,11 @@ fn count(option: &str, value: i64, lo: usize, hi: usize) -> Result<usize, Option
 /// What a Campbell diagram is asked for.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CampbellRequest {
+    /// Lowest speed (rpm), default 0.
+    pub from_rpm: f64,
     /// Highest speed (rpm).
     pub to_rpm: f64,
-    /// Speed intervals from 0 (1 to 100 000).
+    /// Speed intervals from `from_rpm` to `to_rpm` (1 to 100 000; N + 1 speeds).
     pub steps: i64,
     /// Modes to track (default 8, or every mode of a smaller rotor).
     pub modes: Option<i64>,
@@ -136,6 +151,7 @@ impl CampbellRequest {
     /// The request for `to_rpm` with the CLI's defaults.
     pub fn up_to(to_rpm: f64) -> Self {
         Self {
+            from_rpm: 0.0,
             to_rpm,
             steps: 50,
             modes: None,
@@ -148,8 +164,12 @@ impl CampbellRequest {
     /// The options for a rotor of `dofs` DOFs, or the first value out of range.
     pub fn options(&self, dofs: usize) -> Result<CampbellOptions, OptionError> {
         let top = top_speed(self.to_rpm)?;
+        let bottom = bottom_speed(self.from_rpm, self.to_rpm)?;
         let steps = count("steps", self.steps, 1, 100_000)?;
         let mut opts = CampbellOptions::up_to(top, steps);
+        opts.speeds_rad_s = (0..=steps)
+            .map(|i| bottom + (top - bottom) * i as f64 / steps as f64)
+            .collect();
         opts.modes = count("modes", self.modes.unwrap_or(8.min(dofs as i64)), 1, dofs)?;
         match self.modal_basis {
             Some(n) => {
@@ -178,9 +198,12 @@ impl CampbellRequest {
 /// What an unbalance response is asked for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct UnbalanceRequest {
+    /// Lowest speed (rpm), default 0.
+    pub from_rpm: f64,
     /// Highest speed (rpm).
     pub to_rpm: f64,
-    /// Speed intervals from 0 (2 to 1 000 000): speeds to_rpm / steps .. to_rpm.
+    /// Speed intervals from `from_rpm` to `to_rpm` (2 to 1 000 000): N + 1 speeds, both ends,
+    /// the speed 0 left out (the unbalance force vanishes there).
     pub steps: i64,
     /// The operating speed range (rpm), for the separation margins: 0 < A <= B.
     pub operating_rpm: Option<(f64, f64)>,
@@ -193,6 +216,7 @@ impl UnbalanceRequest {
     /// without unbalance).
     pub fn options(&self, rotor: &AnyLinearRotor) -> Result<UnbalanceOptions, OptionError> {
         let top = top_speed(self.to_rpm)?;
+        let bottom = bottom_speed(self.from_rpm, self.to_rpm)?;
         let steps = count("steps", self.steps, 2, 1_000_000)?;
         if let Some((a, b)) = self.operating_rpm {
             if !(a.is_finite() && b.is_finite() && 0.0 < a && a <= b) {
@@ -229,7 +253,10 @@ impl UnbalanceRequest {
             ));
         }
         Ok(UnbalanceOptions {
-            speeds_rad_s: (1..=steps).map(|i| top * i as f64 / steps as f64).collect(),
+            speeds_rad_s: (0..=steps)
+                .map(|i| bottom + (top - bottom) * i as f64 / steps as f64)
+                .filter(|&w| w > 0.0)
+                .collect(),
             probes,
             operating_rad_s: self
                 .operating_rpm
@@ -237,4 +264,36 @@ impl UnbalanceRequest {
             stability_speeds: super::STABILITY_SPEEDS,
         })
     }
+}
+
+/// The damped modes of `rotor` at `omega_rad_s`: every eigenvalue of
+/// M q'' + (C + Omega G) q' + K q = 0 with Im lambda >= 0, sorted by natural frequency, each
+/// degenerate pair split into its forward and backward whirl (the 4-DOF rotor's `modes`; a
+/// finite-element rotor's `fe::modes` adds the node shapes and the rigid-body split).
+pub fn modes_at(
+    rotor: &dyn LinearRotor,
+    omega_rad_s: f64,
+) -> Result<Vec<super::LinearMode>, super::SpeedError> {
+    let mass = rotor.mass();
+    let mut d = rotor.damping(omega_rad_s);
+    let g = rotor.gyroscopic();
+    for i in 0..d.nrows() {
+        for j in 0..d.ncols() {
+            d[(i, j)] += omega_rad_s * g[(i, j)];
+        }
+    }
+    let mut pairs = crate::fe::modes::eigenpairs(&mass, &d, &rotor.stiffness(omega_rad_s))
+        .map_err(|_| super::SpeedError {
+            speed_rad_s: omega_rad_s,
+        })?;
+    pairs.sort_by(|a, b| {
+        a.0.norm()
+            .total_cmp(&b.0.norm())
+            .then(a.0.im.total_cmp(&b.0.im))
+    });
+    super::system::split_degenerate(rotor, &mut pairs);
+    Ok(pairs
+        .into_iter()
+        .map(|(lambda, q)| super::system::describe_with_mass(rotor, &mass, lambda, q))
+        .collect())
 }
