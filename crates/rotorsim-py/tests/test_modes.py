@@ -82,3 +82,15 @@ def test_a_finite_element_bifurcation_equals_the_cli_at_the_named_probe(cli, tmp
     assert xs == [float(r[1]) for r in rows]
     with pytest.raises(rotorsim.CaseError, match="--continue"):
         rotorsim.bifurcation(rotorsim.FeCase.from_toml(TWO_DISK), "speed", [2000, 3000], continuation=True)
+
+
+def test_variations_of_a_finite_element_case_are_its_runs():
+    base = rotorsim.FeCase.from_toml(RUB).with_(**{"solver.end_time_s": 4.0})
+    table = rotorsim.sweep(base, {"stator[0].clearance_m": [1.6e-5, 1.8e-5]}, as_pandas=False)
+    for i, c in enumerate([1.6e-5, 1.8e-5]):
+        one = rotorsim.run(base.with_(**{"stator[0].clearance_m": c})).summary
+        assert table["r_max_m"][i] == one["r_max_m"]
+        assert table["max_penetration_m"][i] == pytest.approx(max(0.0, one["r_max_m"] - c), abs=1e-15)
+    # A value the start-up's rules refuse is refused before any point runs.
+    with pytest.raises(rotorsim.CaseError, match="clearance_m"):
+        rotorsim.sweep(base, {"stator[0].clearance_m": [1.6e-5, -1.0]})

@@ -178,7 +178,7 @@ def _flatten(d: Mapping[str, Any], prefix: str = "") -> Dict[str, Any]:
 
 
 def sweep(
-    base: Union[Case, Sweep],
+    base: Union[Case, FeCase, Sweep],
     variations: Union[Mapping[str, Sequence[Any]], Sequence[Mapping[str, Any]], Executor, None] = None,
     *,
     executor: Optional[Executor] = None,
@@ -197,7 +197,8 @@ def sweep(
     back as plain values. Without one the points run here on ``workers`` threads (all cores when
     None). ``max_wall_s`` is the file's ``[sweep] max_wall_s``.
 
-    **Variations of a case** (``base`` a :class:`Case`): ``variations`` maps dotted case keys to
+    **Variations of a case** (``base`` a :class:`Case` or an :class:`FeCase`, whose array
+    entries take their index: ``"stator[0].clearance_m"``): ``variations`` maps dotted case keys to
     equally long lists of values, taken together
     (``{"stator.clearance_m": [1.5e-5, 1.7e-5], "stator.friction_coefficient": [0.1, 0.2]}``
     is two runs), or is a list of dicts of changes, one per run. Each variation is validated
@@ -224,7 +225,7 @@ def sweep(
         raise TypeError("sweep: an executor runs the points of a sweep file (a rotorsim.Sweep), not variations of a Case")
     if variations is None:
         raise TypeError("sweep: variations of the case are missing")
-    base = _as_case(base)
+    base = _as_runnable(base)
     changes = _variations(variations)
     cases = [base.with_(**c) for c in changes]
     raws = _native.run_many(cases, keep_series=False, workers=workers, max_wall_s=max_wall_s)
