@@ -17,6 +17,26 @@ where
     T: Send,
     F: FnOnce(&AtomicBool) -> T + Send,
 {
+    match interruptible_keeping(py, flag, work) {
+        (Some(e), _) => Err(interrupted_with(py, e, None)),
+        (None, Some(v)) => Ok(v),
+        (None, None) => Err(pyo3::exceptions::PyRuntimeError::new_err(
+            "the worker thread stopped without a result",
+        )),
+    }
+}
+
+/// As [`interruptible`], but keeping the work's (partial) result beside what a signal handler
+/// raised: (the exception, if one was raised; the result, if the worker returned one).
+pub fn interruptible_keeping<T, F>(
+    py: Python<'_>,
+    flag: &AtomicBool,
+    work: F,
+) -> (Option<PyErr>, Option<T>)
+where
+    T: Send,
+    F: FnOnce(&AtomicBool) -> T + Send,
+{
     let mut raised: Option<PyErr> = None;
     let out = py.allow_threads(|| {
         std::thread::scope(|s| {
@@ -42,11 +62,19 @@ where
             }
         })
     });
-    match (raised, out) {
-        (Some(e), _) => Err(e),
-        (None, Some(v)) => Ok(v),
-        (None, None) => Err(pyo3::exceptions::PyRuntimeError::new_err(
-            "the worker thread stopped without a result",
-        )),
+    (raised, out)
+}
+
+/// The exception to raise for a call interrupted by `e` whose partial result is `partial`: a
+/// `KeyboardInterrupt` becomes `rotorsim.Interrupted` carrying it as `.raw` (the Python side
+/// builds `.result` from it); any other exception is raised as it is.
+pub fn interrupted_with(py: Python<'_>, e: PyErr, partial: Option<PyObject>) -> PyErr {
+    if !e.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py) {
+        return e;
     }
+    let err =
+        crate::Interrupted::new_err("interrupted (Ctrl-C): err.result holds the partial result");
+    let value = err.value(py);
+    let _ = value.setattr("raw", partial.unwrap_or_else(|| py.None()));
+    err
 }

@@ -33,6 +33,15 @@ pyo3::create_exception!(
      last good state."
 );
 
+pyo3::create_exception!(
+    rotorsim,
+    Interrupted,
+    pyo3::exceptions::PyKeyboardInterrupt,
+    "Ctrl-C during a run (a KeyboardInterrupt): the run stopped at its next step, and \
+     `err.result` holds what it computed up to there (a Result, or a list of them for \
+     run_many; None where a call has no partial result)."
+);
+
 /// `all()` on a pool of `workers` threads, or on rayon's global pool (all cores) when None;
 /// the message of a pool that cannot be built.
 pub(crate) fn on_workers<T: Send>(
@@ -55,6 +64,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("CaseError", py.get_type::<CaseError>())?;
     m.add("SolverError", py.get_type::<SolverError>())?;
+    m.add("Interrupted", py.get_type::<Interrupted>())?;
     m.add("VERSION", rotorsim::VERSION)?;
     m.add_class::<case::Case>()?;
     m.add_class::<fe::FeCase>()?;

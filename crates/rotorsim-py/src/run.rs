@@ -3,7 +3,7 @@
 //! the file's keys, in its order, and its numbers to the last digit).
 
 use crate::case::{case_error, Case};
-use crate::interrupt::interruptible;
+use crate::interrupt::{interrupted_with, interruptible_keeping};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -153,8 +153,19 @@ pub fn run(py: Python<'_>, case: &Bound<'_, PyAny>, max_wall_s: Option<f64>) -> 
     check_wall(max_wall_s)?;
     let flag = AtomicBool::new(false);
     let inner = any_case(case)?;
-    let r = interruptible(py, &flag, |flag| record(&inner, true, max_wall_s, flag))??;
-    to_python(py, r)
+    match interruptible_keeping(py, &flag, |flag| record(&inner, true, max_wall_s, flag)) {
+        (None, Some(r)) => to_python(py, r?),
+        (Some(e), partial) => {
+            let raw = match partial {
+                Some(Ok(r)) => Some(to_python(py, r)?.into_pyobject(py)?.into_any().unbind()),
+                _ => None,
+            };
+            Err(interrupted_with(py, e, raw))
+        }
+        (None, None) => Err(pyo3::exceptions::PyRuntimeError::new_err(
+            "the worker thread stopped without a result",
+        )),
+    }
 }
 
 /// Runs `cases` on `workers` threads (all cores when None), results in the order given;
@@ -179,7 +190,7 @@ pub fn run_many(
         .map(any_case)
         .collect::<PyResult<Vec<AnyCase>>>()?;
     let flag = AtomicBool::new(false);
-    let done = interruptible(py, &flag, |flag| {
+    let (raised, done) = interruptible_keeping(py, &flag, |flag| {
         let all = || -> PyResult<Vec<Recorded>> {
             inner
                 .par_iter()
@@ -187,9 +198,28 @@ pub fn run_many(
                 .collect()
         };
         crate::on_workers(workers, all)
-    })?;
-    let done = done.map_err(pyo3::exceptions::PyRuntimeError::new_err)??;
-    done.into_iter().map(|r| to_python(py, r)).collect()
+    });
+    let done = match done {
+        Some(d) => d.map_err(pyo3::exceptions::PyRuntimeError::new_err)?,
+        None => Err(pyo3::exceptions::PyRuntimeError::new_err(
+            "the worker thread stopped without a result",
+        )),
+    };
+    if let Some(e) = raised {
+        let raw = match done {
+            Ok(runs) => Some(
+                runs.into_iter()
+                    .map(|r| to_python(py, r))
+                    .collect::<PyResult<Vec<PyRun>>>()?
+                    .into_pyobject(py)?
+                    .into_any()
+                    .unbind(),
+            ),
+            Err(_) => None,
+        };
+        return Err(interrupted_with(py, e, raw));
+    }
+    done?.into_iter().map(|r| to_python(py, r)).collect()
 }
 
 fn check_wall(max_wall_s: Option<f64>) -> PyResult<()> {

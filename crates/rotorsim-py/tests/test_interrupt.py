@@ -35,7 +35,7 @@ def test_ctrl_c_interrupts_a_long_run(call):
     timer = send_sigint_after(0.5)
     started = time.monotonic()
     try:
-        with pytest.raises(KeyboardInterrupt):
+        with pytest.raises(KeyboardInterrupt) as caught:
             if call == "run":
                 rotorsim.run(case)
             else:
@@ -43,6 +43,12 @@ def test_ctrl_c_interrupts_a_long_run(call):
     finally:
         timer.cancel()
     assert time.monotonic() - started < 5.0, "stopped within a step or so of the signal"
+    # rotorsim.Interrupted is the KeyboardInterrupt, carrying the partial run.
+    assert isinstance(caught.value, rotorsim.Interrupted)
+    if call == "run":
+        r = caught.value.result
+        assert r.outcome == "interrupted" and 0 < r.t[-1] < 86400.0 and len(r) == len(r.t)
+        assert r.summary["stop_time_s"] >= r.t[-1]
     # The process, the module and its threads are fine afterwards.
     assert rotorsim.run(rotorsim.Case.paper("fig8-torsion-stiff").with_(**{"solver.end_time_s": 1.0})).outcome == "completed"
 

@@ -30,7 +30,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _native
-from ._native import Case, CaseError, FeCase, SolverError, Sweep
+from ._native import Case, CaseError, FeCase, Interrupted, SolverError, Sweep
 from ._results import BifurcationResult, CampbellResult, ModesResult, Result, SteadyResult, StudyResult, UnbalanceResult
 from ._sweep import run_point, run_sweep, sweep_file
 
@@ -39,6 +39,7 @@ __version__: str = _native.VERSION
 __all__ = [
     "Case",
     "FeCase",
+    "Interrupted",
     "Sweep",
     "CaseError",
     "SolverError",
@@ -121,7 +122,13 @@ def run(case: Union[Case, FeCase, None] = None, *, max_wall_s: Optional[float] =
     rules (runaway, dry whip) are outcomes, not errors. Ctrl-C raises KeyboardInterrupt.
     """
     case = _as_runnable(case)
-    result = _result(case, _native.run(case, max_wall_s=max_wall_s))
+    try:
+        raw = _native.run(case, max_wall_s=max_wall_s)
+    except Interrupted as err:
+        partial = getattr(err, "raw", None)
+        err.result = None if partial is None else _result(case, partial)  # type: ignore[attr-defined]
+        raise
+    result = _result(case, raw)
     return _check(result) if check else result
 
 
@@ -138,7 +145,12 @@ def run_many(
     With ``check`` the first result whose outcome is a fault raises :class:`SolverError`.
     """
     cases = [_as_runnable(c) for c in cases]
-    raws = _native.run_many(cases, keep_series=True, workers=workers, max_wall_s=max_wall_s)
+    try:
+        raws = _native.run_many(cases, keep_series=True, workers=workers, max_wall_s=max_wall_s)
+    except Interrupted as err:
+        partial = getattr(err, "raw", None)
+        err.result = None if partial is None else [_result(c, r) for c, r in zip(cases, partial)]  # type: ignore[attr-defined]
+        raise
     results = [_result(c, r) for c, r in zip(cases, raws)]
     if check:
         for r in results:
@@ -228,7 +240,11 @@ def sweep(
     base = _as_runnable(base)
     changes = _variations(variations)
     cases = [base.with_(**c) for c in changes]
-    raws = _native.run_many(cases, keep_series=False, workers=workers, max_wall_s=max_wall_s)
+    try:
+        raws = _native.run_many(cases, keep_series=False, workers=workers, max_wall_s=max_wall_s)
+    except Interrupted as err:
+        err.result = None  # type: ignore[attr-defined]
+        raise
     rows = []
     for c, raw in zip(changes, raws):
         row = dict(c)

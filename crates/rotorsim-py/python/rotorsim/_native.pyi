@@ -22,6 +22,14 @@ class SolverError(RuntimeError):
 
     result: Any
 
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C during a run (a KeyboardInterrupt): the run stopped at its next step, and
+    `err.result` holds what it computed up to there (a Result, or a list of them for run_many;
+    None where a call has no partial result)."""
+
+    result: Any
+    raw: Any
+
 class Case:
     """A validated rotorsim case (the TOML schema of `rotorsim case --print-default`)."""
 
