@@ -14,7 +14,8 @@ pub(crate) struct CaseArgs {
     /// A built-in case by name (see `rotorsim cases`).
     #[arg(long, conflicts_with = "case")]
     pub(crate) paper_case: Option<String>,
-    /// Override a field: dotted key into the case schema, TOML value (repeatable).
+    /// Override a field: dotted key into the case schema (a finite-element case's array
+    /// entries by index: `disk[1].mass_kg=20`), TOML value (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub(crate) sets: Vec<String>,
     /// Output directory (default: out/<case name> for `run`, out/<case name>-<analysis>

@@ -5,22 +5,8 @@ use rotorsim::case::{self, CaseError, FeCase};
 use rotorsim::fe::{self, FeRotor, ModalResults, Mode};
 use rotorsim::units::rpm_to_rad_s;
 use rotorsim_report::{render_line_chart, LineChart, Series};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::ExitCode;
-
-/// A finite-element case, with overrides.
-#[derive(clap::Args)]
-pub(crate) struct FeCaseArgs {
-    /// Case file (TOML) with `model = "finite-element"`.
-    pub(crate) case: PathBuf,
-    /// Override a field: dotted key, array entries by index (`disk[1].mass_kg=20`), TOML value
-    /// (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub(crate) sets: Vec<String>,
-    /// Output directory (default: out/<case name>-<analysis>).
-    #[arg(short = 'o', long)]
-    pub(crate) out: Option<PathBuf>,
-}
 
 #[derive(clap::Args)]
 pub(crate) struct ModesArgs {
@@ -41,10 +27,6 @@ pub(crate) fn load_fe(path: &Path, sets: &[String]) -> Result<FeCase, CaseError>
     let file = case::parse_finite_element_case_text(&text, &source)?;
     let file = case::apply_fe_overrides(&file, sets, &source)?;
     FeCase::from_file(&file, &source)
-}
-
-fn out_dir(args: &FeCaseArgs, name: &str, analysis: &str) -> anyhow::Result<PathBuf> {
-    analysis_dir(args.out.as_deref(), name, analysis)
 }
 
 pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
@@ -301,17 +283,24 @@ fn plot_mode(dir: &Path, k: usize, m: &Mode) -> anyhow::Result<()> {
     Ok(())
 }
 
-pub(crate) fn static_deflection(args: FeCaseArgs) -> anyhow::Result<ExitCode> {
-    let case = match load_fe(&args.case, &args.sets) {
+pub(crate) fn static_deflection(args: crate::args::CaseArgs) -> anyhow::Result<ExitCode> {
+    let (file, source) = match crate::load_any_file(&args) {
         Ok(c) => c,
         Err(e) => return Ok(bad_input(e)),
+    };
+    let case = match &file {
+        case::AnyCaseFile::FiniteElement(f) => match FeCase::from_file(f, &source) {
+            Ok(c) => c,
+            Err(e) => return Ok(bad_input(e)),
+        },
+        case::AnyCaseFile::FourDof(_) => return four_dof_static(&args, &file, &source),
     };
     let rotor = FeRotor::new(case.rotor.clone());
     let res = match fe::static_deflection(&rotor) {
         Ok(r) => r,
         Err(e) => return Ok(bad_input(format!("{}: {e}", case.source))),
     };
-    let dir = out_dir(&args, &case.name, "static")?;
+    let dir = analysis_dir(args.out.as_deref(), &case.name, "static")?;
     rotorsim_report::linear_files::StaticStudy {
         case: case.name.clone(),
         result: res.clone(),
@@ -336,6 +325,39 @@ pub(crate) fn static_deflection(args: FeCaseArgs) -> anyhow::Result<ExitCode> {
             r.fy_n
         );
     }
+    outln!("results   {}", dir.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `static` of the paper's 4-DOF rotor: the sag (M + m_u) g / k of its linearised model, carried
+/// by the shaft stiffness (it has no bearings).
+fn four_dof_static(
+    args: &crate::args::CaseArgs,
+    file: &case::AnyCaseFile,
+    source: &str,
+) -> anyhow::Result<ExitCode> {
+    let (rotor, name) = match rotorsim::linear::AnyLinearRotor::of_file(file, source) {
+        Ok(r) => r,
+        Err(e) => return Ok(bad_input(e)),
+    };
+    let res = match rotorsim::linear::static_sag(rotor.rotor()) {
+        Ok(r) => r,
+        Err(e) => return Ok(bad_input(format!("{source}: {e}"))),
+    };
+    let dir = analysis_dir(args.out.as_deref(), &name, "static")?;
+    rotorsim_report::linear_files::StaticStudy {
+        case: name.clone(),
+        result: res.clone(),
+    }
+    .write(&dir)?;
+    outln!(
+        "case      {name} (weight {:.3} N, the 4-DOF rotor linearised)",
+        res.weight_n
+    );
+    outln!(
+        "sag       {:.4e} m at the disk, carried by the shaft stiffness (no bearings)",
+        -res.y_m.first().copied().unwrap_or(0.0)
+    );
     outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }

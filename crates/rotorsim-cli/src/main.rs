@@ -84,8 +84,9 @@ enum Command {
     /// Damped modes at a speed: modes.json, modes.csv and, for a finite-element rotor, mode
     /// shape plots (the 4-DOF rotor: its modes linearised about steady rotation).
     Modes(fe_commands::ModesArgs),
-    /// Static deflection of a finite-element rotor under gravity, with bearing reactions.
-    Static(fe_commands::FeCaseArgs),
+    /// Static deflection under gravity: a finite-element rotor's with its bearing reactions,
+    /// the 4-DOF rotor's sag (M + m_u) g / k.
+    Static(args::CaseArgs),
     /// Run a sweep file: every point on all cores (or one shard of a job array), one row
     /// per run in DIR/sweep.csv and DIR/sweep.parquet; re-running resumes.
     Sweep(sweep_commands::SweepArgs),

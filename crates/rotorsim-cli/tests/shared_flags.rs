@@ -213,3 +213,32 @@ fn modes_of_the_four_dof_rotor_are_table_1s_lateral_and_torsional_modes() {
     assert_eq!(modes.len(), 3);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn static_sag_of_the_four_dof_rotor_is_its_weight_over_the_shaft_stiffness() {
+    let dir = temp("static-4dof");
+    let out = bin()
+        .args(["static", "--paper-case", "fig9-torsion-stiff-rub", "-o"])
+        .arg(&dir)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("static.json")).expect("static.json"),
+    )
+    .expect("json");
+    // Table 1: (M + m_u) g / k with g = 9.80665 m/s^2, k = 5e5 N/m, downwards.
+    let expected = -16.4701 * 9.80665 / 5e5;
+    let y = json["static"]["y_m"][0].as_f64().expect("y");
+    assert!(
+        (y - expected).abs() < 1e-9 * expected.abs(),
+        "{y} vs {expected}"
+    );
+    let x = json["static"]["x_m"][0].as_f64().expect("x");
+    assert!(x.abs() < 1e-15, "{x}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

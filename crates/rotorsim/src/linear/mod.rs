@@ -32,7 +32,9 @@ pub use paper::PaperLinear;
 pub use roots::brent;
 pub use spectrum::{Spectrum, AUTO_DENSE_DOFS};
 pub use stability::{stability_scan, StabilityBasis, StabilityScan};
-pub use study::{modes_at, AnyLinearRotor, CampbellRequest, OptionError, UnbalanceRequest};
+pub use study::{
+    modes_at, static_sag, AnyLinearRotor, CampbellRequest, OptionError, UnbalanceRequest,
+};
 pub use system::{describe_mode, mac, LinearMode, LinearRotor, SpeedError};
 pub use unbalance::{
     response_and_rate_at, response_at, unbalance_response, Peak, ProbeResponse, UnbalanceOptions,

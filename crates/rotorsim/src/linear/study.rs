@@ -297,3 +297,52 @@ pub fn modes_at(
         .map(|(lambda, q)| super::system::describe_with_mass(rotor, &mass, lambda, q))
         .collect())
 }
+
+/// The static deflection of the lateral DOFs of any linear rotor under gravity,
+/// K q = -g M e_y (e_y: one at each station's y), with the stiffness at rest: the 4-DOF
+/// rotor's sag (M + m_u) g / k. No bearing reactions (the 4-DOF rotor's support is its shaft
+/// stiffness); a finite-element rotor's `fe::static_deflection` adds them.
+pub fn static_sag(
+    rotor: &dyn LinearRotor,
+) -> Result<crate::fe::StaticResults, crate::fe::StaticError> {
+    use faer::linalg::solvers::Solve;
+    use faer::Mat;
+    let g = crate::fe::static_deflection::GRAVITY_M_S2;
+    let lat: Vec<usize> = (0..rotor.dofs())
+        .filter(|&i| !rotor.is_torsional(i))
+        .collect();
+    let stations = rotor.stations();
+    let is_y = |i: usize| stations.iter().any(|&(_, y)| y == i);
+    let (m, k) = (rotor.mass(), rotor.stiffness(0.0));
+    let n = lat.len();
+    let mut kr = Mat::<f64>::zeros(n, n);
+    let mut f = Mat::<f64>::zeros(n, 1);
+    let mut weight = 0.0;
+    for (a, &i) in lat.iter().enumerate() {
+        for (b, &j) in lat.iter().enumerate() {
+            kr[(a, b)] = k[(i, j)];
+            if is_y(j) {
+                f[(a, 0)] -= g * m[(i, j)];
+                if is_y(i) {
+                    weight += g * m[(i, j)];
+                }
+            }
+        }
+    }
+    let q = kr.partial_piv_lu().solve(&f);
+    let residual = (0..n)
+        .map(|a| ((0..n).map(|b| kr[(a, b)] * q[(b, 0)]).sum::<f64>() - f[(a, 0)]).abs())
+        .fold(0.0, f64::max);
+    let scale = (0..n).map(|a| f[(a, 0)].abs()).fold(0.0, f64::max);
+    if !q.col(0).iter().all(|v| v.is_finite()) || residual > 1e-6 * scale.max(f64::MIN_POSITIVE) {
+        return Err(crate::fe::StaticError);
+    }
+    let at = |i: usize| lat.iter().position(|&l| l == i).map_or(0.0, |a| q[(a, 0)]);
+    Ok(crate::fe::StaticResults {
+        position_m: rotor.station_positions_m(),
+        x_m: stations.iter().map(|&(x, _)| at(x)).collect(),
+        y_m: stations.iter().map(|&(_, y)| at(y)).collect(),
+        reactions: Vec::new(),
+        weight_n: weight,
+    })
+}
