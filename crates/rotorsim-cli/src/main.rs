@@ -281,3 +281,6 @@ enum DemoCommand {
     /// stronger one that passes, on the paper's rotor with a large unbalance.
     Sommerfeld(demo_command::DemoArgs),
 }
+
+#[cfg(test)]
+mod documented_commands;
