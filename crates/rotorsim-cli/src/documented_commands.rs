@@ -84,3 +84,46 @@ fn a_wrong_flag_in_a_documented_command_is_caught() {
         super::Cli::try_parse_from(std::iter::once("rotorsim".to_string()).chain(args)).is_err()
     );
 }
+
+/// The targets of a document's Markdown links `[text](target)` that are files of the
+/// repository (not web addresses or anchors), without their `#anchor`.
+fn local_links(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = text;
+    while let Some(at) = rest.find("](") {
+        rest = &rest[at + 2..];
+        let Some(end) = rest.find(')') else { break };
+        let target = rest[..end].split('#').next().unwrap_or("").trim();
+        if !(target.is_empty() || target.contains("://") || target.starts_with("mailto:")) {
+            out.push(target.to_string());
+        }
+        rest = &rest[end..];
+    }
+    out
+}
+
+#[test]
+fn every_link_of_the_readme_and_docs_resolves() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let mut checked = 0;
+    for doc in documents(&root)
+        .into_iter()
+        .chain([root.join("ARCHITECTURE.md")])
+    {
+        let text = std::fs::read_to_string(&doc).expect("a document");
+        let dir = doc.parent().expect("a folder");
+        for target in local_links(&text) {
+            assert!(
+                dir.join(&target).exists(),
+                "{}: the link to {target} leads nowhere",
+                doc.display()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 20, "only {checked} links found");
+    assert_eq!(
+        local_links("see [a](docs/x.md#y) and [b](https://z)"),
+        ["docs/x.md"]
+    );
+}

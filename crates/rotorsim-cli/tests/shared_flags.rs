@@ -205,7 +205,7 @@ fn modes_of_the_four_dof_rotor_are_table_1s_lateral_and_torsional_modes() {
         let zeta = m["damping_ratio"].as_f64().expect("zeta");
         assert!((zeta - 0.0175).abs() < 1e-9, "{zeta}");
     }
-    // Torsion: 451.419 rad/s (README, k_T / J_red), zeta_T = 1.23e-3.
+    // Torsion: 451.419 rad/s (docs/case-files.md, k_T / J_red), zeta_T = 1.23e-3.
     let t = find("torsional", "none");
     let w_t = t["natural_frequency_rad_s"].as_f64().expect("frequency");
     assert!((w_t - 451.419).abs() < 1e-3, "{w_t}");

@@ -119,7 +119,7 @@ fn fe_rotor_and_pressed_ring_oscillate_at_the_two_mass_frequencies() {
     let m_r = 1.0 / first.iter().map(|&j| p[j] * p[j]).sum::<f64>();
     let k_r = w1 * w1 * m_r;
     // The FE rotor is the paper's: k = 5e5 N/m, M + m_u = 16.4701 kg plus part of the light
-    // shaft's 0.035 kg (README: omega_L 174.144 against 174.236 rad/s).
+    // shaft's 0.035 kg (docs/case-files.md: omega_L 174.144 against 174.236 rad/s).
     println!("m_r {m_r} kg, k_r {k_r} N/m, w1 {w1} rad/s");
     assert!((k_r - 5e5).abs() < 1e-3 * 5e5, "k_r {k_r} N/m");
     assert!(m_r > 16.4701 && m_r < 16.4701 + 0.035, "m_r {m_r} kg");
