@@ -78,17 +78,9 @@ pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
         args.speed_rpm,
         rotor.dofs()
     );
-    outln!("  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind");
+    outln!("{TABLE_HEADER}");
     for (k, m) in res.modes.iter().take(20).enumerate() {
-        outln!(
-            "{k:3} {:14.4} {:15.4} {:14.3e} {:9.4}  {:9} {}",
-            m.natural_frequency_rad_s,
-            m.damped_frequency_rad_s,
-            m.damping_ratio,
-            m.log_decrement.unwrap_or(f64::NAN),
-            format!("{:?}", m.whirl).to_lowercase(),
-            format!("{:?}", m.kind).to_lowercase(),
-        );
+        outln!("{}", ModeRow::of_fe(m).table_line(k));
     }
     if res.modes.len() > 20 {
         outln!("    ... {} modes in all", res.modes.len());
@@ -146,37 +138,16 @@ fn four_dof_modes(
         &dir.join("modes.json"),
         &serde_json::to_string_pretty(&json)?,
     )?;
-    let mut csv = String::from(
-        "mode,natural_frequency_rad_s,damped_frequency_rad_s,damping_ratio,log_decrement,whirl,kind\n",
-    );
-    for (k, m) in modes.iter().enumerate() {
-        csv.push_str(&format!(
-            "{k},{},{},{},{},{},{}\n",
-            m.natural_frequency_rad_s,
-            m.damped_frequency_rad_s,
-            m.damping_ratio,
-            m.log_decrement.map(|v| v.to_string()).unwrap_or_default(),
-            format!("{:?}", m.whirl).to_lowercase(),
-            format!("{:?}", m.kind).to_lowercase(),
-        ));
-    }
-    write_atomic(&dir.join("modes.csv"), &csv)?;
+    let rows: Vec<ModeRow> = modes.iter().map(ModeRow::of_linear).collect();
+    write_atomic(&dir.join("modes.csv"), &ModeRow::csv(&rows))?;
     outln!(
         "case      {name} at {} rpm ({} DOFs, the 4-DOF rotor linearised about steady rotation)",
         args.speed_rpm,
         rotor.rotor().dofs()
     );
-    outln!("  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind");
-    for (k, m) in modes.iter().enumerate() {
-        outln!(
-            "{k:3} {:14.4} {:15.4} {:14.3e} {:9.4}  {:9} {}",
-            m.natural_frequency_rad_s,
-            m.damped_frequency_rad_s,
-            m.damping_ratio,
-            m.log_decrement.unwrap_or(f64::NAN),
-            format!("{:?}", m.whirl).to_lowercase(),
-            format!("{:?}", m.kind).to_lowercase(),
-        );
+    outln!("{TABLE_HEADER}");
+    for (k, r) in rows.iter().enumerate() {
+        outln!("{}", r.table_line(k));
     }
     outln!("rigid-body modes: {} (the free rotation)", rigid_body.len());
     outln!("results   {}", dir.display());
@@ -184,21 +155,75 @@ fn four_dof_modes(
 }
 
 fn modes_csv(res: &ModalResults) -> String {
-    let mut s = String::from(
-        "mode,natural_frequency_rad_s,damped_frequency_rad_s,damping_ratio,log_decrement,whirl,kind\n",
-    );
-    for (k, m) in res.modes.iter().enumerate() {
-        s.push_str(&format!(
-            "{k},{},{},{},{},{},{}\n",
-            m.natural_frequency_rad_s,
-            m.damped_frequency_rad_s,
-            m.damping_ratio,
-            m.log_decrement.map(|v| v.to_string()).unwrap_or_default(),
-            format!("{:?}", m.whirl).to_lowercase(),
-            format!("{:?}", m.kind).to_lowercase(),
-        ));
+    ModeRow::csv(&res.modes.iter().map(ModeRow::of_fe).collect::<Vec<_>>())
+}
+
+/// The console table's heading.
+const TABLE_HEADER: &str =
+    "  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind";
+
+/// One mode as `modes.csv` and the console table show it, for either model.
+struct ModeRow {
+    natural_rad_s: f64,
+    damped_rad_s: f64,
+    damping_ratio: f64,
+    log_decrement: Option<f64>,
+    whirl: String,
+    kind: String,
+}
+
+impl ModeRow {
+    fn of_fe(m: &Mode) -> Self {
+        Self {
+            natural_rad_s: m.natural_frequency_rad_s,
+            damped_rad_s: m.damped_frequency_rad_s,
+            damping_ratio: m.damping_ratio,
+            log_decrement: m.log_decrement,
+            whirl: format!("{:?}", m.whirl).to_lowercase(),
+            kind: format!("{:?}", m.kind).to_lowercase(),
+        }
     }
-    s
+
+    fn of_linear(m: &rotorsim::linear::LinearMode) -> Self {
+        Self {
+            natural_rad_s: m.natural_frequency_rad_s,
+            damped_rad_s: m.damped_frequency_rad_s,
+            damping_ratio: m.damping_ratio,
+            log_decrement: m.log_decrement,
+            whirl: format!("{:?}", m.whirl).to_lowercase(),
+            kind: format!("{:?}", m.kind).to_lowercase(),
+        }
+    }
+
+    fn csv(rows: &[Self]) -> String {
+        let mut s = String::from(
+            "mode,natural_frequency_rad_s,damped_frequency_rad_s,damping_ratio,log_decrement,whirl,kind\n",
+        );
+        for (k, r) in rows.iter().enumerate() {
+            s.push_str(&format!(
+                "{k},{},{},{},{},{},{}\n",
+                r.natural_rad_s,
+                r.damped_rad_s,
+                r.damping_ratio,
+                r.log_decrement.map(|v| v.to_string()).unwrap_or_default(),
+                r.whirl,
+                r.kind,
+            ));
+        }
+        s
+    }
+
+    fn table_line(&self, k: usize) -> String {
+        format!(
+            "{k:3} {:14.4} {:15.4} {:14.3e} {:9.4}  {:9} {}",
+            self.natural_rad_s,
+            self.damped_rad_s,
+            self.damping_ratio,
+            self.log_decrement.unwrap_or(f64::NAN),
+            self.whirl,
+            self.kind
+        )
+    }
 }
 
 const BLUE: (u8, u8, u8) = (31, 119, 180);
