@@ -83,6 +83,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(linear::static_deflection, m)?)?;
     m.add_class::<linear::CampbellStudyHandle>()?;
     m.add_class::<linear::FileStudyHandle>()?;
+    m.add_function(wrap_pyfunction!(linear::waterfall, m)?)?;
+    m.add_class::<linear::WaterfallHandle>()?;
     m.add_class::<linear::UnbalanceStudyHandle>()?;
     Ok(())
 }

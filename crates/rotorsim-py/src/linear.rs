@@ -237,3 +237,80 @@ pub fn unbalance_response(
         },
     })
 }
+
+/// A start-up's waterfall (`rotorsim waterfall`): the spectra as numpy arrays (`arrays()`:
+/// `time_s`, `speed_rpm`, `frequency_hz` and `amplitude_m`, one row per window), the run's
+/// summary as JSON text (`json()`), and `write(dir)` for the CLI's files.
+#[pyclass(module = "rotorsim", frozen)]
+pub struct WaterfallHandle {
+    case: String,
+    run: rotorsim::analysis::waterfall::StartupWaterfall,
+}
+
+#[pymethods]
+impl WaterfallHandle {
+    /// The run's summary and the waterfall's settings (case, probe, window_s) as JSON text.
+    fn json(&self) -> PyResult<String> {
+        json_text(&serde_json::json!({
+            "case": self.case,
+            "probe": self.run.probe,
+            "window_s": self.run.window_s,
+            "summary": self.run.summary,
+        }))
+    }
+
+    /// The spectra: `time_s`, `speed_rpm` and `frequency_hz` (1-D) and `amplitude_m` (windows x
+    /// frequencies), float64.
+    fn arrays<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        use numpy::{IntoPyArray, PyArray2};
+        let w = &self.run.waterfall;
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("time_s", w.time_s.clone().into_pyarray(py))?;
+        d.set_item("speed_rpm", w.speed_rpm.clone().into_pyarray(py))?;
+        d.set_item("frequency_hz", w.frequency_hz.clone().into_pyarray(py))?;
+        let amplitude = PyArray2::from_vec2(py, &w.amplitude_m)
+            .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        d.set_item("amplitude_m", amplitude)?;
+        Ok(d)
+    }
+
+    /// Writes waterfall.csv and the waterfall's figures into `dir` (created if missing).
+    fn write(&self, dir: std::path::PathBuf) -> PyResult<()> {
+        written(rotorsim_report::analyses::write_waterfall(
+            &self.run.waterfall,
+            &self.case,
+            &dir,
+        ))
+    }
+}
+
+/// The start-up waterfall of `case` (a 4-DOF or a finite-element one, at the probe at
+/// `probe_node`, its first when None), as `rotorsim waterfall`: full spectra over 0.5 s
+/// windows against speed. A run that stops before one window raises SolverError.
+#[pyfunction]
+#[pyo3(signature = (case, *, probe_node = None))]
+pub fn waterfall(
+    py: Python<'_>,
+    case: &Bound<'_, PyAny>,
+    probe_node: Option<usize>,
+) -> PyResult<WaterfallHandle> {
+    let any = crate::run::any_case(case)?;
+    let flag = AtomicBool::new(false);
+    let run = interruptible(py, &flag, |flag| {
+        rotorsim::analysis::waterfall::run_startup_waterfall(&any, probe_node, Some(flag))
+    })?
+    .map_err(|e| match e {
+        rotorsim::simulate::RunFailure::Case(e) => crate::case::case_error(&e),
+        rotorsim::simulate::RunFailure::Output(e) => PyRuntimeError::new_err(e.to_string()),
+    })?;
+    if run.waterfall.time_s.is_empty() {
+        return Err(crate::SolverError::new_err(format!(
+            "the run ended at t = {} s ({}), before one waterfall window of {} s",
+            run.summary.stop_time_s, run.summary.outcome_description, run.window_s
+        )));
+    }
+    Ok(WaterfallHandle {
+        case: any.name().to_string(),
+        run,
+    })
+}

@@ -82,3 +82,17 @@ def test_a_speed_range_from_above_zero_finds_the_same_critical_speeds_and_peaks(
     assert peak(u_part) == pytest.approx(peak(u_full), rel=1e-9) and peak(u_full)
     with pytest.raises(ValueError, match=r"from_rpm = 7000: must be a finite speed >= 0 below to_rpm = 6000"):
         rotorsim.campbell(fe, 6000, from_rpm=7000)
+
+
+def test_a_waterfall_equals_the_cli_waterfall_csv(cli, tmp_path):
+    sets = {"solver.end_time_s": 3.0, "drive.profile": "ramp", "drive.target_speed_rpm": 3000.0, "drive.ramp_time_s": 3.0}
+    args = [a for k, v in sets.items() for a in ("--set", f"{k}={json.dumps(v)}")]
+    run_cli(cli, "waterfall", str(TWO_DISK), "--probe-node", "8", *args, "-o", str(tmp_path / "cli"))
+    w = rotorsim.waterfall(rotorsim.FeCase.from_toml(TWO_DISK).with_(**sets), probe_node=8)
+    assert w.data["probe"] == "node8"
+    assert w.amplitude_m.shape == (len(w.time_s), len(w.frequency_hz))
+    w.write(tmp_path / "py")
+    assert (tmp_path / "py" / "waterfall.csv").read_text() == (tmp_path / "cli" / "waterfall.csv").read_text()
+    # Each late window's strongest line is the forward 1X.
+    k = w.amplitude_m[-1].argmax()
+    assert abs(w.frequency_hz[k] - w.speed_rpm[-1] / 60) <= 2 / w.data["window_s"]

@@ -31,7 +31,16 @@ import numpy as np
 
 from . import _native
 from ._native import Case, CaseError, FeCase, Interrupted, SolverError, Sweep
-from ._results import BifurcationResult, CampbellResult, ModesResult, Result, SteadyResult, StudyResult, UnbalanceResult
+from ._results import (
+    BifurcationResult,
+    CampbellResult,
+    ModesResult,
+    Result,
+    SteadyResult,
+    StudyResult,
+    UnbalanceResult,
+    WaterfallResult,
+)
 from ._sweep import run_point, run_sweep, sweep_file
 
 __version__: str = _native.VERSION
@@ -54,6 +63,8 @@ __all__ = [
     "critical_speeds",
     "static_deflection",
     "StudyResult",
+    "WaterfallResult",
+    "waterfall",
     "paper_cases",
     "run",
     "run_many",
@@ -428,3 +439,12 @@ def static_deflection(case: FeCase) -> StudyResult:
     its ``write(dir)`` writes the CLI's files.
     """
     return StudyResult(_native.static_deflection(case))
+
+
+def waterfall(case: Union[Case, FeCase, None] = None, *, probe_node: Optional[int] = None) -> WaterfallResult:
+    """The start-up waterfall of ``case`` (a :class:`Case` or :class:`FeCase`), as ``rotorsim
+    waterfall``: full spectra of X + iY over 0.5 s windows against speed, at the probe at
+    ``probe_node`` of a finite-element rotor (its first when None). Returns a
+    :class:`WaterfallResult`; its ``write(dir)`` writes the CLI's files.
+    """
+    return WaterfallResult(_native.waterfall(_as_runnable(case), probe_node=probe_node))

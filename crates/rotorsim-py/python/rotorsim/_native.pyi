@@ -247,3 +247,21 @@ def critical_speeds(case: FeCase, *, count: int = 4) -> FileStudyHandle:
 def static_deflection(case: FeCase) -> FileStudyHandle:
     """The static deflection under gravity of a finite-element `case` and its bearings'
     reactions (as `rotorsim static`)."""
+
+class WaterfallHandle:
+    """A start-up's waterfall (`rotorsim waterfall`): the spectra as numpy arrays (`arrays()`:
+    `time_s`, `speed_rpm`, `frequency_hz` and `amplitude_m`, one row per window), the run's
+    summary as JSON text (`json()`), and `write(dir)` for the CLI's files."""
+
+    def json(self) -> str:
+        """The run's summary and the waterfall's settings (case, probe, window_s) as JSON text."""
+    def arrays(self) -> Dict[str, np.ndarray]:
+        """The spectra: `time_s`, `speed_rpm` and `frequency_hz` (1-D) and `amplitude_m` (windows x
+        frequencies), float64."""
+    def write(self, dir: str) -> None:
+        """Writes waterfall.csv and the waterfall's figures into `dir` (created if missing)."""
+
+def waterfall(case: Union[Case, FeCase], *, probe_node: Optional[int] = None) -> WaterfallHandle:
+    """The start-up waterfall of `case` (a 4-DOF or a finite-element one, at the probe at
+    `probe_node`, its first when None), as `rotorsim waterfall`: full spectra over 0.5 s windows
+    against speed. A run that stops before one window raises SolverError."""

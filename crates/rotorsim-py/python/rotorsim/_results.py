@@ -426,3 +426,32 @@ class StudyResult:
     def write(self, directory: Union[str, "os.PathLike[str]"]) -> None:
         """Writes the CLI's files (JSON, CSV where it has one, figures) into ``directory``."""
         self._handle.write(str(directory))
+
+
+class WaterfallResult:
+    """A start-up's waterfall (``rotorsim waterfall``): full spectra of X + iY over 0.5 s
+    windows against speed, at one station.
+
+    Attributes:
+        data: ``case``, ``probe`` (a finite-element rotor's, e.g. ``node4``; None for the
+            4-DOF rotor), ``window_s`` and the run's ``summary`` (summary.json's keys).
+        time_s, speed_rpm, frequency_hz: float64 arrays (window centres, each window's mean
+            speed, the frequencies: negative for backward whirl).
+        amplitude_m: float64 array, one row per window, one column per frequency.
+    """
+
+    def __init__(self, handle: Any):
+        self._handle = handle
+        self.data: Dict[str, Any] = json.loads(handle.json())
+        arrays = handle.arrays()
+        self.time_s: Array = arrays["time_s"]
+        self.speed_rpm: Array = arrays["speed_rpm"]
+        self.frequency_hz: Array = arrays["frequency_hz"]
+        self.amplitude_m: Array = arrays["amplitude_m"]
+
+    def __repr__(self) -> str:
+        return f"<rotorsim.WaterfallResult {self.data['case']!r}: {len(self.time_s)} windows of {self.data['window_s']} s>"
+
+    def write(self, directory: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the CLI's files into ``directory``: waterfall.csv and the figures."""
+        self._handle.write(str(directory))
