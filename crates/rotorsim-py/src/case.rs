@@ -109,7 +109,7 @@ impl Case {
 
     /// Reads and validates the case file at `path` (TOML).
     #[staticmethod]
-    fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
+    pub(crate) fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
         let file = rcase::load_case_file(&path).map_err(|e| case_error(&e))?;
         Self::validated(&file, &path.display().to_string())
     }

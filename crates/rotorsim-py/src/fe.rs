@@ -50,7 +50,7 @@ impl FeCase {
 impl FeCase {
     /// Reads and validates the finite-element case file at `path` (TOML).
     #[staticmethod]
-    fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
+    pub(crate) fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
         let text = rcase::read_case_text(&path).map_err(|e| case_error(&e))?;
         from_text(&text, &path.display().to_string())
     }
@@ -140,4 +140,17 @@ pub fn modes(py: Python<'_>, case: &FeCase, speed_rpm: f64) -> PyResult<(String,
         col(|m| m.log_decrement.unwrap_or(f64::NAN)).into_pyarray(py),
     )?;
     Ok((text, arrays.into_any().unbind()))
+}
+
+/// Reads and validates the case file at `path` of either model, chosen by its `model` key as
+/// every command reads it: a `rotorsim.FeCase` for `model = "finite-element"`, a
+/// `rotorsim.Case` otherwise.
+#[pyfunction]
+pub fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<PyObject> {
+    let text = rcase::read_case_text(&path).map_err(|e| case_error(&e))?;
+    if rcase::is_finite_element_text(&text) {
+        Ok(Py::new(py, FeCase::from_toml(path)?)?.into_any())
+    } else {
+        Ok(Py::new(py, crate::case::Case::from_toml(path)?)?.into_any())
+    }
 }

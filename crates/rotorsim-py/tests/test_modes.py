@@ -94,3 +94,13 @@ def test_variations_of_a_finite_element_case_are_its_runs():
     # A value the start-up's rules refuse is refused before any point runs.
     with pytest.raises(rotorsim.CaseError, match="clearance_m"):
         rotorsim.sweep(base, {"stator[0].clearance_m": [1.6e-5, -1.0]})
+
+
+def test_load_reads_either_model_by_its_model_key(tmp_path):
+    assert isinstance(rotorsim.load(TWO_DISK), rotorsim.FeCase)
+    paper = tmp_path / "paper.toml"
+    paper.write_text(rotorsim.Case.paper("fig8-torsion-stiff").to_toml())
+    case = rotorsim.load(paper)
+    assert isinstance(case, rotorsim.Case) and case.name == "fig8-torsion-stiff"
+    # Either runs through the same call.
+    assert rotorsim.run(rotorsim.load(RUB).with_(**{"solver.end_time_s": 0.5})).outcome == "completed"

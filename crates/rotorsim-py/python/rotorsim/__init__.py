@@ -30,7 +30,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _native
-from ._native import Case, CaseError, FeCase, Interrupted, SolverError, Sweep
+from ._native import Case, CaseError, FeCase, Interrupted, SolverError, Sweep, load
 from ._results import (
     BifurcationResult,
     CampbellResult,
@@ -49,6 +49,7 @@ __all__ = [
     "Case",
     "FeCase",
     "Interrupted",
+    "load",
     "Sweep",
     "CaseError",
     "SolverError",

@@ -265,3 +265,8 @@ def waterfall(case: Union[Case, FeCase], *, probe_node: Optional[int] = None) ->
     """The start-up waterfall of `case` (a 4-DOF or a finite-element one, at the probe at
     `probe_node`, its first when None), as `rotorsim waterfall`: full spectra over 0.5 s windows
     against speed. A run that stops before one window raises SolverError."""
+
+def load(path: Union[str, "PathLike[str]"]) -> Union[Case, FeCase]:
+    """Reads and validates the case file at `path` of either model, chosen by its `model` key as
+    every command reads it: a `rotorsim.FeCase` for `model = "finite-element"`, a
+    `rotorsim.Case` otherwise."""
