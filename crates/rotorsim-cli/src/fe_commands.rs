@@ -4,6 +4,7 @@ use crate::args::{analysis_dir, bad_input, write_atomic};
 use rotorsim::case::{self, CaseError, FeCase};
 use rotorsim::fe::{self, FeRotor, ModalResults, Mode};
 use rotorsim::units::rpm_to_rad_s;
+use rotorsim_report::linear_files::{LinearModesStudy, ModeRow, TABLE_HEADER};
 use rotorsim_report::{render_line_chart, LineChart, Series};
 use std::path::Path;
 use std::process::ExitCode;
@@ -101,129 +102,28 @@ fn four_dof_modes(
         Ok(r) => r,
         Err(e) => return Ok(bad_input(e)),
     };
-    let all = rotorsim::linear::modes_at(rotor.rotor(), rpm_to_rad_s(args.speed_rpm))?;
-    // The free rotation (theta) is a double root at 0: a rigid-body mode, as fe::modes splits
-    // them off.
-    let highest = all
-        .iter()
-        .map(|m| m.natural_frequency_rad_s)
-        .fold(0.0, f64::max);
-    let rigid = fe::modes::RIGID_BODY_RAD_S.max(fe::modes::RIGID_BODY_RELATIVE * highest);
-    let (modes, rigid_body): (Vec<_>, Vec<_>) = all
-        .into_iter()
-        .partition(|m| m.natural_frequency_rad_s >= rigid);
-    let row = |m: &rotorsim::linear::LinearMode| {
-        serde_json::json!({
-            "eigenvalue": [m.eigenvalue.re, m.eigenvalue.im],
-            "natural_frequency_rad_s": m.natural_frequency_rad_s,
-            "damped_frequency_rad_s": m.damped_frequency_rad_s,
-            "damping_ratio": m.damping_ratio,
-            "log_decrement": m.log_decrement,
-            "whirl": format!("{:?}", m.whirl).to_lowercase(),
-            "kind": format!("{:?}", m.kind).to_lowercase(),
-        })
-    };
+    let study = LinearModesStudy::compute(&rotor, &name, args.speed_rpm)?;
     let dir = analysis_dir(args.case.out.as_deref(), &name, "modes")?;
-    let json = serde_json::json!({
-        "case": name,
-        "model": "lateral-torsional 4-DOF, linearised about steady rotation",
-        "speed_rpm": args.speed_rpm,
-        "speed_rad_s": rpm_to_rad_s(args.speed_rpm),
-        "dofs": rotor.rotor().dofs(),
-        "modes": modes.iter().map(row).collect::<Vec<_>>(),
-        "rigid_body_modes": rigid_body.iter().map(row).collect::<Vec<_>>(),
-        "version": rotorsim::VERSION,
-    });
-    write_atomic(
-        &dir.join("modes.json"),
-        &serde_json::to_string_pretty(&json)?,
-    )?;
-    let rows: Vec<ModeRow> = modes.iter().map(ModeRow::of_linear).collect();
-    write_atomic(&dir.join("modes.csv"), &ModeRow::csv(&rows))?;
+    study.write(&dir)?;
     outln!(
         "case      {name} at {} rpm ({} DOFs, the 4-DOF rotor linearised about steady rotation)",
         args.speed_rpm,
-        rotor.rotor().dofs()
+        study.dofs
     );
     outln!("{TABLE_HEADER}");
-    for (k, r) in rows.iter().enumerate() {
-        outln!("{}", r.table_line(k));
+    for (k, m) in study.modes.iter().enumerate() {
+        outln!("{}", ModeRow::of_linear(m).table_line(k));
     }
-    outln!("rigid-body modes: {} (the free rotation)", rigid_body.len());
+    outln!(
+        "rigid-body modes: {} (the free rotation)",
+        study.rigid_body.len()
+    );
     outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }
 
 fn modes_csv(res: &ModalResults) -> String {
     ModeRow::csv(&res.modes.iter().map(ModeRow::of_fe).collect::<Vec<_>>())
-}
-
-/// The console table's heading.
-const TABLE_HEADER: &str =
-    "  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind";
-
-/// One mode as `modes.csv` and the console table show it, for either model.
-struct ModeRow {
-    natural_rad_s: f64,
-    damped_rad_s: f64,
-    damping_ratio: f64,
-    log_decrement: Option<f64>,
-    whirl: String,
-    kind: String,
-}
-
-impl ModeRow {
-    fn of_fe(m: &Mode) -> Self {
-        Self {
-            natural_rad_s: m.natural_frequency_rad_s,
-            damped_rad_s: m.damped_frequency_rad_s,
-            damping_ratio: m.damping_ratio,
-            log_decrement: m.log_decrement,
-            whirl: format!("{:?}", m.whirl).to_lowercase(),
-            kind: format!("{:?}", m.kind).to_lowercase(),
-        }
-    }
-
-    fn of_linear(m: &rotorsim::linear::LinearMode) -> Self {
-        Self {
-            natural_rad_s: m.natural_frequency_rad_s,
-            damped_rad_s: m.damped_frequency_rad_s,
-            damping_ratio: m.damping_ratio,
-            log_decrement: m.log_decrement,
-            whirl: format!("{:?}", m.whirl).to_lowercase(),
-            kind: format!("{:?}", m.kind).to_lowercase(),
-        }
-    }
-
-    fn csv(rows: &[Self]) -> String {
-        let mut s = String::from(
-            "mode,natural_frequency_rad_s,damped_frequency_rad_s,damping_ratio,log_decrement,whirl,kind\n",
-        );
-        for (k, r) in rows.iter().enumerate() {
-            s.push_str(&format!(
-                "{k},{},{},{},{},{},{}\n",
-                r.natural_rad_s,
-                r.damped_rad_s,
-                r.damping_ratio,
-                r.log_decrement.map(|v| v.to_string()).unwrap_or_default(),
-                r.whirl,
-                r.kind,
-            ));
-        }
-        s
-    }
-
-    fn table_line(&self, k: usize) -> String {
-        format!(
-            "{k:3} {:14.4} {:15.4} {:14.3e} {:9.4}  {:9} {}",
-            self.natural_rad_s,
-            self.damped_rad_s,
-            self.damping_ratio,
-            self.log_decrement.unwrap_or(f64::NAN),
-            self.whirl,
-            self.kind
-        )
-    }
 }
 
 const BLUE: (u8, u8, u8) = (31, 119, 180);

@@ -78,6 +78,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analyses::bifurcation, m)?)?;
     m.add_function(wrap_pyfunction!(fe::modes, m)?)?;
     m.add_function(wrap_pyfunction!(fe::load, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::four_dof_modes, m)?)?;
     m.add_function(wrap_pyfunction!(linear::campbell, m)?)?;
     m.add_function(wrap_pyfunction!(linear::unbalance_response, m)?)?;
     m.add_function(wrap_pyfunction!(linear::critical_speeds, m)?)?;

@@ -314,3 +314,40 @@ pub fn waterfall(
         run,
     })
 }
+
+/// The modes of the paper's 4-DOF rotor `case` at `speed_rpm`, linearised about steady
+/// rotation (as `rotorsim modes --paper-case ...`): modes.json's content as JSON text and a
+/// dict of per-mode arrays.
+#[pyfunction]
+#[pyo3(signature = (case, speed_rpm = 0.0))]
+pub fn four_dof_modes(
+    py: Python<'_>,
+    case: &Bound<'_, PyAny>,
+    speed_rpm: f64,
+) -> PyResult<(String, PyObject)> {
+    use numpy::IntoPyArray;
+    if !(speed_rpm.is_finite() && speed_rpm >= 0.0) {
+        return Err(PyValueError::new_err(format!(
+            "speed_rpm = {speed_rpm}: must be a finite speed >= 0 (rpm)"
+        )));
+    }
+    let (rotor, name) = linear_rotor(case)?;
+    let study = rotorsim_report::linear_files::LinearModesStudy::compute(&rotor, &name, speed_rpm)
+        .map_err(|e| crate::SolverError::new_err(e.to_string()))?;
+    let arrays = pyo3::types::PyDict::new(py);
+    let col = |f: fn(&linear::LinearMode) -> f64| study.modes.iter().map(f).collect::<Vec<f64>>();
+    arrays.set_item(
+        "natural_frequency_rad_s",
+        col(|m| m.natural_frequency_rad_s).into_pyarray(py),
+    )?;
+    arrays.set_item(
+        "damped_frequency_rad_s",
+        col(|m| m.damped_frequency_rad_s).into_pyarray(py),
+    )?;
+    arrays.set_item("damping_ratio", col(|m| m.damping_ratio).into_pyarray(py))?;
+    arrays.set_item(
+        "log_decrement",
+        col(|m| m.log_decrement.unwrap_or(f64::NAN)).into_pyarray(py),
+    )?;
+    Ok((json_text(&study.json())?, arrays.into_any().unbind()))
+}

@@ -104,3 +104,11 @@ def test_load_reads_either_model_by_its_model_key(tmp_path):
     assert isinstance(case, rotorsim.Case) and case.name == "fig8-torsion-stiff"
     # Either runs through the same call.
     assert rotorsim.run(rotorsim.load(RUB).with_(**{"solver.end_time_s": 0.5})).outcome == "completed"
+
+
+def test_modes_of_the_four_dof_rotor_equal_the_cli_modes_json(cli, tmp_path):
+    run_cli(cli, "modes", "--paper-case", "fig9-torsion-stiff-rub", "--speed-rpm", "1000", "-o", str(tmp_path))
+    expected = json.loads((tmp_path / "modes.json").read_text())
+    got = rotorsim.modes(rotorsim.Case.paper("fig9-torsion-stiff-rub"), 1000)
+    assert got.data == expected
+    assert got.natural_frequency_rad_s[0] == pytest.approx((5e5 / 16.4701) ** 0.5, rel=1e-9)

@@ -336,6 +336,156 @@ impl StaticStudy {
     }
 }
 
+/// The console table's heading.
+pub const TABLE_HEADER: &str =
+    "  #  natural rad/s    damped rad/s  damping ratio   log dec  whirl     kind";
+
+/// One mode as `modes.csv` and the console table show it, for either model.
+pub struct ModeRow {
+    natural_rad_s: f64,
+    damped_rad_s: f64,
+    damping_ratio: f64,
+    log_decrement: Option<f64>,
+    whirl: String,
+    kind: String,
+}
+
+impl ModeRow {
+    /// A finite-element mode's row.
+    pub fn of_fe(m: &rotorsim::fe::Mode) -> Self {
+        Self {
+            natural_rad_s: m.natural_frequency_rad_s,
+            damped_rad_s: m.damped_frequency_rad_s,
+            damping_ratio: m.damping_ratio,
+            log_decrement: m.log_decrement,
+            whirl: format!("{:?}", m.whirl).to_lowercase(),
+            kind: format!("{:?}", m.kind).to_lowercase(),
+        }
+    }
+
+    /// A linear rotor's mode's row.
+    pub fn of_linear(m: &rotorsim::linear::LinearMode) -> Self {
+        Self {
+            natural_rad_s: m.natural_frequency_rad_s,
+            damped_rad_s: m.damped_frequency_rad_s,
+            damping_ratio: m.damping_ratio,
+            log_decrement: m.log_decrement,
+            whirl: format!("{:?}", m.whirl).to_lowercase(),
+            kind: format!("{:?}", m.kind).to_lowercase(),
+        }
+    }
+
+    /// modes.csv's text.
+    pub fn csv(rows: &[Self]) -> String {
+        let mut s = String::from(
+            "mode,natural_frequency_rad_s,damped_frequency_rad_s,damping_ratio,log_decrement,whirl,kind\n",
+        );
+        for (k, r) in rows.iter().enumerate() {
+            s.push_str(&format!(
+                "{k},{},{},{},{},{},{}\n",
+                r.natural_rad_s,
+                r.damped_rad_s,
+                r.damping_ratio,
+                r.log_decrement.map(|v| v.to_string()).unwrap_or_default(),
+                r.whirl,
+                r.kind,
+            ));
+        }
+        s
+    }
+
+    /// Mode `k`'s line of the console table.
+    pub fn table_line(&self, k: usize) -> String {
+        format!(
+            "{k:3} {:14.4} {:15.4} {:14.3e} {:9.4}  {:9} {}",
+            self.natural_rad_s,
+            self.damped_rad_s,
+            self.damping_ratio,
+            self.log_decrement.unwrap_or(f64::NAN),
+            self.whirl,
+            self.kind
+        )
+    }
+}
+
+/// The damped modes of a linear rotor at one speed without node shapes (the 4-DOF rotor's
+/// `modes`), its rigid-body modes apart.
+#[derive(Debug, Clone)]
+pub struct LinearModesStudy {
+    /// Case name.
+    pub case: String,
+    /// Speed (rpm).
+    pub speed_rpm: f64,
+    /// The rotor's DOFs.
+    pub dofs: usize,
+    /// The modes, by natural frequency.
+    pub modes: Vec<rotorsim::linear::LinearMode>,
+    /// The rigid-body modes (the 4-DOF rotor's free rotation, a double root at 0).
+    pub rigid_body: Vec<rotorsim::linear::LinearMode>,
+}
+
+impl LinearModesStudy {
+    /// The modes of `rotor` at `speed_rpm`, split as `fe::modes` splits a finite-element
+    /// rotor's.
+    pub fn compute(
+        rotor: &rotorsim::linear::AnyLinearRotor,
+        case: &str,
+        speed_rpm: f64,
+    ) -> Result<Self, rotorsim::linear::SpeedError> {
+        let all = rotorsim::linear::modes_at(rotor.rotor(), rpm_to_rad_s(speed_rpm))?;
+        let highest = all
+            .iter()
+            .map(|m| m.natural_frequency_rad_s)
+            .fold(0.0, f64::max);
+        let rigid = rotorsim::fe::modes::RIGID_BODY_RAD_S
+            .max(rotorsim::fe::modes::RIGID_BODY_RELATIVE * highest);
+        let (modes, rigid_body) = all
+            .into_iter()
+            .partition(|m| m.natural_frequency_rad_s >= rigid);
+        Ok(Self {
+            case: case.into(),
+            speed_rpm,
+            dofs: rotor.rotor().dofs(),
+            modes,
+            rigid_body,
+        })
+    }
+
+    /// modes.json's content.
+    pub fn json(&self) -> serde_json::Value {
+        let row = |m: &rotorsim::linear::LinearMode| {
+            serde_json::json!({
+                "eigenvalue": [m.eigenvalue.re, m.eigenvalue.im],
+                "natural_frequency_rad_s": m.natural_frequency_rad_s,
+                "damped_frequency_rad_s": m.damped_frequency_rad_s,
+                "damping_ratio": m.damping_ratio,
+                "log_decrement": m.log_decrement,
+                "whirl": label(m.whirl),
+                "kind": label(m.kind),
+            })
+        };
+        serde_json::json!({
+            "case": self.case,
+            "model": "lateral-torsional 4-DOF, linearised about steady rotation",
+            "speed_rpm": self.speed_rpm,
+            "speed_rad_s": rpm_to_rad_s(self.speed_rpm),
+            "dofs": self.dofs,
+            "modes": self.modes.iter().map(row).collect::<Vec<_>>(),
+            "rigid_body_modes": self.rigid_body.iter().map(row).collect::<Vec<_>>(),
+            "version": rotorsim::VERSION,
+        })
+    }
+
+    /// Writes modes.json and modes.csv into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<(), PaperError> {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        write_json(&dir.join("modes.json"), &self.json())?;
+        let rows: Vec<ModeRow> = self.modes.iter().map(ModeRow::of_linear).collect();
+        write_atomic(&dir.join("modes.csv"), ModeRow::csv(&rows).as_bytes())?;
+        Ok(())
+    }
+}
+
 /// Line colours, one per mode or station.
 pub const COLORS: [(u8, u8, u8); 8] = [
     (31, 119, 180),

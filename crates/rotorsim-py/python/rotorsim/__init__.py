@@ -357,11 +357,15 @@ def bifurcation(
     return BifurcationResult(param, json.loads(text))
 
 
-def modes(case: FeCase, speed_rpm: float = 0.0) -> ModesResult:
-    """The damped modes of the finite-element rotor ``case`` at ``speed_rpm``, as
-    ``rotorsim modes``: a :class:`ModesResult` whose ``data`` is modes.json's content."""
+def modes(case: Union[Case, FeCase], speed_rpm: float = 0.0) -> ModesResult:
+    """The damped modes of ``case`` at ``speed_rpm``, as ``rotorsim modes``: a
+    :class:`ModesResult` whose ``data`` is modes.json's content (a finite-element rotor's with
+    node shapes; the 4-DOF rotor's linearised about steady rotation, without)."""
+    if isinstance(case, Case):
+        text, arrays = _native.four_dof_modes(case, float(speed_rpm))
+        return ModesResult(json.loads(text), arrays)
     if not isinstance(case, FeCase):
-        raise TypeError(f"expected a rotorsim.FeCase, got {type(case).__name__}")
+        raise TypeError(f"expected a rotorsim.Case or rotorsim.FeCase, got {type(case).__name__}")
     text, arrays = _native.modes(case, float(speed_rpm))
     return ModesResult(json.loads(text), arrays)
 

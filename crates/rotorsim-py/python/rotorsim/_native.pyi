@@ -270,3 +270,8 @@ def load(path: Union[str, "PathLike[str]"]) -> Union[Case, FeCase]:
     """Reads and validates the case file at `path` of either model, chosen by its `model` key as
     every command reads it: a `rotorsim.FeCase` for `model = "finite-element"`, a
     `rotorsim.Case` otherwise."""
+
+def four_dof_modes(case: Case, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray]]:
+    """The modes of the paper's 4-DOF rotor `case` at `speed_rpm`, linearised about steady
+    rotation (as `rotorsim modes --paper-case ...`): modes.json's content as JSON text and a
+    dict of per-mode arrays."""
