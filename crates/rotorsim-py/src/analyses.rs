@@ -63,7 +63,7 @@ fn options(
 /// analysed at the probe at `probe_node` of a finite-element rotor (its first probe when
 /// None): returns the result as JSON text (summary, Poincare points, orders, classification,
 /// Lyapunov exponent) and a dict of arrays (the recorded samples t_s, x_m, y_m, psi_rad, and
-/// the full spectrum).
+/// the full spectrum), and a handle whose `write(dir)` writes the CLI's files.
 #[pyfunction]
 #[pyo3(signature = (case, speed_rpm, *, discard_revs = 200.0, revs = 200.0, section_rad = 0.0, lyapunov = false, probe_node = None))]
 #[allow(clippy::too_many_arguments)] // a Python signature with keyword defaults
@@ -76,7 +76,7 @@ pub fn steady(
     section_rad: f64,
     lyapunov: bool,
     probe_node: Option<usize>,
-) -> PyResult<(String, PyObject)> {
+) -> PyResult<(String, PyObject, crate::linear::FileStudyHandle)> {
     let flag = static_flag();
     let opts = options(speed_rpm, discard_revs, revs, section_rad, lyapunov, flag)?;
     let (file, source) = crate::run::any_file(case)?;
@@ -100,12 +100,19 @@ pub fn steady(
         "spectrum_amplitude_m",
         r.spectrum.amplitude.clone().into_pyarray(py),
     )?;
-    Ok((json(&r)?, arrays.into_any().unbind()))
+    let text = json(&r)?;
+    let name = file.name().to_string();
+    let value = serde_json::to_value(&r).unwrap_or_default();
+    let handle = crate::linear::FileStudyHandle::new(value, move |dir| {
+        rotorsim_report::analyses::write_steady(&r, &name, r.clearance_m, dir)
+    });
+    Ok((text, arrays.into_any().unbind(), handle))
 }
 
 /// A bifurcation sweep of `case` over `param` (speed, clearance or friction), one steady run
 /// per value, in parallel (or, with `continuation`, in order from the previous final state).
-/// Returns the points as JSON text. `case` is a 4-DOF or a finite-element one (analysed at
+/// Returns the points as JSON text and a handle whose `write(dir)` writes the CLI's files.
+/// `case` is a 4-DOF or a finite-element one (analysed at
 /// the probe at `probe_node`, its first when None; its clearance and friction are its first
 /// stator's; no continuation).
 #[pyfunction]
@@ -123,7 +130,7 @@ pub fn bifurcation(
     lyapunov: bool,
     continuation: bool,
     probe_node: Option<usize>,
-) -> PyResult<String> {
+) -> PyResult<(String, crate::linear::FileStudyHandle)> {
     let param = match param {
         "speed" => SweepParameter::Speed,
         "clearance" => SweepParameter::Clearance,
@@ -156,5 +163,11 @@ pub fn bifurcation(
         sweep(&base, param, &values, &opts, continuation, &|| {})
     })?
     .map_err(|e| case_error(&e))?;
-    json(&points)
+    let text = json(&points)?;
+    let name = file.name().to_string();
+    let value = serde_json::to_value(&points).unwrap_or_default();
+    let handle = crate::linear::FileStudyHandle::new(value, move |dir| {
+        rotorsim_report::analyses::write_sweep(&points, param, &name, dir)
+    });
+    Ok((text, handle))
 }

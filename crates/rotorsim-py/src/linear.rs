@@ -77,6 +77,22 @@ pub struct FileStudyHandle {
     write: Box<WriteFiles>,
 }
 
+impl FileStudyHandle {
+    /// A handle on a study whose JSON is `json` and whose files `write` writes.
+    pub fn new(
+        json: serde_json::Value,
+        write: impl Fn(&std::path::Path) -> Result<(), rotorsim_report::paper::PaperError>
+            + Send
+            + Sync
+            + 'static,
+    ) -> Self {
+        Self {
+            json,
+            write: Box::new(write),
+        }
+    }
+}
+
 #[pymethods]
 impl FileStudyHandle {
     /// The JSON file's content as JSON text.

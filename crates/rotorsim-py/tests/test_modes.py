@@ -112,3 +112,15 @@ def test_modes_of_the_four_dof_rotor_equal_the_cli_modes_json(cli, tmp_path):
     got = rotorsim.modes(rotorsim.Case.paper("fig9-torsion-stiff-rub"), 1000)
     assert got.data == expected
     assert got.natural_frequency_rad_s[0] == pytest.approx((5e5 / 16.4701) ** 0.5, rel=1e-9)
+
+
+def test_steady_and_bifurcation_write_the_cli_files(cli, tmp_path):
+    fe = rotorsim.FeCase.from_toml(TWO_DISK)
+    args = ["--discard-revs", "300", "--revs", "10", "--probe-node", "8"]
+    run_cli(cli, "steady", str(TWO_DISK), "--speed-rpm", "3000", *args, "-o", str(tmp_path / "cli-s"))
+    rotorsim.steady(fe, 3000, discard_revs=300, revs=10, probe_node=8).write(tmp_path / "py-s")
+    for name in ("poincare.csv", "full_spectrum.csv"):
+        assert (tmp_path / "py-s" / name).read_text() == (tmp_path / "cli-s" / name).read_text(), name
+    run_cli(cli, "bifurcation", str(TWO_DISK), "--from", "2000", "--to", "3000", "--steps", "1", *args, "-o", str(tmp_path / "cli-b"))
+    rotorsim.bifurcation(fe, "speed", [2000, 3000], discard_revs=300, revs=10, probe_node=8).write(tmp_path / "py-b")
+    assert (tmp_path / "py-b" / "bifurcation.csv").read_text() == (tmp_path / "cli-b" / "bifurcation.csv").read_text()

@@ -307,7 +307,7 @@ def steady(
     analysed at the probe at ``probe_node`` (its first probe when None). Returns a
     :class:`SteadyResult`.
     """
-    text, arrays = _native.steady(
+    text, arrays, handle = _native.steady(
         _as_runnable(case),
         float(speed_rpm),
         discard_revs=float(discard_revs),
@@ -316,7 +316,7 @@ def steady(
         lyapunov=lyapunov,
         probe_node=probe_node,
     )
-    return SteadyResult(json.loads(text), arrays)
+    return SteadyResult(json.loads(text), arrays, handle)
 
 
 def bifurcation(
@@ -342,7 +342,7 @@ def bifurcation(
     stator's. Returns a :class:`BifurcationResult`.
     """
     values = [float(v) for v in values]
-    text = _native.bifurcation(
+    text, handle = _native.bifurcation(
         _as_runnable(case),
         param,
         values,
@@ -354,7 +354,7 @@ def bifurcation(
         continuation=continuation,
         probe_node=probe_node,
     )
-    return BifurcationResult(param, json.loads(text))
+    return BifurcationResult(param, json.loads(text), handle)
 
 
 def modes(case: Union[Case, FeCase], speed_rpm: float = 0.0) -> ModesResult:

@@ -113,12 +113,12 @@ def steady(
     section_rad: float = 0.0,
     lyapunov: bool = False,
     probe_node: Optional[int] = None,
-) -> Tuple[str, Dict[str, np.ndarray]]:
+) -> Tuple[str, Dict[str, np.ndarray], "FileStudyHandle"]:
     """A constant-speed run of `case`, a 4-DOF or a finite-element one (as `rotorsim steady`),
     analysed at the probe at `probe_node` of a finite-element rotor (its first probe when None):
     returns the result as JSON text (summary, Poincare points, orders, classification, Lyapunov
     exponent) and a dict of arrays (the recorded samples t_s, x_m, y_m, psi_rad, and the full
-    spectrum)."""
+    spectrum), and a handle whose `write(dir)` writes the CLI's files."""
 
 def bifurcation(
     case: Union[Case, FeCase],
@@ -132,10 +132,10 @@ def bifurcation(
     lyapunov: bool = False,
     continuation: bool = False,
     probe_node: Optional[int] = None,
-) -> str:
+) -> Tuple[str, "FileStudyHandle"]:
     """A bifurcation sweep of `case` over `param` (speed, clearance or friction), one steady run per
     value, in parallel (or, with `continuation`, in order from the previous final state). Returns
-    the points as JSON text. `case` is a 4-DOF or a finite-element one (analysed at the probe at
+    the points as JSON text and a handle whose `write(dir)` writes the CLI's files. `case` is a 4-DOF or a finite-element one (analysed at the probe at
     `probe_node`, its first when None; its clearance and friction are its first stator's; no
     continuation)."""
 

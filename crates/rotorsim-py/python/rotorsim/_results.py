@@ -133,9 +133,10 @@ class SteadyResult:
             whirl), ``spectrum_amplitude_m``; float64 arrays.
     """
 
-    def __init__(self, data: Dict[str, Any], arrays: Dict[str, Array]):
+    def __init__(self, data: Dict[str, Any], arrays: Dict[str, Array], handle: Any = None):
         self.data = data
         self.arrays = arrays
+        self._handle = handle
         points: List[Dict[str, Any]] = data["poincare"]
         keys = ("t_s", "x_m", "y_m", "x_dot_m_s", "y_dot_m_s", "psi_rad")
         self.poincare: Dict[str, Array] = {k: np.asarray([p[k] for p in points], dtype=np.float64) for k in keys}
@@ -143,6 +144,11 @@ class SteadyResult:
 
     def __repr__(self) -> str:
         return f"<rotorsim.SteadyResult {self.summary['case']!r} at {self.speed_rpm} rpm: {self.response_label}>"
+
+    def write(self, directory: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the CLI's files into ``directory``: steady.json, poincare.csv,
+        full_spectrum.csv and the figures."""
+        self._handle.write(str(directory))
 
     @property
     def summary(self) -> Dict[str, Any]:
@@ -206,9 +212,15 @@ class BifurcationResult:
             ``contacts``, ``lyapunov_1_s``.
     """
 
-    def __init__(self, parameter: str, points: List[Dict[str, Any]]):
+    def __init__(self, parameter: str, points: List[Dict[str, Any]], handle: Any = None):
         self.parameter = parameter
         self.points = points
+        self._handle = handle
+
+    def write(self, directory: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the CLI's files into ``directory``: bifurcation.csv, bifurcation.json and the
+        diagram."""
+        self._handle.write(str(directory))
 
     def __len__(self) -> int:
         return len(self.points)
