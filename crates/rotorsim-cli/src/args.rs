@@ -51,11 +51,6 @@ pub(crate) fn analysis_dir(
     Ok(dir)
 }
 
-/// Writes `text` to `path` under a temporary name, renamed when complete.
-pub(crate) fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
-    Ok(rotorsim::output::write_atomic(path, text.as_bytes())?)
-}
-
 /// Bad input from the command line or a case file: the message on stderr, exit status 2.
 pub(crate) fn bad_input(msg: impl std::fmt::Display) -> ExitCode {
     eprintln!("error: {msg}");

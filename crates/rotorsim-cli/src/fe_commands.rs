@@ -1,11 +1,10 @@
 //! `modes` and `static`: linear analyses of finite-element rotors.
 
-use crate::args::{analysis_dir, bad_input, write_atomic};
+use crate::args::{analysis_dir, bad_input};
 use rotorsim::case::{self, CaseError, FeCase};
-use rotorsim::fe::{self, FeRotor, ModalResults, Mode};
+use rotorsim::fe::{self, FeRotor};
 use rotorsim::units::rpm_to_rad_s;
-use rotorsim_report::linear_files::{LinearModesStudy, ModeRow, TABLE_HEADER};
-use rotorsim_report::{render_line_chart, LineChart, Series};
+use rotorsim_report::linear_files::{FeModesStudy, LinearModesStudy, ModeRow, TABLE_HEADER};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -55,24 +54,15 @@ pub(crate) fn modes(args: ModesArgs) -> anyhow::Result<ExitCode> {
     let rotor = FeRotor::new(case.rotor.clone());
     let res = fe::modes(&rotor, rpm_to_rad_s(args.speed_rpm))?;
     let dir = analysis_dir(args.case.out.as_deref(), &case.name, "modes")?;
-    let json = serde_json::json!({
-        "case": case.name,
-        "speed_rpm": args.speed_rpm,
-        "speed_rad_s": res.speed_rad_s,
-        "dofs": rotor.dofs(),
-        "nodes": rotor.nodes(),
-        "modes": res.modes,
-        "rigid_body_modes": res.rigid_body_modes,
-        "version": rotorsim::VERSION,
-    });
-    write_atomic(
-        &dir.join("modes.json"),
-        &serde_json::to_string_pretty(&json)?,
-    )?;
-    write_atomic(&dir.join("modes.csv"), &modes_csv(&res))?;
-    for (k, m) in res.modes.iter().take(plot_modes).enumerate() {
-        plot_mode(&dir, k, m)?;
-    }
+    let study = FeModesStudy {
+        case: case.name.clone(),
+        speed_rpm: args.speed_rpm,
+        dofs: rotor.dofs(),
+        nodes: rotor.nodes(),
+        result: res,
+    };
+    study.write(&dir, plot_modes)?;
+    let res = &study.result;
     outln!(
         "case      {} at {} rpm ({} DOFs)",
         case.name,
@@ -120,92 +110,6 @@ fn four_dof_modes(
     );
     outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
-}
-
-fn modes_csv(res: &ModalResults) -> String {
-    ModeRow::csv(&res.modes.iter().map(ModeRow::of_fe).collect::<Vec<_>>())
-}
-
-const BLUE: (u8, u8, u8) = (31, 119, 180);
-const ORANGE: (u8, u8, u8) = (255, 127, 14);
-
-/// The mode shape in each plane (real parts, at the phase where the largest component peaks)
-/// and the whirl orbits along the shaft: each node's orbit drawn at its axial position, x
-/// scaled to a tenth of the shaft length, joined at phase 0 (the deflected line).
-fn plot_mode(dir: &Path, k: usize, m: &Mode) -> anyhow::Result<()> {
-    let f = m.natural_frequency_rad_s;
-    let title = format!(
-        "mode {k}: {f:.2} rad/s, {} {}",
-        format!("{:?}", m.whirl).to_lowercase(),
-        format!("{:?}", m.kind).to_lowercase()
-    );
-    let pts = |g: &dyn Fn(&fe::NodeShape) -> f64| -> Vec<(f64, f64)> {
-        m.shape.iter().map(|n| (n.position_m, g(n))).collect()
-    };
-    let series = match m.kind {
-        fe::ModeKind::Lateral => vec![
-            Series {
-                label: "x (x-z plane)".into(),
-                points: pts(&|n| n.x[0]),
-                color: BLUE,
-            },
-            Series {
-                label: "y (y-z plane)".into(),
-                points: pts(&|n| n.y[0]),
-                color: ORANGE,
-            },
-        ],
-        fe::ModeKind::Torsional => vec![Series {
-            label: "torsion".into(),
-            points: pts(&|n| n.torsion[0]),
-            color: BLUE,
-        }],
-    };
-    render_line_chart(
-        &LineChart {
-            title: title.clone(),
-            x_label: "axial position (m)".into(),
-            y_label: "normalised amplitude (-)".into(),
-            series,
-            marks_x: vec![],
-            size: (900, 450),
-        },
-        &dir.join(format!("mode_{k}_shape")),
-    )?;
-    if m.kind == fe::ModeKind::Lateral {
-        let length = m
-            .shape
-            .last()
-            .map_or(1.0, |n| n.position_m)
-            .max(f64::MIN_POSITIVE);
-        let scale = 0.1 * length;
-        let mut orbit = Vec::new();
-        for n in &m.shape {
-            for s in 0..=48 {
-                let t = std::f64::consts::TAU * s as f64 / 48.0;
-                let (c, sn) = (t.cos(), t.sin());
-                let x = n.x[0] * c - n.x[1] * sn;
-                let y = n.y[0] * c - n.y[1] * sn;
-                orbit.push((n.position_m + scale * x, y));
-            }
-        }
-        render_line_chart(
-            &LineChart {
-                title: format!("{title}: orbits along the shaft"),
-                x_label: "axial position (m), + x amplitude".into(),
-                y_label: "y amplitude (-)".into(),
-                series: vec![Series {
-                    label: "orbit".into(),
-                    points: orbit,
-                    color: BLUE,
-                }],
-                marks_x: vec![],
-                size: (900, 450),
-            },
-            &dir.join(format!("mode_{k}_orbits")),
-        )?;
-    }
-    Ok(())
 }
 
 pub(crate) fn static_deflection(args: crate::args::CaseArgs) -> anyhow::Result<ExitCode> {

@@ -95,10 +95,15 @@ impl FeCase {
 }
 
 /// The damped modes of `case` at `speed_rpm`: modes.json's content as JSON text (the same keys
-/// as `rotorsim modes` writes) and a dict of per-mode arrays.
+/// as `rotorsim modes` writes), a dict of per-mode arrays, and a handle whose `write(dir)`
+/// writes the CLI's files (the lowest 6 modes' shapes drawn).
 #[pyfunction]
 #[pyo3(signature = (case, speed_rpm = 0.0))]
-pub fn modes(py: Python<'_>, case: &FeCase, speed_rpm: f64) -> PyResult<(String, PyObject)> {
+pub fn modes(
+    py: Python<'_>,
+    case: &FeCase,
+    speed_rpm: f64,
+) -> PyResult<(String, PyObject, crate::linear::FileStudyHandle)> {
     if !(speed_rpm.is_finite() && speed_rpm >= 0.0) {
         return Err(PyValueError::new_err(format!(
             "speed_rpm = {speed_rpm}: must be a finite speed >= 0 (rpm)"
@@ -112,16 +117,15 @@ pub fn modes(py: Python<'_>, case: &FeCase, speed_rpm: f64) -> PyResult<(String,
         (rotor, res)
     })?;
     let res = res.map_err(|e| crate::SolverError::new_err(e.to_string()))?;
-    let json = serde_json::json!({
-        "case": case.inner.name,
-        "speed_rpm": speed_rpm,
-        "speed_rad_s": res.speed_rad_s,
-        "dofs": rotor.dofs(),
-        "nodes": rotor.nodes(),
-        "modes": res.modes,
-        "rigid_body_modes": res.rigid_body_modes,
-        "version": rotorsim::VERSION,
-    });
+    let study = rotorsim_report::linear_files::FeModesStudy {
+        case: case.inner.name.clone(),
+        speed_rpm,
+        dofs: rotor.dofs(),
+        nodes: rotor.nodes(),
+        result: res,
+    };
+    let json = study.json();
+    let res = &study.result;
     let text = serde_json::to_string(&json).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
     let arrays = PyDict::new(py);
     let m = &res.modes;
@@ -139,7 +143,8 @@ pub fn modes(py: Python<'_>, case: &FeCase, speed_rpm: f64) -> PyResult<(String,
         "log_decrement",
         col(|m| m.log_decrement.unwrap_or(f64::NAN)).into_pyarray(py),
     )?;
-    Ok((text, arrays.into_any().unbind()))
+    let handle = crate::linear::FileStudyHandle::new(json, move |dir| study.write(dir, 6));
+    Ok((text, arrays.into_any().unbind(), handle))
 }
 
 /// Reads and validates the case file at `path` of either model, chosen by its `model` key as

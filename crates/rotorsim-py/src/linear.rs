@@ -332,15 +332,15 @@ pub fn waterfall(
 }
 
 /// The modes of the paper's 4-DOF rotor `case` at `speed_rpm`, linearised about steady
-/// rotation (as `rotorsim modes --paper-case ...`): modes.json's content as JSON text and a
-/// dict of per-mode arrays.
+/// rotation (as `rotorsim modes --paper-case ...`): modes.json's content as JSON text, a dict
+/// of per-mode arrays, and a handle whose `write(dir)` writes the CLI's files.
 #[pyfunction]
 #[pyo3(signature = (case, speed_rpm = 0.0))]
 pub fn four_dof_modes(
     py: Python<'_>,
     case: &Bound<'_, PyAny>,
     speed_rpm: f64,
-) -> PyResult<(String, PyObject)> {
+) -> PyResult<(String, PyObject, FileStudyHandle)> {
     use numpy::IntoPyArray;
     if !(speed_rpm.is_finite() && speed_rpm >= 0.0) {
         return Err(PyValueError::new_err(format!(
@@ -365,5 +365,7 @@ pub fn four_dof_modes(
         "log_decrement",
         col(|m| m.log_decrement.unwrap_or(f64::NAN)).into_pyarray(py),
     )?;
-    Ok((json_text(&study.json())?, arrays.into_any().unbind()))
+    let text = json_text(&study.json())?;
+    let handle = FileStudyHandle::new(study.json(), move |dir| study.write(dir));
+    Ok((text, arrays.into_any().unbind(), handle))
 }

@@ -124,3 +124,10 @@ def test_steady_and_bifurcation_write_the_cli_files(cli, tmp_path):
     run_cli(cli, "bifurcation", str(TWO_DISK), "--from", "2000", "--to", "3000", "--steps", "1", *args, "-o", str(tmp_path / "cli-b"))
     rotorsim.bifurcation(fe, "speed", [2000, 3000], discard_revs=300, revs=10, probe_node=8).write(tmp_path / "py-b")
     assert (tmp_path / "py-b" / "bifurcation.csv").read_text() == (tmp_path / "cli-b" / "bifurcation.csv").read_text()
+
+
+def test_modes_write_the_cli_files(cli, tmp_path):
+    run_cli(cli, "modes", str(TWO_DISK), "--speed-rpm", "3000", "-o", str(tmp_path / "cli"))
+    rotorsim.modes(rotorsim.FeCase.from_toml(TWO_DISK), 3000).write(tmp_path / "py")
+    assert (tmp_path / "py" / "modes.csv").read_text() == (tmp_path / "cli" / "modes.csv").read_text()
+    assert sorted(p.name for p in (tmp_path / "py").iterdir()) == sorted(p.name for p in (tmp_path / "cli").iterdir())

@@ -4,7 +4,7 @@
 
 use crate::paper::PaperError;
 use crate::{render_line_chart, LineChart, Series};
-use rotorsim::fe::{Bearing, StaticResults};
+use rotorsim::fe::{self, Bearing, Mode, StaticResults};
 use rotorsim::linear::{Campbell, CriticalSpeedMap, UnbalanceResponse};
 use rotorsim::output::write_atomic;
 use rotorsim::units::{rad_s_to_rpm, rpm_to_rad_s};
@@ -484,6 +484,135 @@ impl LinearModesStudy {
         write_atomic(&dir.join("modes.csv"), ModeRow::csv(&rows).as_bytes())?;
         Ok(())
     }
+}
+
+/// A finite-element rotor's damped modes at one speed with their node shapes.
+#[derive(Debug, Clone)]
+pub struct FeModesStudy {
+    /// Case name.
+    pub case: String,
+    /// Speed (rpm).
+    pub speed_rpm: f64,
+    /// The rotor's DOFs.
+    pub dofs: usize,
+    /// The rotor's nodes.
+    pub nodes: usize,
+    /// The modes.
+    pub result: rotorsim::fe::ModalResults,
+}
+
+impl FeModesStudy {
+    /// modes.json's content.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "case": self.case,
+            "speed_rpm": self.speed_rpm,
+            "speed_rad_s": self.result.speed_rad_s,
+            "dofs": self.dofs,
+            "nodes": self.nodes,
+            "modes": self.result.modes,
+            "rigid_body_modes": self.result.rigid_body_modes,
+            "version": rotorsim::VERSION,
+        })
+    }
+
+    /// Writes modes.json, modes.csv and the shapes of the lowest `plot_modes` modes into
+    /// `dir`.
+    pub fn write(&self, dir: &Path, plot_modes: usize) -> Result<(), PaperError> {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        write_json(&dir.join("modes.json"), &self.json())?;
+        write_atomic(&dir.join("modes.csv"), modes_csv(&self.result).as_bytes())?;
+        for (k, m) in self.result.modes.iter().take(plot_modes).enumerate() {
+            plot_mode(dir, k, m)?;
+        }
+        Ok(())
+    }
+}
+
+fn modes_csv(res: &rotorsim::fe::ModalResults) -> String {
+    ModeRow::csv(&res.modes.iter().map(ModeRow::of_fe).collect::<Vec<_>>())
+}
+
+const BLUE: (u8, u8, u8) = (31, 119, 180);
+const ORANGE: (u8, u8, u8) = (255, 127, 14);
+
+/// The mode shape in each plane (real parts, at the phase where the largest component peaks)
+/// and the whirl orbits along the shaft: each node's orbit drawn at its axial position, x
+/// scaled to a tenth of the shaft length, joined at phase 0 (the deflected line).
+fn plot_mode(dir: &Path, k: usize, m: &Mode) -> Result<(), PaperError> {
+    let f = m.natural_frequency_rad_s;
+    let title = format!(
+        "mode {k}: {f:.2} rad/s, {} {}",
+        format!("{:?}", m.whirl).to_lowercase(),
+        format!("{:?}", m.kind).to_lowercase()
+    );
+    let pts = |g: &dyn Fn(&fe::NodeShape) -> f64| -> Vec<(f64, f64)> {
+        m.shape.iter().map(|n| (n.position_m, g(n))).collect()
+    };
+    let series = match m.kind {
+        fe::ModeKind::Lateral => vec![
+            Series {
+                label: "x (x-z plane)".into(),
+                points: pts(&|n| n.x[0]),
+                color: BLUE,
+            },
+            Series {
+                label: "y (y-z plane)".into(),
+                points: pts(&|n| n.y[0]),
+                color: ORANGE,
+            },
+        ],
+        fe::ModeKind::Torsional => vec![Series {
+            label: "torsion".into(),
+            points: pts(&|n| n.torsion[0]),
+            color: BLUE,
+        }],
+    };
+    render_line_chart(
+        &LineChart {
+            title: title.clone(),
+            x_label: "axial position (m)".into(),
+            y_label: "normalised amplitude (-)".into(),
+            series,
+            marks_x: vec![],
+            size: (900, 450),
+        },
+        &dir.join(format!("mode_{k}_shape")),
+    )?;
+    if m.kind == fe::ModeKind::Lateral {
+        let length = m
+            .shape
+            .last()
+            .map_or(1.0, |n| n.position_m)
+            .max(f64::MIN_POSITIVE);
+        let scale = 0.1 * length;
+        let mut orbit = Vec::new();
+        for n in &m.shape {
+            for s in 0..=48 {
+                let t = std::f64::consts::TAU * s as f64 / 48.0;
+                let (c, sn) = (t.cos(), t.sin());
+                let x = n.x[0] * c - n.x[1] * sn;
+                let y = n.y[0] * c - n.y[1] * sn;
+                orbit.push((n.position_m + scale * x, y));
+            }
+        }
+        render_line_chart(
+            &LineChart {
+                title: format!("{title}: orbits along the shaft"),
+                x_label: "axial position (m), + x amplitude".into(),
+                y_label: "y amplitude (-)".into(),
+                series: vec![Series {
+                    label: "orbit".into(),
+                    points: orbit,
+                    color: BLUE,
+                }],
+                marks_x: vec![],
+                size: (900, 450),
+            },
+            &dir.join(format!("mode_{k}_orbits")),
+        )?;
+    }
+    Ok(())
 }
 
 /// Line colours, one per mode or station.

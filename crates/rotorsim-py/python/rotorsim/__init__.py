@@ -362,12 +362,12 @@ def modes(case: Union[Case, FeCase], speed_rpm: float = 0.0) -> ModesResult:
     :class:`ModesResult` whose ``data`` is modes.json's content (a finite-element rotor's with
     node shapes; the 4-DOF rotor's linearised about steady rotation, without)."""
     if isinstance(case, Case):
-        text, arrays = _native.four_dof_modes(case, float(speed_rpm))
-        return ModesResult(json.loads(text), arrays)
+        text, arrays, handle = _native.four_dof_modes(case, float(speed_rpm))
+        return ModesResult(json.loads(text), arrays, handle)
     if not isinstance(case, FeCase):
         raise TypeError(f"expected a rotorsim.Case or rotorsim.FeCase, got {type(case).__name__}")
-    text, arrays = _native.modes(case, float(speed_rpm))
-    return ModesResult(json.loads(text), arrays)
+    text, arrays, handle = _native.modes(case, float(speed_rpm))
+    return ModesResult(json.loads(text), arrays, handle)
 
 
 def campbell(

@@ -139,9 +139,10 @@ def bifurcation(
     `probe_node`, its first when None; its clearance and friction are its first stator's; no
     continuation)."""
 
-def modes(case: FeCase, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray]]:
+def modes(case: FeCase, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray], "FileStudyHandle"]:
     """The damped modes of `case` at `speed_rpm`: modes.json's content as JSON text (the same keys
-    as `rotorsim modes` writes) and a dict of per-mode arrays."""
+    as `rotorsim modes` writes), a dict of per-mode arrays, and a handle whose `write(dir)` writes
+    the CLI's files (the lowest 6 modes' shapes drawn)."""
 
 class Sweep:
     """A checked sweep file: a base case and the keys to vary (grids, zipped groups, Monte Carlo
@@ -271,7 +272,7 @@ def load(path: Union[str, "PathLike[str]"]) -> Union[Case, FeCase]:
     every command reads it: a `rotorsim.FeCase` for `model = "finite-element"`, a
     `rotorsim.Case` otherwise."""
 
-def four_dof_modes(case: Case, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray]]:
+def four_dof_modes(case: Case, speed_rpm: float = 0.0) -> Tuple[str, Dict[str, np.ndarray], "FileStudyHandle"]:
     """The modes of the paper's 4-DOF rotor `case` at `speed_rpm`, linearised about steady
-    rotation (as `rotorsim modes --paper-case ...`): modes.json's content as JSON text and a
-    dict of per-mode arrays."""
+    rotation (as `rotorsim modes --paper-case ...`): modes.json's content as JSON text, a dict
+    of per-mode arrays, and a handle whose `write(dir)` writes the CLI's files."""

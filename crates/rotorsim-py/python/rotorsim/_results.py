@@ -279,9 +279,15 @@ class ModesResult:
             ``damping_ratio``, ``log_decrement`` (NaN for an overdamped mode).
     """
 
-    def __init__(self, data: Dict[str, Any], arrays: Dict[str, Array]):
+    def __init__(self, data: Dict[str, Any], arrays: Dict[str, Array], handle: Any = None):
         self.data = data
         self.arrays = arrays
+        self._handle = handle
+
+    def write(self, directory: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the CLI's files into ``directory``: modes.json, modes.csv and, for a
+        finite-element rotor, the lowest six modes' shape figures."""
+        self._handle.write(str(directory))
 
     def __len__(self) -> int:
         return len(self.data["modes"])
