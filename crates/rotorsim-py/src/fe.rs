@@ -3,13 +3,13 @@
 
 use crate::case::{case_error, override_strings};
 use crate::interrupt::interruptible;
-use numpy::IntoPyArray;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rotorsim::case::{self as rcase, FeCaseFile};
 use rotorsim::fe::{self, FeRotor};
 use rotorsim::units::rpm_to_rad_s;
+use rotorsim_report::linear_files::ModeRow;
 use std::sync::atomic::AtomicBool;
 
 /// A validated finite-element rotor case (`model = "finite-element"`; see examples/rotors/).
@@ -127,22 +127,8 @@ pub fn modes(
     let json = study.json();
     let res = &study.result;
     let text = serde_json::to_string(&json).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
-    let arrays = PyDict::new(py);
-    let m = &res.modes;
-    let col = |f: fn(&fe::Mode) -> f64| m.iter().map(f).collect::<Vec<f64>>();
-    arrays.set_item(
-        "natural_frequency_rad_s",
-        col(|m| m.natural_frequency_rad_s).into_pyarray(py),
-    )?;
-    arrays.set_item(
-        "damped_frequency_rad_s",
-        col(|m| m.damped_frequency_rad_s).into_pyarray(py),
-    )?;
-    arrays.set_item("damping_ratio", col(|m| m.damping_ratio).into_pyarray(py))?;
-    arrays.set_item(
-        "log_decrement",
-        col(|m| m.log_decrement.unwrap_or(f64::NAN)).into_pyarray(py),
-    )?;
+    let rows: Vec<ModeRow> = res.modes.iter().map(ModeRow::of_fe).collect();
+    let arrays = crate::linear::mode_arrays(py, &rows)?;
     let handle = crate::linear::FileStudyHandle::new(json, move |dir| study.write(dir, 6));
     Ok((text, arrays.into_any().unbind(), handle))
 }

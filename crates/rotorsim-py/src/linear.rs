@@ -7,7 +7,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rotorsim::linear::{self, AnyLinearRotor, CampbellRequest, UnbalanceRequest};
 use rotorsim_report::linear_files::{
-    CampbellStudy, CriticalSpeedStudy, StaticStudy, UnbalanceStudy,
+    CampbellStudy, CriticalSpeedStudy, ModeRow, StaticStudy, UnbalanceStudy,
 };
 use std::sync::atomic::AtomicBool;
 
@@ -341,7 +341,6 @@ pub fn four_dof_modes(
     case: &Bound<'_, PyAny>,
     speed_rpm: f64,
 ) -> PyResult<(String, PyObject, FileStudyHandle)> {
-    use numpy::IntoPyArray;
     if !(speed_rpm.is_finite() && speed_rpm >= 0.0) {
         return Err(PyValueError::new_err(format!(
             "speed_rpm = {speed_rpm}: must be a finite speed >= 0 (rpm)"
@@ -350,22 +349,34 @@ pub fn four_dof_modes(
     let (rotor, name) = linear_rotor(case)?;
     let study = rotorsim_report::linear_files::LinearModesStudy::compute(&rotor, &name, speed_rpm)
         .map_err(|e| crate::SolverError::new_err(e.to_string()))?;
+    let rows: Vec<ModeRow> = study.modes.iter().map(ModeRow::of_linear).collect();
+    let arrays = mode_arrays(py, &rows)?;
+    let text = json_text(&study.json())?;
+    let handle = FileStudyHandle::new(study.json(), move |dir| study.write(dir));
+    Ok((text, arrays.into_any().unbind(), handle))
+}
+
+/// The per-mode arrays of `modes`' results: natural and damped frequency, damping ratio and
+/// log decrement (NaN for a real eigenvalue), float64.
+pub fn mode_arrays<'py>(
+    py: Python<'py>,
+    rows: &[ModeRow],
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    use numpy::IntoPyArray;
     let arrays = pyo3::types::PyDict::new(py);
-    let col = |f: fn(&linear::LinearMode) -> f64| study.modes.iter().map(f).collect::<Vec<f64>>();
+    let col = |f: fn(&ModeRow) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
     arrays.set_item(
         "natural_frequency_rad_s",
-        col(|m| m.natural_frequency_rad_s).into_pyarray(py),
+        col(|m| m.natural_rad_s).into_pyarray(py),
     )?;
     arrays.set_item(
         "damped_frequency_rad_s",
-        col(|m| m.damped_frequency_rad_s).into_pyarray(py),
+        col(|m| m.damped_rad_s).into_pyarray(py),
     )?;
     arrays.set_item("damping_ratio", col(|m| m.damping_ratio).into_pyarray(py))?;
     arrays.set_item(
         "log_decrement",
         col(|m| m.log_decrement.unwrap_or(f64::NAN)).into_pyarray(py),
     )?;
-    let text = json_text(&study.json())?;
-    let handle = FileStudyHandle::new(study.json(), move |dir| study.write(dir));
-    Ok((text, arrays.into_any().unbind(), handle))
+    Ok(arrays)
 }

@@ -342,12 +342,18 @@ pub const TABLE_HEADER: &str =
 
 /// One mode as `modes.csv` and the console table show it, for either model.
 pub struct ModeRow {
-    natural_rad_s: f64,
-    damped_rad_s: f64,
-    damping_ratio: f64,
-    log_decrement: Option<f64>,
-    whirl: String,
-    kind: String,
+    /// |lambda| (rad/s).
+    pub natural_rad_s: f64,
+    /// Im lambda (rad/s).
+    pub damped_rad_s: f64,
+    /// -Re lambda / |lambda|.
+    pub damping_ratio: f64,
+    /// The log decrement, absent for a real eigenvalue.
+    pub log_decrement: Option<f64>,
+    /// forward, backward, mixed or none.
+    pub whirl: String,
+    /// lateral or torsional.
+    pub kind: String,
 }
 
 impl ModeRow {
