@@ -23,10 +23,12 @@ pub struct FeCase {
     inner: rcase::FeCase,
 }
 
+/// The case checked whole, as `rotorsim check` checks it: the rotor and its start-up sections
+/// (stators, probes, drive, solver, stop), so that a bad value is refused where it is set.
 fn validated(file: &FeCaseFile, source: &str) -> PyResult<FeCase> {
-    rcase::FeCase::from_file(file, source)
-        .map(|inner| FeCase { inner })
-        .map_err(|e| case_error(&e))
+    let inner = rcase::FeCase::from_file(file, source).map_err(|e| case_error(&e))?;
+    rcase::FeRun::from_case(&inner).map_err(|e| case_error(&e))?;
+    Ok(FeCase { inner })
 }
 
 fn from_text(text: &str, source: &str) -> PyResult<FeCase> {

@@ -131,3 +131,13 @@ def test_modes_write_the_cli_files(cli, tmp_path):
     rotorsim.modes(rotorsim.FeCase.from_toml(TWO_DISK), 3000).write(tmp_path / "py")
     assert (tmp_path / "py" / "modes.csv").read_text() == (tmp_path / "cli" / "modes.csv").read_text()
     assert sorted(p.name for p in (tmp_path / "py").iterdir()) == sorted(p.name for p in (tmp_path / "cli").iterdir())
+
+
+def test_a_bad_start_up_value_is_refused_where_it_is_set(cli):
+    # As `rotorsim check` refuses it: the stator's clearance is a start-up section's value.
+    p = run_cli(cli, "check", str(RUB), "--set", "stator[0].clearance_m=-1.0", check=False)
+    assert p.returncode == 2
+    expected = p.stderr.strip().splitlines()[-1][len("error: "):]
+    with pytest.raises(rotorsim.CaseError) as e:
+        rotorsim.FeCase.from_toml(RUB).with_(**{"stator[0].clearance_m": -1.0})
+    assert "clearance_m" in str(e.value) and "clearance_m" in expected
