@@ -149,14 +149,16 @@ pub fn critical_speeds(
     })
 }
 
-/// The static deflection under gravity of a finite-element `case` and its bearings'
-/// reactions (as `rotorsim static`).
+/// The static deflection under gravity of `case` (as `rotorsim static`): a finite-element
+/// rotor's with its bearings' reactions, the 4-DOF rotor's sag (M + m_u) g / k.
 #[pyfunction]
 pub fn static_deflection(case: &Bound<'_, PyAny>) -> PyResult<FileStudyHandle> {
-    let name = linear_rotor(case)?.1;
-    let rotor = finite_element(case, "the static deflection")?;
-    let result = rotorsim::fe::static_deflection(&rotor)
-        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    let (rotor, name) = linear_rotor(case)?;
+    let result = match &rotor {
+        AnyLinearRotor::FiniteElement(r) => rotorsim::fe::static_deflection(r),
+        AnyLinearRotor::FourDof(p) => linear::static_sag(p.as_ref()),
+    }
+    .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
     let study = StaticStudy { case: name, result };
     Ok(FileStudyHandle {
         json: study.json(),

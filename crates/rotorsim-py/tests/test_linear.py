@@ -96,3 +96,8 @@ def test_a_waterfall_equals_the_cli_waterfall_csv(cli, tmp_path):
     # Each late window's strongest line is the forward 1X.
     k = w.amplitude_m[-1].argmax()
     assert abs(w.frequency_hz[k] - w.speed_rpm[-1] / 60) <= 2 / w.data["window_s"]
+
+
+def test_static_deflection_of_the_paper_rotor_is_its_weight_over_the_shaft_stiffness():
+    s = rotorsim.static_deflection(rotorsim.Case.paper("fig9-torsion-stiff-rub"))
+    assert s.data["static"]["y_m"][0] == pytest.approx(-16.4701 * 9.80665 / 5e5, rel=1e-9)

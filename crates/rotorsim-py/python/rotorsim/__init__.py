@@ -438,10 +438,11 @@ def critical_speeds(case: FeCase, *, count: int = 4) -> StudyResult:
     return StudyResult(_native.critical_speeds(case, count=int(count)))
 
 
-def static_deflection(case: FeCase) -> StudyResult:
-    """The static deflection under gravity of a finite-element ``case`` and its bearings'
-    reactions, as ``rotorsim static``. Returns a :class:`StudyResult` (``data["static"]``);
-    its ``write(dir)`` writes the CLI's files.
+def static_deflection(case: Union[Case, FeCase]) -> StudyResult:
+    """The static deflection under gravity of ``case``, as ``rotorsim static``: a finite-element
+    rotor's with its bearings' reactions, the 4-DOF rotor's sag (M + m_u) g / k (carried by
+    its shaft stiffness). Returns a :class:`StudyResult` (``data["static"]``); its
+    ``write(dir)`` writes the CLI's files.
     """
     return StudyResult(_native.static_deflection(case))
 

@@ -245,9 +245,9 @@ def critical_speeds(case: FeCase, *, count: int = 4) -> FileStudyHandle:
     `count` critical speeds per stiffness, with the critical speeds at the bearings' own
     stiffness."""
 
-def static_deflection(case: FeCase) -> FileStudyHandle:
-    """The static deflection under gravity of a finite-element `case` and its bearings'
-    reactions (as `rotorsim static`)."""
+def static_deflection(case: Union[Case, FeCase]) -> FileStudyHandle:
+    """The static deflection under gravity of `case` (as `rotorsim static`): a finite-element
+    rotor's with its bearings' reactions, the 4-DOF rotor's sag (M + m_u) g / k."""
 
 class WaterfallHandle:
     """A start-up's waterfall (`rotorsim waterfall`): the spectra as numpy arrays (`arrays()`:

@@ -164,12 +164,7 @@ pub fn run_steady_any(
     match base {
         AnyCaseFile::FourDof(c) => {
             if let Some(n) = probe_node {
-                return Err(CaseError::Invalid {
-                    file: source.into(),
-                    field: "--probe-node".into(),
-                    value: n.to_string(),
-                    allowed: "only for a finite-element rotor (the 4-DOF rotor has one station, its disk)".into(),
-                });
+                return Err(crate::case::no_probe_node_on_four_dof(source, n));
             }
             run_steady(c, opts, None)
         }

@@ -53,28 +53,7 @@ pub fn run_steady_fe(
     }
     let file = steady_fe_case(base, opts);
     let mut run = FeRun::from_case(&FeCase::from_file(&file, source)?)?;
-    let nodes = run.spec.resolved_probe_nodes();
-    let probe = match probe_node {
-        None => 0,
-        Some(n) => nodes
-            .iter()
-            .position(|&p| p == n)
-            .ok_or_else(|| CaseError::Invalid {
-                file: source.into(),
-                field: "--probe-node".into(),
-                value: n.to_string(),
-                allowed: format!("a probed node: one of {nodes:?} (add a [[probe]] for another)"),
-            })?,
-    };
-    if nodes.is_empty() {
-        return Err(CaseError::Invalid {
-            file: source.into(),
-            field: "probe".into(),
-            value: "none".into(),
-            allowed: "a node to analyse: a [[probe]], a [[disk]] or a [[stator]]".into(),
-        });
-    }
-    let node = nodes[probe];
+    let (probe, node) = run.probe_at(probe_node)?;
     let mut model = run.model()?.with_probe_velocities();
     let label = model.probes()[probe].label.clone();
     let t0 = opts.discard_revs / (opts.speed_rpm / 60.0);
@@ -119,26 +98,28 @@ struct ProbeColumns {
     y: usize,
     r: usize,
     psi: usize,
-    x_dot: usize,
-    y_dot: usize,
-    psi_dot: usize,
+    x_dot: Option<usize>,
+    y_dot: Option<usize>,
+    psi_dot: Option<usize>,
     in_contact: Vec<usize>,
     normal_force: Vec<usize>,
     friction_torque: Vec<usize>,
 }
 
 /// Keeps, after `t0`, the record at one probe as [`Sample`]s: its motion, any stator's
-/// contact, the stators' normal forces and friction torques summed.
-struct ProbeRecord {
+/// contact, the stators' normal forces and friction torques summed. The velocities come from
+/// the model's probe-velocity columns (`FeTransient::with_probe_velocities`); a record
+/// without them (a start-up, whose waterfall reads positions only) gives 0 there.
+pub(crate) struct ProbeRecord {
     t0: f64,
     label: String,
     at: Option<ProbeColumns>,
-    samples: Vec<Sample>,
-    contacts: Vec<ContactRecord>,
+    pub(crate) samples: Vec<Sample>,
+    pub(crate) contacts: Vec<ContactRecord>,
 }
 
 impl ProbeRecord {
-    fn new(t0: f64, label: &str) -> Self {
+    pub(crate) fn new(t0: f64, label: &str) -> Self {
         Self {
             t0,
             label: label.into(),
@@ -170,9 +151,9 @@ impl RecordSink for ProbeRecord {
             y: find(format!("y_{l}_m"))?,
             r: find(format!("r_{l}_m"))?,
             psi: find(format!("psi_{l}_rad"))?,
-            x_dot: find(format!("x_dot_{l}_m_s"))?,
-            y_dot: find(format!("y_dot_{l}_m_s"))?,
-            psi_dot: find(format!("psi_dot_{l}_rad_s"))?,
+            x_dot: find(format!("x_dot_{l}_m_s")).ok(),
+            y_dot: find(format!("y_dot_{l}_m_s")).ok(),
+            psi_dot: find(format!("psi_dot_{l}_rad_s")).ok(),
             in_contact: all("in_contact_", ""),
             normal_force: all("normal_force_", "_n"),
             friction_torque: all("friction_torque_", "_nm"),
@@ -185,17 +166,18 @@ impl RecordSink for ProbeRecord {
         };
         if row[0] >= self.t0 {
             let sum = |cols: &[usize]| cols.iter().map(|&i| row[i]).sum::<f64>();
+            let rate = |col: Option<usize>| col.map_or(0.0, |i| row[i]);
             self.samples.push(Sample {
                 t_s: row[0],
                 theta_rad: row[1],
                 speed_rpm: row[2],
                 motor_torque_nm: row[3],
                 psi_rad: row[c.psi],
-                psi_dot_rad_s: row[c.psi_dot],
+                psi_dot_rad_s: rate(c.psi_dot),
                 x_m: row[c.x],
                 y_m: row[c.y],
-                x_dot_m_s: row[c.x_dot],
-                y_dot_m_s: row[c.y_dot],
+                x_dot_m_s: rate(c.x_dot),
+                y_dot_m_s: rate(c.y_dot),
                 r_m: row[c.r],
                 in_contact: c.in_contact.iter().any(|&i| row[i] != 0.0),
                 normal_force_n: sum(&c.normal_force),

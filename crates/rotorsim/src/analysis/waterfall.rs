@@ -81,42 +81,16 @@ pub fn run_startup_waterfall(
     let (dt, end, probe) = match case {
         AnyCase::FourDof(c) => {
             if let Some(n) = probe_node {
-                return Err(CaseError::Invalid {
-                    file: c.source.clone(),
-                    field: "--probe-node".into(),
-                    value: n.to_string(),
-                    allowed: "only for a finite-element rotor (the 4-DOF rotor has one station, its disk)".into(),
-                }
-                .into());
+                return Err(crate::case::no_probe_node_on_four_dof(&c.source, n).into());
             }
             (c.solver.output_step_s, c.solver.end_time_s, None)
         }
         AnyCase::FiniteElement(r) => {
-            let nodes = r.spec.resolved_probe_nodes();
-            let node = match probe_node {
-                Some(n) if !nodes.contains(&n) => {
-                    return Err(CaseError::Invalid {
-                        file: r.case.source.clone(),
-                        field: "--probe-node".into(),
-                        value: n.to_string(),
-                        allowed: format!(
-                            "a probed node: one of {nodes:?} (add a [[probe]] for another)"
-                        ),
-                    }
-                    .into())
-                }
-                Some(n) => n,
-                None => *nodes.first().ok_or_else(|| CaseError::Invalid {
-                    file: r.case.source.clone(),
-                    field: "probe".into(),
-                    value: "none".into(),
-                    allowed: "a node to analyse: a [[probe]], a [[disk]] or a [[stator]]".into(),
-                })?,
-            };
+            let (_, node) = r.probe_at(probe_node)?;
             (
                 r.settings.output_step_s,
                 r.settings.end_time_s,
-                Some(format!("node{node}")),
+                Some(crate::fe::transient::probe_label(node)),
             )
         }
     };
@@ -138,15 +112,21 @@ pub fn run_startup_waterfall(
         }
         .into());
     }
-    let mut sink = crate::simulate::MemorySink::default();
     let control = crate::simulate::RunControl {
         interrupt,
         ..crate::simulate::RunControl::default()
     };
-    let summary = crate::simulate::run_case(case, &mut sink, control)?.summary;
-    let samples = match &probe {
-        None => sink.samples(),
-        Some(label) => probe_samples(&sink, label),
+    let (summary, samples) = match &probe {
+        None => {
+            let mut sink = crate::simulate::MemorySink::default();
+            let s = crate::simulate::run_case(case, &mut sink, control)?.summary;
+            (s, sink.samples())
+        }
+        Some(label) => {
+            let mut sink = super::steady_fe::ProbeRecord::new(0.0, label);
+            let s = crate::simulate::run_case(case, &mut sink, control)?.summary;
+            (s, sink.samples)
+        }
     };
     let f_max = 4.0 * samples.iter().fold(0.0f64, |m, r| m.max(r.speed_rpm)) / 60.0;
     Ok(StartupWaterfall {
@@ -156,36 +136,4 @@ pub fn run_startup_waterfall(
         probe,
         summary,
     })
-}
-
-/// The time, speed and motion at probe `label` of a finite-element run's rows, as samples
-/// (the fields a waterfall reads; the rest zero).
-fn probe_samples(sink: &crate::simulate::MemorySink, label: &str) -> Vec<Sample> {
-    let at = |name: String| sink.columns.iter().position(|c| c.name == name);
-    let (Some(t), Some(speed), Some(x), Some(y)) = (
-        at("t_s".into()),
-        at("speed_rpm".into()),
-        at(format!("x_{label}_m")),
-        at(format!("y_{label}_m")),
-    ) else {
-        return Vec::new();
-    };
-    sink.rows()
-        .map(|r| Sample {
-            t_s: r[t],
-            speed_rpm: r[speed],
-            x_m: r[x],
-            y_m: r[y],
-            r_m: r[x].hypot(r[y]),
-            theta_rad: 0.0,
-            psi_rad: 0.0,
-            psi_dot_rad_s: 0.0,
-            x_dot_m_s: 0.0,
-            y_dot_m_s: 0.0,
-            in_contact: false,
-            normal_force_n: 0.0,
-            motor_torque_nm: 0.0,
-            friction_torque_nm: 0.0,
-        })
-        .collect()
 }

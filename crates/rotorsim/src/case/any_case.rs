@@ -104,3 +104,14 @@ impl AnyCase {
         }
     }
 }
+
+/// A `--probe-node` asked of the 4-DOF rotor, refused: its one station is its disk.
+pub(crate) fn no_probe_node_on_four_dof(source: &str, node: usize) -> CaseError {
+    CaseError::Invalid {
+        file: source.into(),
+        field: "--probe-node".into(),
+        value: node.to_string(),
+        allowed: "only for a finite-element rotor (the 4-DOF rotor has one station, its disk)"
+            .into(),
+    }
+}

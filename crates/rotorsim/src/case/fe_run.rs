@@ -246,6 +246,37 @@ impl FeRun {
         }
     }
 
+    /// The probe an analysis at one station reads: its index among the run's probes and its
+    /// node, for the probe at `node` (the first probe when `None`). Refused in words when no
+    /// probe reports that node, or the rotor has no probe (no [[probe]], disk or stator).
+    pub fn probe_at(&self, node: Option<usize>) -> Result<(usize, usize), CaseError> {
+        let nodes = self.spec.resolved_probe_nodes();
+        let refuse = |field: &str, value: String, allowed: String| CaseError::Invalid {
+            file: self.case.source.clone(),
+            field: field.into(),
+            value,
+            allowed,
+        };
+        let index = match node {
+            Some(n) => nodes.iter().position(|&p| p == n).ok_or_else(|| {
+                refuse(
+                    "--probe-node",
+                    n.to_string(),
+                    format!("a probed node: one of {nodes:?} (add a [[probe]] for another)"),
+                )
+            })?,
+            None if nodes.is_empty() => {
+                return Err(refuse(
+                    "probe",
+                    "none".into(),
+                    "a node to analyse: a [[probe]], a [[disk]] or a [[stator]]".into(),
+                ))
+            }
+            None => 0,
+        };
+        Ok((index, nodes[index]))
+    }
+
     /// Builds the model, and sets the absolute tolerances for its state layout.
     pub fn model(&mut self) -> Result<FeTransient, CaseError> {
         let model = FeTransient::new(self.spec.clone()).map_err(|e| CaseError::Invalid {

@@ -17,6 +17,7 @@ mod template;
 mod validate;
 mod validate_options;
 
+pub(crate) use any_case::no_probe_node_on_four_dof;
 pub use any_case::AnyCase;
 pub use error::CaseError;
 pub use fe_load::{

@@ -253,6 +253,11 @@ pub(crate) struct FeedbackScratch {
     pub(crate) bearing_motions: Vec<[[f64; 2]; 2]>,
 }
 
+/// The name of the probe at `node` in outputs (`node4`: its columns `x_node4_m`, ...).
+pub fn probe_label(node: usize) -> String {
+    format!("node{node}")
+}
+
 /// Total polar inertia of a rotor turning rigidly (motor included) (kg m^2): the J_rb of the
 /// inverse-dynamics drive.
 pub fn rigid_inertia_kg_m2(rotor: &FeRotor) -> f64 {
@@ -356,7 +361,7 @@ impl FeTransient {
         let probes = probe_nodes
             .iter()
             .map(|n| ProbeInfo {
-                label: format!("node{n}"),
+                label: probe_label(*n),
             })
             .collect();
         let stators = spec
