@@ -64,12 +64,12 @@ pub(crate) fn print_summary(s: &Summary, model: &SummaryModel, dir: &Path) {
     match model {
         SummaryModel::Paper { .. } => outln!(
             "energy    motor work {} J, residual {} J",
-            sci(s.energy.motor_work_j, 6),
+            sci(s.energy.term("motor_work_j"), 6),
             sci(s.energy.residual_j, 3)
         ),
         SummaryModel::FiniteElement { .. } => outln!(
             "energy    motor work {} J, residual {} J of vibration scale {} J",
-            sci(s.energy.motor_work_j, 6),
+            sci(s.energy.term("motor_work_j"), 6),
             sci(s.energy.residual_j, 3),
             sci(s.energy.vibration_scale_j, 3)
         ),

@@ -11,6 +11,8 @@
 use ode::OdeSystem;
 use serde::Serialize;
 
+pub use crate::energy_ledger::{EnergyLedger, EnergyTerm, TermRole};
+
 /// What a switching function means to the driver.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EventRole {
@@ -98,63 +100,6 @@ pub struct StatorInfo {
     pub stiffness_n_per_m: f64,
 }
 
-/// Energy audit at the stop time (J). The balance: kinetic + strain (with the external
-/// potential and a moving stator's energy, if any) - initial energy = motor work +
-/// load work - dissipated + cross-coupling work + friction work (+ fluid stiffness work) +
-/// residual.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct EnergyAudit {
-    /// Mechanical energy when the audit began (J): at t = 0, or where counting began.
-    pub initial_j: f64,
-    /// Work done by the motor.
-    pub motor_work_j: f64,
-    /// Kinetic energy, eq (8).
-    pub kinetic_j: f64,
-    /// Shaft strain energy, eq (9), plus contact spring energy if the contact is closed.
-    pub strain_j: f64,
-    /// Energy dissipated by bearing, torsional and contact damping.
-    pub dissipated_j: f64,
-    /// Of which by the direct bearing damping.
-    pub bearing_dissipated_j: f64,
-    /// Of which by the torsional damping.
-    pub torsional_dissipated_j: f64,
-    /// Work done on the rotor by the bearing cross-coupled stiffness.
-    pub cross_coupling_work_j: f64,
-    /// Work done on the rotor by rub friction (negative: dissipated).
-    pub friction_work_j: f64,
-    /// Work done on the rotor by a load torque (negative), if the model has one; it enters
-    /// the balance with the motor work.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub load_work_j: Option<f64>,
-    /// Of `dissipated_j`, the energy dissipated by the contact damping, if the model has any.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub contact_dissipated_j: Option<f64>,
-    /// Work done on the rotor by a fluid film's direct (softening) stiffness, if modelled.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub fluid_stiffness_work_j: Option<f64>,
-    /// Potential energy of gravity and constant loads, if any (J); it enters the balance
-    /// with the kinetic and strain energy.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub external_potential_j: Option<f64>,
-    /// A moving stator's kinetic and strain energy and the energy its support damping
-    /// dissipated, if the stator moves; its energy enters the balance with the kinetic and
-    /// strain energy, its dissipation is part of `dissipated_j`.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub moving_stator: Option<StatorEnergy>,
-    /// Work of the contact forces on the residual (static-correction) deflection the disks'
-    /// unbalance loads give the stator nodes, if a reduced finite-element model carries one
-    /// (docs/fe_transient.md); it enters the balance with the motor work.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub residual_flexibility_work_j: Option<f64>,
-    /// What the balance leaves over: a measure of integration error.
-    pub residual_j: f64,
-    /// The vibration energy scale the residual is to be judged against (J): the largest of
-    /// the lateral and torsional kinetic energy, the strain energy and each dissipated or
-    /// worked term. The rigid-body spin energy is left out: it is many orders larger and
-    /// would hide the vibration terms.
-    pub vibration_scale_j: f64,
-}
-
 /// A moving stator's share of the energy audit (J).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct StatorEnergy {
@@ -164,26 +109,6 @@ pub struct StatorEnergy {
     pub strain_j: f64,
     /// Energy dissipated by its support damping, the integral of c_sx x_s'^2 + c_sy y_s'^2.
     pub dissipated_j: f64,
-}
-
-impl EnergyAudit {
-    /// The smallest audited term that is not zero (J): a residual must stay well below it for
-    /// the balance to see that term at all.
-    pub fn smallest_audited_term_j(&self) -> Option<f64> {
-        [
-            self.bearing_dissipated_j,
-            self.torsional_dissipated_j,
-            self.cross_coupling_work_j,
-            self.friction_work_j,
-            self.contact_dissipated_j.unwrap_or(0.0),
-            self.fluid_stiffness_work_j.unwrap_or(0.0),
-            self.moving_stator.map_or(0.0, |s| s.dissipated_j),
-        ]
-        .into_iter()
-        .map(f64::abs)
-        .filter(|&v| v > 0.0)
-        .min_by(f64::total_cmp)
-    }
 }
 
 /// How a recorded column is written.
@@ -277,7 +202,7 @@ pub trait Model: OdeSystem {
     /// Mechanical energy: kinetic, strain and closed contacts' spring energy (J).
     fn mechanical_energy_j(&self, y: &[f64]) -> f64;
     /// The energy audit at state `y` for the initial mechanical energy `initial_j`.
-    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit;
+    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyLedger;
 
     /// The recorded columns (names with units), the first being `t_s`.
     fn columns(&self) -> Vec<Column>;

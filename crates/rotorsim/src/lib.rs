@@ -8,6 +8,8 @@
 
 pub mod analysis;
 pub mod case;
+pub mod elements;
+pub mod energy_ledger;
 pub mod fe;
 pub mod interface;
 pub mod linear;

@@ -123,7 +123,7 @@ fn weak_linear_motor_is_captured_where_its_torque_equals_the_whirl_drag() {
         drift.abs() < 0.05,
         "settled: {drift} rad/s over the last 2 s"
     );
-    assert!(s.energy.residual_j.abs() < 1e-6 * s.energy.motor_work_j.abs());
+    assert!(s.energy.residual_j.abs() < 1e-6 * s.energy.term("motor_work_j").abs());
 }
 
 #[test]
@@ -220,10 +220,10 @@ fn induction_motor_on_a_quadratic_load_reaches_the_kloss_balance_in_the_integral
     );
     assert!(rel < 1e-5, "steady speed {simulated} vs {steady}");
     assert!(rel_t < 1e-3, "start-up time {t_sim} vs {t_cf}");
-    let load = s.energy.load_work_j.expect("a load is audited");
+    let load = s.energy.get("load_work_j").expect("a load is audited");
     assert!(load < 0.0);
     assert!(
-        s.energy.residual_j.abs() < 1e-7 * s.energy.motor_work_j,
+        s.energy.residual_j.abs() < 1e-7 * s.energy.term("motor_work_j"),
         "energy balance with the load: {:?}",
         s.energy
     );
@@ -261,7 +261,7 @@ fn pi_speed_step_follows_the_second_order_closed_form() {
         .fold(0.0, f64::max);
     println!("PI step: largest |speed - closed form| = {worst:.2e} of the step");
     assert!(worst < 2e-3, "{worst}");
-    assert!(s.energy.residual_j.abs() < 1e-6 * s.energy.motor_work_j.abs());
+    assert!(s.energy.residual_j.abs() < 1e-6 * s.energy.term("motor_work_j").abs());
 }
 
 /// |z(t)| of the linear Jeffcott rotor z'' + 2 zeta w z' + w^2 z = (m_u/m_l) (theta'^2 -
@@ -372,7 +372,7 @@ fn run_down_peak_lags_below_the_critical_speed_as_the_constant_deceleration_solu
         "{} vs {r_pk}",
         s.r_max_m
     );
-    let load = s.energy.load_work_j.expect("audited");
+    let load = s.energy.get("load_work_j").expect("audited");
     assert!(
         s.energy.residual_j.abs() < 1e-7 * load.abs(),
         "{:?}",

@@ -22,6 +22,7 @@ fn rotor(shaft: Vec<ShaftElement>, disks: Vec<Disk>, bearings: Vec<Bearing>) -> 
         point_masses: vec![],
         bearings,
         motor: None,
+        elements: vec![],
     })
 }
 

@@ -155,16 +155,16 @@ fn prescribed_run_up_reports_the_torque_that_closes_the_energy_balance() {
     let e = &s.energy;
     println!(
         "motor work {:e} J (rigid 1/2 J w^2 {:e}), residual {:e} of {:e}, bearing {:e}",
-        e.motor_work_j,
+        e.term("motor_work_j"),
         0.5 * j * w1 * w1,
         e.residual_j,
         e.vibration_scale_j,
-        e.bearing_dissipated_j
+        e.term("bearing_dissipated_j")
     );
     assert!(e.residual_j.abs() < 1e-6 * e.vibration_scale_j);
     // The work beyond the rigid spin energy is what the vibration took.
-    let extra = e.motor_work_j - 0.5 * j * w1 * w1;
-    let vib = e.kinetic_j - 0.5 * j * w1 * w1 + e.strain_j + e.dissipated_j;
+    let extra = e.term("motor_work_j") - 0.5 * j * w1 * w1;
+    let vib = e.term("kinetic_j") - 0.5 * j * w1 * w1 + e.term("strain_j") + e.dissipated_j();
     assert!(
         extra > 0.0 && (extra - vib).abs() < 1e-3 * vib,
         "{extra:e} vs {vib:e}"

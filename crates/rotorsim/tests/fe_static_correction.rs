@@ -210,7 +210,9 @@ fn residual_flexibility_work_closes_the_audit_of_a_spinning_pressed_rotor() {
         .expect("force");
     let fmax = force.iter().copied().fold(0.0, f64::max);
     let e = &s.energy;
-    let w = e.residual_flexibility_work_j.expect("a residual-work slot");
+    let w = e
+        .get("residual_flexibility_work_j")
+        .expect("a residual-work slot");
     let scale = e.vibration_scale_j;
     println!(
         "normal force up to {fmax} N, {} contacts; residual {:e} J of a {scale:e} J scale; \

@@ -141,7 +141,10 @@ fn jeffcott_fe_startup_reproduces_the_4dof_fig8_exact_rotation() {
     let e = &s.energy;
     println!(
         "energy: residual {:e} J, vibration scale {:e} J, bearing {:e}, torsional {:e}",
-        e.residual_j, e.vibration_scale_j, e.bearing_dissipated_j, e.torsional_dissipated_j
+        e.residual_j,
+        e.vibration_scale_j,
+        e.term("bearing_dissipated_j"),
+        e.term("torsional_dissipated_j")
     );
     assert!(
         e.residual_j.abs() < 1e-6 * e.vibration_scale_j,
@@ -183,7 +186,7 @@ fn jeffcott_fe_with_the_fig9_stator_first_touches_when_the_4dof_does() {
     assert!(rel(t_fe, t_ref) < 1e-3, "first contact {t_fe} vs {t_ref}");
     assert!(s.contact_count > 1);
     // The friction slows the rotor: its work is negative and enters the balance.
-    assert!(s.energy.friction_work_j < 0.0);
+    assert!(s.energy.term("friction_work_j") < 0.0);
     assert!(
         s.energy.residual_j.abs() < 1e-6 * s.energy.vibration_scale_j,
         "energy residual {:e} of {:e}",

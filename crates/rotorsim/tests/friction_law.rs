@@ -44,7 +44,12 @@ fn sliding_law_equals_the_paper_law_while_the_rim_slides_forward() {
     assert_eq!(paper.contact_count, sliding.contact_count);
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
     assert!(rel(sliding.r_max_m, paper.r_max_m) < 1e-12);
-    assert!(rel(sliding.energy.friction_work_j, paper.energy.friction_work_j) < 1e-12);
+    assert!(
+        rel(
+            sliding.energy.term("friction_work_j"),
+            paper.energy.term("friction_work_j")
+        ) < 1e-12
+    );
     assert_eq!(paper_rows.samples().len(), sliding_rows.samples().len());
     assert!(paper.warnings.iter().all(|w| !w.contains("v_rel < 0")));
 }
@@ -92,7 +97,7 @@ fn sliding_law_never_does_positive_work_when_the_sliding_reverses() {
             s.energy.residual_j
         );
     }
-    assert!(sliding.energy.friction_work_j < 0.0);
+    assert!(sliding.energy.term("friction_work_j") < 0.0);
 }
 
 #[test]

@@ -98,7 +98,11 @@ fn kelvin_voigt_impact_restitution_matches_schwager_poschel() {
     );
     // The audit: the dissipated energy is what the restitution took.
     let lost = 0.5 * m * v0 * v0 * (1.0 - expected * expected);
-    let d = res.summary.energy.contact_dissipated_j.expect("audited");
+    let d = res
+        .summary
+        .energy
+        .get("contact_dissipated_j")
+        .expect("audited");
     assert!(
         (d - lost).abs() < 1e-6 * lost,
         "dissipated {d} J, lost {lost} J"
@@ -192,7 +196,7 @@ fn gravity_and_side_load_give_the_static_sag() {
         "X = {}",
         y[state::X]
     );
-    assert!(res.summary.energy.external_potential_j.is_some());
+    assert!(res.summary.energy.get("external_potential_j").is_some());
     assert_audit_closes(&res, "gravity");
 }
 
@@ -326,7 +330,7 @@ fn full_tam_film_onset_is_omega_n_over_lambda() {
         } else {
             assert!(sigma * sign > 1e-3 * scale, "{factor}: sigma = {sigma}");
         }
-        assert!(res.summary.energy.fluid_stiffness_work_j.is_some());
+        assert!(res.summary.energy.get("fluid_stiffness_work_j").is_some());
         // R ~ 1e-6 m: the scale is a few uJ, the residual the integration's at rtol 1e-11.
         assert_audit_within(&res, "full tam", 1e-5);
     }

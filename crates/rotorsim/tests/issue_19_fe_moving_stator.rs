@@ -198,18 +198,21 @@ fn fe_energy_audit_closes_with_the_rings_energy() {
     let (res, _) = run(&mut fe_run, RunControl::default());
     let s = &res.summary;
     let e = &s.energy;
-    let ring = e.moving_stator.expect("ring audited");
+    assert!(
+        e.get("moving_stator.dissipated_j").is_some(),
+        "ring audited"
+    );
     println!(
         "contacts {}, residual {:e} J, scale {:e} J, ring kinetic {:e} strain {:e} dissipated {:e} J, friction {:e} J",
-        s.contact_count, e.residual_j, e.vibration_scale_j, ring.kinetic_j, ring.strain_j, ring.dissipated_j, e.friction_work_j
+        s.contact_count, e.residual_j, e.vibration_scale_j, e.term("moving_stator.kinetic_j"), e.term("moving_stator.strain_j"), e.term("moving_stator.dissipated_j"), e.term("friction_work_j")
     );
     assert!(s.contact_count > 5, "{} contacts", s.contact_count);
     assert_audit_closes(&res, 1e-6, "rubbing run-up with a ring");
     // The test sees the ring: its dissipation is far above the residual's bound.
     assert!(
-        ring.dissipated_j > 10.0 * 1e-6 * e.vibration_scale_j,
+        e.term("moving_stator.dissipated_j") > 10.0 * 1e-6 * e.vibration_scale_j,
         "ring dissipated {} J, scale {} J",
-        ring.dissipated_j,
+        e.term("moving_stator.dissipated_j"),
         e.vibration_scale_j
     );
 }

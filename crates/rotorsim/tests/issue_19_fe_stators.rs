@@ -122,8 +122,16 @@ fn fe_contact_damping_matches_the_4dof_first_contact() {
             "{name}: depth {p4:e} m against {elastic_depth:e} m elastic"
         );
         // The same contacts dissipate the same energy in both models (1.2e-2 measured).
-        let dissipated = rf.summary.energy.contact_dissipated_j.expect("booked");
-        let reference = r4.summary.energy.contact_dissipated_j.expect("booked");
+        let dissipated = rf
+            .summary
+            .energy
+            .get("contact_dissipated_j")
+            .expect("booked");
+        let reference = r4
+            .summary
+            .energy
+            .get("contact_dissipated_j")
+            .expect("booked");
         println!(
             "{name}: contact dissipation FE {dissipated:e} J, 4-DOF {reference:e} J, contacts {} and {}, FE residual {:e} J",
             rf.summary.contact_count, r4.summary.contact_count, rf.summary.energy.residual_j

@@ -141,7 +141,10 @@ fn energy_audit_closes_with_the_stators_energy() {
         let s = &res.summary;
         assert!(s.contact_count > 5, "{} contacts", s.contact_count);
         let e = &s.energy;
-        let stator = e.moving_stator.expect("stator audited");
+        assert!(
+            e.get("moving_stator.dissipated_j").is_some(),
+            "stator audited"
+        );
         assert!(
             e.residual_j.abs() < 1e-7 * e.vibration_scale_j,
             "residual {} J, scale {} J",
@@ -154,19 +157,19 @@ fn energy_audit_closes_with_the_stators_energy() {
         // (Asserting the stator's dissipation against the residual itself, as this test did,
         // asked the residual to stay within 8 units in the last place of the motor's work:
         // luck of the rounding, broken by re-rounding the sine.)
-        let floor = 1e-13 * e.motor_work_j.abs();
+        let floor = 1e-13 * e.term("motor_work_j").abs();
         assert!(
             e.residual_j.abs() < floor,
             "residual {} J, roundoff bound {floor} J",
             e.residual_j
         );
         assert!(
-            stator.dissipated_j > 100.0 * floor,
+            e.term("moving_stator.dissipated_j") > 100.0 * floor,
             "stator dissipated {} J, roundoff bound {floor} J",
-            stator.dissipated_j
+            e.term("moving_stator.dissipated_j")
         );
         if damped_contact {
-            assert!(e.contact_dissipated_j.expect("contact damping") > 0.0);
+            assert!(e.get("contact_dissipated_j").expect("contact damping") > 0.0);
         }
     }
 }

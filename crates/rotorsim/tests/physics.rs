@@ -206,7 +206,7 @@ fn rub_run_balances_energy_and_friction_slows_the_rotor() {
         "residual {:e} J vs smallest audited term {smallest:e} J",
         s.energy.residual_j,
     );
-    assert!(s.energy.friction_work_j < 0.0);
+    assert!(s.energy.term("friction_work_j") < 0.0);
     // The open-loop torque does not compensate the rub: the speed falls behind the reference
     // ramp by at least the friction work's worth of kinetic energy.
     let reference = rad_s_to_rpm(rpm_to_rad_s(10_000.0) * s.stop_time_s / 20.0);
@@ -220,9 +220,9 @@ fn rub_run_balances_energy_and_friction_slows_the_rotor() {
     let w = rpm_to_rad_s(s.final_speed_rpm);
     let lost = 0.5 * j * (w_ref * w_ref - w * w);
     assert!(
-        lost > 0.5 * -s.energy.friction_work_j,
+        lost > 0.5 * -s.energy.term("friction_work_j"),
         "kinetic energy lost {lost} J vs friction work {} J",
-        s.energy.friction_work_j
+        s.energy.term("friction_work_j")
     );
     // Every recorded value is finite.
     assert!(sink

@@ -44,8 +44,8 @@ fn steady_summary_counts_from_the_recorded_window() {
     let duration = s.stop_time_s - r.record_start_s;
     let expected = p.lateral_damping_n_s_per_m * w * w * steady * steady * duration;
     assert!(
-        (e.bearing_dissipated_j - expected).abs() < 1e-3 * expected,
+        (e.term("bearing_dissipated_j") - expected).abs() < 1e-3 * expected,
         "{} vs {expected}",
-        e.bearing_dissipated_j
+        e.term("bearing_dissipated_j")
     );
 }

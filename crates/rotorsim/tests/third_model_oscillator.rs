@@ -5,7 +5,7 @@
 
 use ode::OdeSystem;
 use rotorsim::interface::{
-    Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeState, StatorInfo,
+    Column, EnergyLedger, EventRole, Model, ProbeInfo, ProbeState, StatorInfo, TermRole,
 };
 use rotorsim::simulate::{run_model, MemorySink, RunControl, RunSettings};
 
@@ -120,28 +120,14 @@ impl Model for Oscillator {
         };
         0.5 * y[1] * y[1] + 0.5 * self.w * self.w * y[0] * y[0] + stop
     }
-    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit {
+    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyLedger {
         let kinetic = 0.5 * y[1] * y[1];
         let strain = self.mechanical_energy_j(y) - kinetic;
-        EnergyAudit {
-            initial_j,
-            motor_work_j: 0.0,
-            kinetic_j: kinetic,
-            strain_j: strain,
-            dissipated_j: 0.0,
-            bearing_dissipated_j: 0.0,
-            torsional_dissipated_j: 0.0,
-            cross_coupling_work_j: 0.0,
-            friction_work_j: 0.0,
-            load_work_j: None,
-            contact_dissipated_j: None,
-            fluid_stiffness_work_j: None,
-            external_potential_j: None,
-            moving_stator: None,
-            residual_flexibility_work_j: None,
-            residual_j: kinetic + strain - initial_j,
-            vibration_scale_j: initial_j,
-        }
+        // A model adds its own terms; the ledger sums the balance.
+        let mut ledger = EnergyLedger::new(initial_j);
+        ledger.add("kinetic_j", TermRole::Held, kinetic);
+        ledger.add("strain_j", TermRole::Held, strain);
+        ledger.close(initial_j)
     }
     fn columns(&self) -> Vec<Column> {
         vec![

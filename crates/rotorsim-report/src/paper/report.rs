@@ -101,7 +101,8 @@ pub(crate) fn build(
                 },
                 format!("{:.0}", s.final_speed_rpm),
                 rotorsim::units::sci(
-                    s.energy.residual_j / s.energy.motor_work_j.abs().max(f64::MIN_POSITIVE),
+                    s.energy.residual_j
+                        / s.energy.term("motor_work_j").abs().max(f64::MIN_POSITIVE),
                     1,
                 ),
             ]
@@ -345,7 +346,7 @@ fn friction_laws(runs: &[RunOutput]) -> Vec<Block> {
                 format!("{} at {:.4} s", s.outcome, s.stop_time_s),
                 e(s.r_max_m),
                 s.contact_count.to_string(),
-                e(s.energy.friction_work_j),
+                e(s.energy.term("friction_work_j")),
                 format!("{:.0}", s.final_speed_rpm),
                 if reversed {
                     "yes (warned)".into()

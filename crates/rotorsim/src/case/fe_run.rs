@@ -296,7 +296,7 @@ impl FeRun {
 /// no output).
 fn transient_warnings(case: &FeCase, stators: &[FeStator], probe_nodes: &[usize]) -> Vec<String> {
     let mut warnings = Vec::new();
-    if case.rotor.bearings.is_empty() {
+    if case.rotor.bearings.is_empty() && case.rotor.elements.is_empty() {
         warnings.push(
             "the rotor has no [[bearing]]: nothing holds it laterally, so its bending modes include rigid-body ones and the start-up's orbits drift; add a bearing (or a support) if the rotor is not meant to be free".to_string(),
         );

@@ -26,6 +26,10 @@ pub struct FeCaseFile {
     /// Point masses at nodes.
     #[serde(default)]
     pub point_mass: Vec<PointMassEntry>,
+    /// Force elements at nodes beyond the linear bearings, each selected by its `kind`
+    /// (`crate::elements`): the table is read by that kind's builder.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub element: Vec<toml::Table>,
     /// The drive motor and its coupling; omit for none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub motor: Option<MotorEntry>,

@@ -71,6 +71,10 @@ cyy_n_s_per_m = 500.0
 # node = 6
 # mass_kg = 1.0
 
+# [[element]]                        # a force element at a node, of a kind registered with
+# kind = "..."                       # the library (rotorsim::elements::register_kind); its
+# node = 3                           # other keys are the kind's own
+
 [motor]                              # omit for a rotor without a motor (node 0's torsion is
 node = 0                             # then the reference rotation)
 inertia_kg_m2 = 0.5

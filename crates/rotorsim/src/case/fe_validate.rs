@@ -138,6 +138,10 @@ impl FeCase {
         for (i, b) in cf.bearing.iter().enumerate() {
             bearings.push(bearing(&c, i, b, &node)?);
         }
+        let mut elements = Vec::new();
+        for (i, entry) in cf.element.iter().enumerate() {
+            elements.push(element(&c, i, entry, &node)?);
+        }
         let mut point_masses = Vec::new();
         for (i, p) in cf.point_mass.iter().enumerate() {
             point_masses.push(PointMass {
@@ -172,6 +176,7 @@ impl FeCase {
                 point_masses,
                 bearings,
                 motor,
+                elements,
             },
             file: cf.clone(),
         })
@@ -277,6 +282,28 @@ fn disk(
         unbalance_kg_m: c.non_negative(&f("unbalance_kg_m"), d.unbalance_kg_m, "kg m")?,
         unbalance_phase_rad: c.finite(&f("unbalance_phase_rad"), d.unbalance_phase_rad, "rad")?,
     })
+}
+
+/// Entry `i` of `[[element]]`, built by its kind's builder; its node checked here.
+fn element(
+    c: &Check<'_>,
+    i: usize,
+    entry: &toml::Table,
+    node: &dyn Fn(&str, usize) -> Result<usize, CaseError>,
+) -> Result<crate::elements::Element, CaseError> {
+    let e = match crate::elements::build_element(entry) {
+        Ok(e) => e,
+        Err(k) => {
+            let field = if k.field.is_empty() {
+                format!("element[{i}]")
+            } else {
+                format!("element[{i}].{}", k.field)
+            };
+            return c.fail(&field, k.value, &k.allowed);
+        }
+    };
+    node(&format!("element[{i}].node"), e.node())?;
+    Ok(e)
 }
 
 fn bearing(

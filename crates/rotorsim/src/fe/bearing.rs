@@ -122,3 +122,15 @@ impl Bearing {
         !matches!(self.law, BearingLaw::Constant(_))
     }
 }
+
+impl crate::elements::ForceElement for Bearing {
+    fn node(&self) -> usize {
+        self.node
+    }
+    fn coefficients(&self, speed_rad_s: f64) -> Coefficients {
+        Bearing::coefficients(self, speed_rad_s)
+    }
+    fn depends_on_speed(&self) -> bool {
+        Bearing::depends_on_speed(self)
+    }
+}

@@ -4,6 +4,7 @@ use super::bearing::Bearing;
 use super::disk::{Disk, Motor, PointMass};
 use super::dof::{self, DOFS_PER_NODE};
 use super::shaft::{ElementMatrix, ShaftElement, ELEMENT_DOFS};
+use crate::elements::{Element, ForceElement};
 use faer::Mat;
 
 /// A rotor as described: shaft elements end to end from node 0, and what sits on the nodes.
@@ -21,6 +22,18 @@ pub struct RotorDescription {
     pub bearings: Vec<Bearing>,
     /// The motor and its coupling, if any.
     pub motor: Option<Motor>,
+    /// Force elements beyond the linear bearings (`[[element]]` in a case file).
+    pub elements: Vec<Element>,
+}
+
+impl RotorDescription {
+    /// Every force element: the bearings, then the other elements.
+    pub fn force_elements(&self) -> impl Iterator<Item = &dyn ForceElement> {
+        self.bearings
+            .iter()
+            .map(|b| b as &dyn ForceElement)
+            .chain(self.elements.iter().map(|e| &**e))
+    }
 }
 
 /// The governing equations M q'' + (C(Omega) + Omega G) q' + K(Omega) q = f, assembled.
@@ -97,14 +110,13 @@ impl FeRotor {
                 mat[(it, im)] -= v;
             }
         }
-        for b in description
-            .bearings
-            .iter()
-            .filter(|b| !b.depends_on_speed())
+        for e in description
+            .force_elements()
+            .filter(|e| !e.depends_on_speed())
         {
-            let c = b.coefficients(0.0);
-            add_bearing(&mut stiffness0, b.node, c.stiffness());
-            add_bearing(&mut damping0, b.node, c.damping());
+            let c = e.coefficients(0.0);
+            add_bearing(&mut stiffness0, e.node(), c.stiffness());
+            add_bearing(&mut damping0, e.node(), c.damping());
         }
         Self {
             description,
@@ -159,8 +171,8 @@ impl FeRotor {
     /// The stiffness matrix K at rotor speed `omega_rad_s` (bearings may be speed-dependent).
     pub fn stiffness(&self, omega_rad_s: f64) -> Mat<f64> {
         let mut k = self.stiffness0.clone();
-        for b in self.speed_dependent_bearings() {
-            add_bearing(&mut k, b.node, b.coefficients(omega_rad_s).stiffness());
+        for e in self.speed_dependent_elements() {
+            add_bearing(&mut k, e.node(), e.coefficients(omega_rad_s).stiffness());
         }
         k
     }
@@ -169,17 +181,16 @@ impl FeRotor {
     /// damping; the gyroscopic term is separate).
     pub fn damping(&self, omega_rad_s: f64) -> Mat<f64> {
         let mut c = self.damping0.clone();
-        for b in self.speed_dependent_bearings() {
-            add_bearing(&mut c, b.node, b.coefficients(omega_rad_s).damping());
+        for e in self.speed_dependent_elements() {
+            add_bearing(&mut c, e.node(), e.coefficients(omega_rad_s).damping());
         }
         c
     }
 
-    fn speed_dependent_bearings(&self) -> impl Iterator<Item = &Bearing> {
+    fn speed_dependent_elements(&self) -> impl Iterator<Item = &dyn ForceElement> {
         self.description
-            .bearings
-            .iter()
-            .filter(|b| b.depends_on_speed())
+            .force_elements()
+            .filter(|e| e.depends_on_speed())
     }
 }
 

@@ -9,10 +9,10 @@ use serde::Serialize;
 /// Standard gravity (m/s^2).
 pub const GRAVITY_M_S2: f64 = 9.80665;
 
-/// The force one bearing exerts on the shaft.
+/// The force one bearing (or force element) exerts on the shaft.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BearingReaction {
-    /// Index of the bearing in the description.
+    /// Index of the bearing in the description; the force elements follow the bearings.
     pub bearing: usize,
     /// Its node.
     pub node: usize,
@@ -87,18 +87,17 @@ pub fn static_deflection(rotor: &FeRotor) -> Result<StaticResults, StaticError> 
     let nodes = rotor.nodes();
     let reactions = rotor
         .description()
-        .bearings
-        .iter()
+        .force_elements()
         .enumerate()
         .map(|(i, b)| {
             let kb = b.coefficients(0.0).stiffness();
             let (x, y) = (
-                full[dof::index(b.node, dof::X)],
-                full[dof::index(b.node, dof::Y)],
+                full[dof::index(b.node(), dof::X)],
+                full[dof::index(b.node(), dof::Y)],
             );
             BearingReaction {
                 bearing: i,
-                node: b.node,
+                node: b.node(),
                 fx_n: -(kb[0][0] * x + kb[0][1] * y),
                 fy_n: -(kb[1][0] * x + kb[1][1] * y),
             }

@@ -88,6 +88,12 @@ pub fn critical_speed_map(
 /// damping, no cross terms, no motor, no Rayleigh damping; pure dampers dropped.
 fn undamped_with(rotor: &FeRotor, stiffness: impl Fn(&Bearing) -> (f64, f64)) -> FeRotor {
     let mut desc = rotor.description().clone();
+    // Force elements count as bearings here: their coefficients at rest.
+    let elements = std::mem::take(&mut desc.elements);
+    desc.bearings.extend(elements.iter().map(|e| Bearing {
+        node: e.node(),
+        law: BearingLaw::Constant(e.coefficients(0.0)),
+    }));
     desc.bearings = desc
         .bearings
         .iter()

@@ -18,7 +18,7 @@ use super::parameters::{ContactDamping, Stator};
 use super::rub::{ContactForce, ContactKinematics, FrictionLaw};
 use super::system::{state, RotorSystem, SwitchingFunction};
 use crate::interface::{
-    Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeState, StatorEnergy, StatorInfo,
+    Column, EnergyLedger, EventRole, Model, ProbeInfo, ProbeState, StatorInfo, TermRole,
 };
 use ode::OdeSystem;
 
@@ -444,7 +444,7 @@ impl Model for MovingStatorSystem {
     /// The rotor's audit with the contact spring on the relative penetration in the strain
     /// energy, and the stator's kinetic and strain energy and damping dissipation: the
     /// balance gains them on both sides.
-    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit {
+    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyLedger {
         let mut a = self.inner.energy_audit(&self.inner_state(y), initial_j);
         let spring = if self.closed {
             ContactForce::strain_energy_j(&self.stator, self.kinematics(y).r)
@@ -452,25 +452,27 @@ impl Model for MovingStatorSystem {
             0.0
         };
         let s = &self.support;
-        let stator = StatorEnergy {
-            kinetic_j: s.kinetic_energy_j(y[stator_state::X_DOT], y[stator_state::Y_DOT]),
-            strain_j: s.strain_energy_j(y[stator_state::X], y[stator_state::Y]),
-            dissipated_j: y[self.stator_dissipation_index()],
-        };
-        a.strain_j += spring;
-        a.dissipated_j += stator.dissipated_j;
-        a.residual_j += spring + stator.kinetic_j + stator.strain_j + stator.dissipated_j;
-        a.vibration_scale_j = [
+        let kinetic = s.kinetic_energy_j(y[stator_state::X_DOT], y[stator_state::Y_DOT]);
+        let strain = s.strain_energy_j(y[stator_state::X], y[stator_state::Y]);
+        let dissipated = y[self.stator_dissipation_index()];
+        a.add_to("strain_j", spring);
+        a.add("moving_stator.kinetic_j", TermRole::Held, kinetic);
+        a.add("moving_stator.strain_j", TermRole::Held, strain);
+        a.add(
+            "moving_stator.dissipated_j",
+            TermRole::Dissipated,
+            dissipated,
+        );
+        let scale = [
             a.vibration_scale_j,
-            a.strain_j,
-            stator.kinetic_j,
-            stator.strain_j,
-            stator.dissipated_j,
+            a.term("strain_j"),
+            kinetic,
+            strain,
+            dissipated,
         ]
         .into_iter()
         .fold(0.0, f64::max);
-        a.moving_stator = Some(stator);
-        a
+        a.close(scale)
     }
 
     /// The 4-DOF rotor's columns, then the stator's displacement.

@@ -4,7 +4,9 @@
 use super::equations::Formulation;
 use super::rub::{ContactForce, FrictionLaw};
 use super::system::{coordinates, state, RotorSystem, SwitchingFunction};
-use crate::interface::{Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeState, StatorInfo};
+use crate::interface::{
+    Column, EnergyLedger, EventRole, Model, ProbeInfo, ProbeState, StatorInfo, TermRole,
+};
 use crate::simulate::Sample;
 use crate::units::rad_s_to_rpm;
 
@@ -136,7 +138,7 @@ impl Model for RotorSystem {
         RotorSystem::mechanical_energy_j(self, y)
     }
 
-    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit {
+    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyLedger {
         let (q, qd) = coordinates(y);
         let kinetic = self.eom.kinetic_energy_j(&q, &qd);
         let potential = self
@@ -151,18 +153,6 @@ impl Model for RotorSystem {
         let load = self.has_load().then(|| y[state::LOAD_WORK]);
         let contact = self.slots.contact_dissipation.map(|i| y[i]);
         let fluid = self.slots.fluid_stiffness_work.map(|i| y[i]);
-        let mut worked = motor - bearing - torsional + cross + friction;
-        if let Some(c) = contact {
-            worked -= c;
-        }
-        if let Some(f) = fluid {
-            worked += f;
-        }
-        let held = match potential {
-            Some(v) => kinetic + strain + v,
-            None => kinetic + strain,
-        };
-        let residual = held - initial_j - load.map_or(worked, |l| worked + l);
         let p = &self.eom.params;
         let lateral_kinetic = 0.5
             * p.lateral_mass_kg()
@@ -185,25 +175,29 @@ impl Model for RotorSystem {
         ]
         .into_iter()
         .fold(0.0, f64::max);
-        EnergyAudit {
-            initial_j,
-            motor_work_j: motor,
-            kinetic_j: kinetic,
-            strain_j: strain,
-            dissipated_j: contact.map_or(bearing + torsional, |c| bearing + torsional + c),
-            bearing_dissipated_j: bearing,
-            torsional_dissipated_j: torsional,
-            cross_coupling_work_j: cross,
-            friction_work_j: friction,
-            load_work_j: load,
-            contact_dissipated_j: contact,
-            fluid_stiffness_work_j: fluid,
-            external_potential_j: potential,
-            moving_stator: None,
-            residual_flexibility_work_j: None,
-            residual_j: residual,
-            vibration_scale_j: vibration_scale,
+        // The terms in the balance's order of summation (held: kinetic, strain, potential;
+        // worked: motor - bearing - torsional + cross + friction - contact + fluid + load).
+        let mut ledger = EnergyLedger::new(initial_j);
+        ledger.add_unaudited("motor_work_j", TermRole::Work, motor, motor);
+        ledger.add("kinetic_j", TermRole::Held, kinetic);
+        ledger.add("strain_j", TermRole::Held, strain);
+        ledger.add("bearing_dissipated_j", TermRole::Dissipated, bearing);
+        ledger.add("torsional_dissipated_j", TermRole::Dissipated, torsional);
+        ledger.add("cross_coupling_work_j", TermRole::Work, cross);
+        ledger.add("friction_work_j", TermRole::Work, friction);
+        if let Some(c) = contact {
+            ledger.add("contact_dissipated_j", TermRole::Dissipated, c);
         }
+        if let Some(f) = fluid {
+            ledger.add("fluid_stiffness_work_j", TermRole::Work, f);
+        }
+        if let Some(v) = potential {
+            ledger.add("external_potential_j", TermRole::Held, v);
+        }
+        if let Some(l) = load {
+            ledger.add_unaudited("load_work_j", TermRole::Work, l, l);
+        }
+        ledger.close(vibration_scale)
     }
 
     fn columns(&self) -> Vec<Column> {

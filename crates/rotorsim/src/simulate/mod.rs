@@ -10,7 +10,7 @@ mod outcome;
 mod record;
 mod summary;
 
-pub use crate::interface::EnergyAudit;
+pub use crate::interface::EnergyLedger;
 pub use any::{run_case, RunFailure};
 pub use builtin::builtin_case;
 pub use driver::{

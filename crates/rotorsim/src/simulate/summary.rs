@@ -1,7 +1,7 @@
 //! The run summary written to `summary.json`.
 
 use super::outcome::Outcome;
-use crate::interface::EnergyAudit;
+use crate::interface::EnergyLedger;
 use serde::Serialize;
 
 /// What the integrator did.
@@ -59,7 +59,7 @@ pub struct Summary {
     /// Speed at the stop time (rpm).
     pub final_speed_rpm: f64,
     /// Energy audit.
-    pub energy: EnergyAudit,
+    pub energy: EnergyLedger,
     /// Solver statistics.
     pub solver: SolverReport,
     /// Solver wall time (s).

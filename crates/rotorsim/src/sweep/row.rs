@@ -43,25 +43,25 @@ const SUMMARY_COLUMNS: &[(&str, ColumnType, Extract)] = &[
         Cell::Float(s.final_speed_rpm)
     }),
     ("energy_motor_work_j", ColumnType::Float, |s| {
-        Cell::Float(s.energy.motor_work_j)
+        Cell::Float(s.energy.term("motor_work_j"))
     }),
     ("energy_kinetic_j", ColumnType::Float, |s| {
-        Cell::Float(s.energy.kinetic_j)
+        Cell::Float(s.energy.term("kinetic_j"))
     }),
     ("energy_strain_j", ColumnType::Float, |s| {
-        Cell::Float(s.energy.strain_j)
+        Cell::Float(s.energy.term("strain_j"))
     }),
     ("energy_dissipated_j", ColumnType::Float, |s| {
-        Cell::Float(s.energy.dissipated_j)
+        Cell::Float(s.energy.dissipated_j())
     }),
     ("energy_cross_coupling_work_j", ColumnType::Float, |s| {
-        Cell::Float(s.energy.cross_coupling_work_j)
+        Cell::Float(s.energy.term("cross_coupling_work_j"))
     }),
     ("energy_friction_work_j", ColumnType::Float, |s| {
-        Cell::Float(s.energy.friction_work_j)
+        Cell::Float(s.energy.term("friction_work_j"))
     }),
     ("energy_load_work_j", ColumnType::Float, |s| {
-        opt(s.energy.load_work_j)
+        opt(s.energy.get("load_work_j"))
     }),
     ("energy_residual_j", ColumnType::Float, |s| {
         Cell::Float(s.energy.residual_j)

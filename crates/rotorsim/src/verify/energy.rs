@@ -120,25 +120,25 @@ pub fn audited_terms_against_quadrature() -> Vec<CheckRow> {
         (
             "bearing dissipation",
             "integral of c |Z'|^2",
-            s.energy.bearing_dissipated_j,
+            s.energy.term("bearing_dissipated_j"),
             integral(samples, |r| c * (r.x_dot_m_s.powi(2) + r.y_dot_m_s.powi(2))),
         ),
         (
             "torsional dissipation",
             "integral of c_T psi'^2",
-            s.energy.torsional_dissipated_j,
+            s.energy.term("torsional_dissipated_j"),
             integral(samples, |r| c_t * r.psi_dot_rad_s.powi(2)),
         ),
         (
             "cross-coupling work",
             "integral of c lambda theta' (X Y' - Y X')",
-            s.energy.cross_coupling_work_j,
+            s.energy.term("cross_coupling_work_j"),
             integral(samples, |r| c * lambda * w(r) * whirl(r)),
         ),
         (
             "friction work",
             "integral of -mu k_s (R - Delta) v_rel",
-            s.energy.friction_work_j,
+            s.energy.term("friction_work_j"),
             integral(samples, |r| {
                 if !r.in_contact {
                     return 0.0;
@@ -153,7 +153,7 @@ pub fn audited_terms_against_quadrature() -> Vec<CheckRow> {
         (
             "motor work",
             "integral of J_rb (Omega_max / T) theta'",
-            s.energy.motor_work_j,
+            s.energy.term("motor_work_j"),
             integral(samples, |r| torque * w(r)),
         ),
     ];

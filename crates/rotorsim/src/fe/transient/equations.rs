@@ -284,6 +284,13 @@ impl FeTransient {
             p_cross += fk[0] * qd[0] + fk[1] * qd[1];
             p_bearing -= fc[0] * qd[0] + fc[1] * qd[1];
         }
+        // Force elements called on each call (elements.rs): their force beyond their
+        // coefficients at rest.
+        if !self.called_elements.is_empty() {
+            let p = self.add_element_forces(y, w, r, &mut sc.element_powers);
+            p_cross += p.bearing_work_w;
+            p_bearing += p.bearing_dissipation_w;
+        }
         // Rub at each closed stator: normal and friction force at the node, friction torque
         // on the node's absolute angle theta + psi (the theta row and the psi row).
         let mut p_friction = 0.0;
@@ -398,6 +405,8 @@ impl FeTransient {
         if let Some(i) = self.ring_dissipation_index() {
             d[i] = p_ring;
         }
+        let first = self.layout.element_terms;
+        d[first..first + sc.element_powers.len()].copy_from_slice(&sc.element_powers);
         if let Some(i) = self.residual_work_index() {
             let p = self.residual_work_power_w(y, &d[m + 1..2 * m + 2], &sc.contact_el, &sc.spins);
             d[i] = p + self.gyro_residual_power_w() + p_feedback;
@@ -458,10 +467,14 @@ impl FeTransient {
         (t, deflection)
     }
 
-    /// Strain energy 1/2 eta^T K eta plus the closed contacts' springs (J).
+    /// Strain energy 1/2 eta^T K eta plus the closed contacts' springs and the force
+    /// elements' own potential energy (J).
     pub(crate) fn strain_energy_j(&self, y: &[f64]) -> f64 {
         let (_, eta, _, _) = self.split(y);
         let mut v = 0.5 * self.stiff_r.quad(eta, eta);
+        if !self.called_elements.is_empty() {
+            v += self.element_strain_correction_j(y);
+        }
         let shared = self.shared_motions(y);
         for (k, st) in self.fe_stators.iter().enumerate() {
             if self.closed[k] {

@@ -13,6 +13,7 @@
 pub mod basis;
 mod blocks;
 mod contact;
+mod elements;
 mod equations;
 mod gyro_residual;
 mod gyroscopic;
@@ -129,7 +130,7 @@ pub(crate) struct Unbalance {
 #[derive(Debug, Clone)]
 pub(crate) struct SpeedBearing {
     pub(crate) site: Site,
-    pub(crate) bearing: super::bearing::Bearing,
+    pub(crate) bearing: crate::elements::Element,
     /// Its stiffness and damping at rest, which are in the constant matrices.
     pub(crate) rest: residual_feedback::BearingCoefficients,
 }
@@ -185,6 +186,9 @@ pub struct FeTransient {
     /// Per unbalance the last angle asked for and its (sin, cos) (`unbalance_sin_cos`).
     pub(crate) unbalance_trig: Vec<Cell<(f64, f64, f64)>>,
     pub(crate) speed_bearings: Vec<SpeedBearing>,
+    /// The force elements evaluated on each call (`elements.rs`): the nonlinear ones and
+    /// those with ledger terms of their own.
+    pub(crate) called_elements: Vec<elements::CalledElement>,
     pub(crate) stator_sites: Vec<Site>,
     /// Per stator, the state index of its ring's x_s if it moves (`moving_stator.rs`).
     pub(crate) ring_slots: Vec<Option<usize>>,
@@ -237,6 +241,8 @@ pub(crate) struct Scratch {
     pub(crate) mass: MassScratch,
     /// The dropped modes' feedback's scratch.
     pub(crate) feedback: FeedbackScratch,
+    /// The called elements' ledger terms' powers (W).
+    pub(crate) element_powers: Vec<f64>,
 }
 
 /// The scratch of the dropped modes' feedback (residual_feedback.rs).
@@ -275,11 +281,20 @@ impl FeTransient {
     pub fn new(spec: TransientSpec) -> Result<Self, TransientError> {
         let rotor = FeRotor::new(spec.rotor.clone());
         let n_fe = rotor.dofs();
-        let speed_dep: Vec<&super::bearing::Bearing> = spec
+        // Every force element: the linear ones with no ledger terms of their own as
+        // bearings (constant, or their excess at the rotor's speed on each call), the others
+        // called on each call (elements.rs).
+        let all: Vec<crate::elements::Element> = spec
             .rotor
             .bearings
             .iter()
-            .filter(|b| b.depends_on_speed())
+            .map(|b| crate::elements::Element::new(b.clone()))
+            .chain(spec.rotor.elements.iter().cloned())
+            .collect();
+        let called = |e: &crate::elements::Element| !e.is_linear() || !e.ledger_terms().is_empty();
+        let speed_dep: Vec<&crate::elements::Element> = all
+            .iter()
+            .filter(|e| !called(e) && e.depends_on_speed())
             .collect();
         let k_rest = rotor.stiffness(0.0);
         let mut basis = basis::build(&rotor, &k_rest, spec.reduction)?;
@@ -349,10 +364,20 @@ impl FeTransient {
             .map(|b| {
                 let c = b.coefficients(0.0);
                 SpeedBearing {
-                    site: site(b.node),
+                    site: site(b.node()),
                     bearing: (*b).clone(),
                     rest: (c.stiffness(), c.damping()),
                 }
+            })
+            .collect();
+        let mut first_term = 0;
+        let called_elements: Vec<elements::CalledElement> = all
+            .iter()
+            .filter(|e| called(e))
+            .map(|e| {
+                let el = elements::CalledElement::new(site(e.node()), e.clone(), first_term);
+                first_term += el.terms.len();
+                el
             })
             .collect();
         let stator_sites: Vec<Site> = spec.stators.iter().map(|s| site(s.node)).collect();
@@ -462,6 +487,7 @@ impl FeTransient {
                 .any(|s| s.stator.contact_damping != ContactDamping::None),
             correction.is_some()
                 && (!fe_stators.is_empty() || gyro_residual.is_some() || feedback.is_some()),
+            first_term,
         );
         let scratch = RefCell::new(Scratch {
             r: vec![0.0; m + 1],
@@ -478,6 +504,7 @@ impl FeTransient {
                 per_bearing: vec![[[0.0; 2]; 2]; speed_bearings.len()],
                 bearing_motions: vec![[[0.0; 2]; 2]; speed_bearings.len()],
             },
+            element_powers: vec![0.0; first_term],
         });
         Ok(Self {
             mass_r,
@@ -496,6 +523,7 @@ impl FeTransient {
             unbalance_trig: vec![Cell::new((f64::NAN, 0.0, 0.0)); unbalances.len()],
             unbalances,
             speed_bearings,
+            called_elements,
             stator_sites,
             ring_slots: moving_stator::ring_slots(&fe_stators, 2 * m + 2),
             closed: vec![false; fe_stators.len()],

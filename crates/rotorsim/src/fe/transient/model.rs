@@ -7,7 +7,9 @@
 
 use super::equations::SharedMotions;
 use super::FeTransient;
-use crate::interface::{Column, EnergyAudit, EventRole, Model, ProbeInfo, ProbeState, StatorInfo};
+use crate::interface::{
+    Column, EnergyLedger, EventRole, Model, ProbeInfo, ProbeState, StatorInfo, TermRole,
+};
 use crate::units::rad_s_to_rpm;
 use ode::OdeSystem;
 
@@ -18,7 +20,8 @@ pub(crate) const AUDIT_LEN: usize = 7;
 
 /// Where the parts of the state sit, fixed at construction: theta, eta (m), theta', eta' (m),
 /// 4 per moving stator's ring, the `AUDIT_LEN` audit slots, then only where present the contact
-/// damping's dissipation, the rings' support dissipation and the residual-flexibility work.
+/// damping's dissipation, the rings' support dissipation and the residual-flexibility work,
+/// and one slot per force element's own ledger term.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct StateLayout {
     /// The first audit slot.
@@ -29,12 +32,20 @@ pub(crate) struct StateLayout {
     pub(crate) ring_dissipation: Option<usize>,
     /// The contact forces' work on the residual shift (static correction and a stator).
     pub(crate) residual_work: Option<usize>,
+    /// The force elements' own ledger terms, one slot each from here.
+    pub(crate) element_terms: usize,
     /// The state's length.
     pub(crate) len: usize,
 }
 
 impl StateLayout {
-    pub(crate) fn new(m: usize, rings: usize, contact_damping: bool, residual_work: bool) -> Self {
+    pub(crate) fn new(
+        m: usize,
+        rings: usize,
+        contact_damping: bool,
+        residual_work: bool,
+        element_terms: usize,
+    ) -> Self {
         let audit = 2 * m + 2 + 4 * rings;
         let mut len = audit + AUDIT_LEN;
         let mut slot = |present: bool| {
@@ -46,11 +57,14 @@ impl StateLayout {
         let contact_dissipation = slot(contact_damping);
         let ring_dissipation = slot(rings > 0);
         let residual_work = slot(residual_work);
+        let first_element_term = len;
+        len += element_terms;
         Self {
             audit,
             contact_dissipation,
             ring_dissipation,
             residual_work,
+            element_terms: first_element_term,
             len,
         }
     }
@@ -275,7 +289,7 @@ impl Model for FeTransient {
             None => rotor,
         }
     }
-    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyAudit {
+    fn energy_audit(&self, y: &[f64], initial_j: f64) -> EnergyLedger {
         let (kinetic_relative, deflection_kinetic) = self.kinetic_energy_j(y);
         let strain = self.strain_energy_j(y);
         let a = self.audit_index();
@@ -290,18 +304,41 @@ impl Model for FeTransient {
         );
         let w = self.speed_rad_s(y);
         let spin = 0.5 * self.j_total * w * w;
-        let kinetic = kinetic_relative + spin;
         let contact = self.contact_dissipation_index().map(|i| y[i]);
         let residual_work = self.residual_work_index().map(|i| y[i]);
-        let mut residual = kinetic_relative + strain
-            - initial_j
-            - (motor_vib - bearing - torsional + cross + friction - contact.unwrap_or(0.0)
-                + residual_work.unwrap_or(0.0));
-        // Reported in full: the motor's work, and the initial energy with the rigid spin
-        // 1/2 J theta'^2 - integral J theta'' theta' dt it started with.
-        let motor = motor_vib + rigid - load;
-        let initial_full = initial_j + spin - rigid;
-        let mut vibration_scale = [
+        // Reported in full: the kinetic energy with the rigid spin 1/2 J theta'^2, the
+        // motor's work, and the initial energy with the spin it started with; balanced
+        // without the spin and the work J theta'' theta' that gave it (the motor slot holds
+        // the motor's and the load's work less that), so the load is balanced with the motor.
+        let mut ledger =
+            EnergyLedger::new(initial_j).with_initial_apart(initial_j + spin - rigid, initial_j);
+        ledger.add_unaudited(
+            "motor_work_j",
+            TermRole::Work,
+            motor_vib + rigid - load,
+            motor_vib,
+        );
+        ledger.add_apart(
+            "kinetic_j",
+            TermRole::Held,
+            kinetic_relative + spin,
+            kinetic_relative,
+        );
+        ledger.add("strain_j", TermRole::Held, strain);
+        ledger.add("bearing_dissipated_j", TermRole::Dissipated, bearing);
+        ledger.add("torsional_dissipated_j", TermRole::Dissipated, torsional);
+        ledger.add("cross_coupling_work_j", TermRole::Work, cross);
+        ledger.add("friction_work_j", TermRole::Work, friction);
+        if self.load.is_some() {
+            ledger.add_unaudited("load_work_j", TermRole::Work, load, 0.0);
+        }
+        if let Some(c) = contact {
+            ledger.add("contact_dissipated_j", TermRole::Dissipated, c);
+        }
+        if let Some(r) = residual_work {
+            ledger.add_unaudited("residual_flexibility_work_j", TermRole::Work, r, r);
+        }
+        let mut scale = [
             deflection_kinetic,
             strain,
             bearing,
@@ -313,37 +350,29 @@ impl Model for FeTransient {
         ]
         .into_iter()
         .fold(0.0, f64::max);
-        let mut dissipated = bearing + torsional + contact.unwrap_or(0.0);
+        // The force elements' own terms (elements.rs).
+        let first = self.layout.element_terms;
+        for (k, term) in self.element_terms().enumerate() {
+            let v = y[first + k];
+            ledger.add(term.key.clone(), term.role, v);
+            scale = scale.max(v.abs());
+        }
         // Moving stators: their rings' kinetic and support strain energy on the energy's
         // side, their dampers' dissipation on the losses' (the contact's joint power on node
         // and ring is already the relative one in the slots above).
-        let rings = self.ring_energy(y);
-        if let Some(s) = rings {
-            residual += s.kinetic_j + s.strain_j + s.dissipated_j;
-            dissipated += s.dissipated_j;
-            vibration_scale = [vibration_scale, s.kinetic_j, s.strain_j, s.dissipated_j]
+        if let Some(s) = self.ring_energy(y) {
+            ledger.add("moving_stator.kinetic_j", TermRole::Held, s.kinetic_j);
+            ledger.add("moving_stator.strain_j", TermRole::Held, s.strain_j);
+            ledger.add(
+                "moving_stator.dissipated_j",
+                TermRole::Dissipated,
+                s.dissipated_j,
+            );
+            scale = [scale, s.kinetic_j, s.strain_j, s.dissipated_j]
                 .into_iter()
                 .fold(0.0, f64::max);
         }
-        EnergyAudit {
-            initial_j: initial_full,
-            motor_work_j: motor,
-            kinetic_j: kinetic,
-            strain_j: strain,
-            dissipated_j: dissipated,
-            bearing_dissipated_j: bearing,
-            torsional_dissipated_j: torsional,
-            cross_coupling_work_j: cross,
-            friction_work_j: friction,
-            load_work_j: self.load.map(|_| load),
-            contact_dissipated_j: contact,
-            fluid_stiffness_work_j: None,
-            external_potential_j: None,
-            moving_stator: rings,
-            residual_flexibility_work_j: residual_work,
-            residual_j: residual,
-            vibration_scale_j: vibration_scale,
-        }
+        ledger.close(scale)
     }
     fn columns(&self) -> Vec<Column> {
         let mut c = vec![
@@ -436,7 +465,7 @@ mod tests {
     /// next index, so that no two parts of the state overlap.
     #[test]
     fn optional_slots_follow_the_audit_without_overlap() {
-        let all = StateLayout::new(3, 2, true, true);
+        let all = StateLayout::new(3, 2, true, true, 2);
         assert_eq!(all.audit, 2 * 3 + 2 + 8);
         let first = all.audit + AUDIT_LEN;
         assert_eq!(
@@ -447,8 +476,8 @@ mod tests {
             ),
             (Some(first), Some(first + 1), Some(first + 2))
         );
-        assert_eq!(all.len, first + 3);
-        let some = StateLayout::new(3, 0, false, true);
+        assert_eq!((all.element_terms, all.len), (first + 3, first + 5));
+        let some = StateLayout::new(3, 0, false, true, 0);
         assert_eq!(some.audit, 8);
         assert_eq!(
             (
