@@ -26,6 +26,7 @@ fn spec(rotor: RotorDescription, drive: Drive, cutoff_rad_s: f64, gyro: bool) ->
             gyroscopic_correction: gyro,
         },
         runaway_clearance_multiple: 3.0,
+        gravity_m_s2: 0.0,
     }
 }
 

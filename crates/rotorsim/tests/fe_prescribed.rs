@@ -27,6 +27,7 @@ fn run_prescribed(
         load: None,
         reduction: reduction.with_gyroscopic_correction(gyroscopic_residual),
         runaway_clearance_multiple: 3.0,
+        gravity_m_s2: 0.0,
     })
     .expect("model");
     let settings = rotors::settings(&model, "two-disk-prescribed", 1e-10, end_time_s);
@@ -276,6 +277,7 @@ fn two_disk_basis(cutoff_rad_s: f64, static_correction: bool) -> rotorsim::fe::t
             gyroscopic_correction: false,
         },
         runaway_clearance_multiple: 3.0,
+        gravity_m_s2: 0.0,
     })
     .expect("model")
     .basis()

@@ -30,6 +30,7 @@ fn spec(rotor: &RotorDescription, reduction: Reduction) -> TransientSpec {
         load: None,
         reduction,
         runaway_clearance_multiple: 3.0,
+        gravity_m_s2: 0.0,
     }
 }
 

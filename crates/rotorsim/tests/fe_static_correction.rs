@@ -71,6 +71,7 @@ fn run_pressed(
         load: None,
         reduction,
         runaway_clearance_multiple: 1e3,
+        gravity_m_s2: 0.0,
     })
     .expect("model");
     let settings = RunSettings {

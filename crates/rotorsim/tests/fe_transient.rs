@@ -70,6 +70,7 @@ fn run_fe(
         reduction,
         load: None,
         runaway_clearance_multiple: 3.0,
+        gravity_m_s2: 0.0,
     })
     .expect("model");
     let j = probe.rigid_inertia_kg_m2();
@@ -81,6 +82,7 @@ fn run_fe(
         reduction,
         load: None,
         runaway_clearance_multiple: 3.0,
+        gravity_m_s2: 0.0,
     })
     .expect("model");
     let settings = rotors::settings(&model, "jeffcott-fe", rtol, end_time_s);
@@ -225,6 +227,7 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
             reduction: Reduction::None,
             load: None,
             runaway_clearance_multiple: 3.0,
+            gravity_m_s2: 0.0,
         })
         .expect("model")
         .rigid_inertia_kg_m2();
@@ -244,6 +247,7 @@ fn modal_reduction_converges_on_the_full_order_model_with_rub() {
             reduction,
             load: None,
             runaway_clearance_multiple: 3.0,
+            gravity_m_s2: 0.0,
         })
         .expect("model");
         let settings = rotors::settings(&model, "two-disk-rub", 1e-9, 0.93);

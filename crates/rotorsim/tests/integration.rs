@@ -22,6 +22,7 @@ mod fe_ross;
 mod fe_static_correction;
 mod fe_switching_reads;
 mod fe_transient;
+mod fluid_film;
 mod force_element_one_file;
 mod friction_law;
 mod fuzz_case_parser;

@@ -164,6 +164,14 @@ impl FeRun {
                 load,
                 reduction,
                 runaway_clearance_multiple: runaway,
+                gravity_m_s2: c.within(
+                    "gravity_m_s2",
+                    cf.gravity_m_s2,
+                    0.0,
+                    100.0,
+                    false,
+                    false,
+                )?,
             },
             settings: RunSettings {
                 name: case.name.clone(),
@@ -300,6 +308,26 @@ fn transient_warnings(case: &FeCase, stators: &[FeStator], probe_nodes: &[usize]
         warnings.push(
             "the rotor has no [[bearing]]: nothing holds it laterally, so its bending modes include rigid-body ones and the start-up's orbits drift; add a bearing (or a support) if the rotor is not meant to be free".to_string(),
         );
+    }
+    if case.file.gravity_m_s2 == 0.0 {
+        for (i, b) in case.rotor.bearings.iter().enumerate() {
+            if let Some(f) = b.film() {
+                warnings.push(format!(
+                    "bearing[{i}] is a fluid film carrying {:.4} N, but the start-up has no gravity_m_s2: its journal runs unloaded about the centre, where a plain bearing whirls at any speed; set gravity_m_s2 = 9.81 for the weight",
+                    f.static_load_n
+                ));
+            }
+        }
+    }
+    for (i, b) in case.rotor.bearings.iter().enumerate() {
+        if let Some(f) = b.film() {
+            let ld = f.length_m / f.diameter_m;
+            if ld > 0.5 {
+                warnings.push(format!(
+                    "bearing[{i}].fluid_film: L/D = {ld:.3}; the short-bearing theory is meant for L/D up to about 0.5 and overstates the film's load capacity beyond"
+                ));
+            }
+        }
     }
     // Without [[probe]] the disks' and stators' nodes are the probes.
     for (i, s) in stators.iter().enumerate() {

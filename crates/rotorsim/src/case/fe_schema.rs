@@ -33,6 +33,9 @@ pub struct FeCaseFile {
     /// The drive motor and its coupling; omit for none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub motor: Option<MotorEntry>,
+    /// Gravity along -y on every mass in the start-up (m/s^2); default 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub gravity_m_s2: f64,
     /// Stators the rotor can rub (start-up transient, `rotorsim run`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stator: Vec<FeStatorEntry>,
@@ -343,6 +346,10 @@ pub struct BearingEntry {
     /// 2 m_f lambda Omega, D = c_xx = c_yy (added to any kxy, ... given).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tam: Option<TamEntry>,
+    /// A fluid-film journal bearing from its geometry and lubricant, in place of typed
+    /// coefficients (docs/fluid-film.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fluid_film: Option<FluidFilmEntry>,
 }
 
 /// A point mass at a node.
@@ -368,4 +375,55 @@ pub struct MotorEntry {
     /// Coupling torsional damping (N m s/rad); default 0.
     #[serde(default)]
     pub coupling_damping_nm_s_per_rad: f64,
+}
+
+/// Which film theory a fluid-film bearing uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FilmTheory {
+    /// Ocvirk's short bearing with the pi-film (half-Sommerfeld) cavitation.
+    #[default]
+    Short,
+    /// The Reynolds equation by finite differences (not yet available).
+    Finite,
+}
+
+/// A plain journal bearing's geometry and lubricant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidFilmEntry {
+    /// `short` (default).
+    #[serde(default)]
+    pub theory: FilmTheory,
+    /// Journal diameter (m).
+    pub diameter_m: f64,
+    /// Bearing length (m).
+    pub length_m: f64,
+    /// Radial clearance (m).
+    pub radial_clearance_m: f64,
+    /// Dynamic viscosity of the lubricant (Pa s).
+    pub viscosity_pa_s: f64,
+    /// The static load in -y (N); default the bearing's share of the rotor's weight (its
+    /// reaction with the fluid-film bearings as rigid supports) under the case's
+    /// `gravity_m_s2`, or standard gravity 9.80665 m/s^2 when that is 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub static_load_n: Option<f64>,
+    /// Eccentricity ratio beyond which the journal touches the bush; default 0.98.
+    #[serde(default = "default_contact_eccentricity")]
+    pub contact_eccentricity: f64,
+    /// The speed whose coefficients the start-up's constant matrices carry (rpm); default the
+    /// speed at which the equilibrium eccentricity ratio is 0.5.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference_speed_rpm: Option<f64>,
+    /// Radial stiffness of the bush beyond the contact eccentricity (N/m); default 1e9.
+    #[serde(default = "default_bush_stiffness")]
+    pub bush_stiffness_n_per_m: f64,
+}
+
+fn default_bush_stiffness() -> f64 {
+    1e9
+}
+
+fn default_contact_eccentricity() -> f64 {
+    0.98
 }

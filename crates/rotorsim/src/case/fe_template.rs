@@ -12,6 +12,8 @@ pub fn default_fe_case_template() -> &'static str {
 # and `critical-speeds` analyse the same rotor (docs/fe_transient.md).
 name = "my-rotor"                    # its results go to out/my-rotor
 model = "finite-element"
+gravity_m_s2 = 0.0                   # g along -y on every mass in the start-up (default 0;
+                                     # 9.81 with fluid-film bearings, which carry the weight)
 
 [[material]]                         # one table per material
 name = "steel"                       # what [[shaft]] and [[disk]] refer to
@@ -66,6 +68,20 @@ kxx_n_per_m = [1e6, 1e6]
 kyy_n_per_m = [1e6, 1e6]
 cxx_n_s_per_m = 500.0                # a single number is the same at every speed
 cyy_n_s_per_m = 500.0
+
+# [[bearing]]                        # a short plain journal bearing (Ocvirk), in place of
+# node = 6                           # typed coefficients (docs/fluid-film.md)
+# [bearing.fluid_film]
+# theory = "short"                   # the only theory yet
+# diameter_m = 0.05                  # journal diameter D
+# length_m = 0.025                   # bearing length L (the theory is meant for L/D <= 0.5)
+# radial_clearance_m = 5e-5          # c
+# viscosity_pa_s = 0.02              # mu
+# static_load_n = 130.0              # load in -y (default: the rotor's weight's reaction)
+# contact_eccentricity = 0.98        # beyond it the journal meets the bush (default 0.98)
+# bush_stiffness_n_per_m = 1e9       # the bush's radial stiffness there (default 1e9)
+# reference_speed_rpm = 3000.0       # whose film stiffness the start-up's modal basis carries
+                                     # (default: where the eccentricity ratio is 0.5)
 
 # [[point_mass]]                     # a lumped mass on a node's x and y
 # node = 6

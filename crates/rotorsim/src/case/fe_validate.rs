@@ -3,7 +3,9 @@
 //! allowed.
 
 use super::error::CaseError;
-use super::fe_schema::{BearingEntry, CoefficientValue, DiskEntry, FeCaseFile};
+use super::fe_schema::{
+    BearingEntry, CoefficientValue, DiskEntry, FeCaseFile, FilmTheory, FluidFilmEntry,
+};
 use super::validate::Check;
 use crate::fe::{
     Bearing, BearingLaw, Coefficients, Disk, DiskGeometry, Material, Motor, PointMass,
@@ -166,18 +168,20 @@ impl FeCase {
                 )?,
             }),
         };
+        let mut rotor = RotorDescription {
+            name: cf.name.clone(),
+            shaft,
+            disks,
+            point_masses,
+            bearings,
+            motor,
+            elements,
+        };
+        resolve_film_loads(&c, cf, &mut rotor)?;
         Ok(Self {
             name: cf.name.clone(),
             source: source.into(),
-            rotor: RotorDescription {
-                name: cf.name.clone(),
-                shaft,
-                disks,
-                point_masses,
-                bearings,
-                motor,
-                elements,
-            },
+            rotor,
             file: cf.clone(),
         })
     }
@@ -284,6 +288,173 @@ fn disk(
     })
 }
 
+/// Bearing `i` as a fluid film: its geometry and lubricant checked, its static load left at
+/// 0 when not given ([`resolve_film_loads`] sets it from the rotor's weight).
+fn fluid_film_bearing(
+    c: &Check<'_>,
+    i: usize,
+    b: &BearingEntry,
+    ff: &FluidFilmEntry,
+    node: usize,
+) -> Result<Bearing, CaseError> {
+    let f = |k: &str| format!("bearing[{i}].{k}");
+    let typed = [
+        ("speed_rpm", b.speed_rpm.is_some()),
+        ("kxx_n_per_m", b.kxx_n_per_m.is_some()),
+        ("kxy_n_per_m", b.kxy_n_per_m.is_some()),
+        ("kyx_n_per_m", b.kyx_n_per_m.is_some()),
+        ("kyy_n_per_m", b.kyy_n_per_m.is_some()),
+        ("cxx_n_s_per_m", b.cxx_n_s_per_m.is_some()),
+        ("cxy_n_s_per_m", b.cxy_n_s_per_m.is_some()),
+        ("cyx_n_s_per_m", b.cyx_n_s_per_m.is_some()),
+        ("cyy_n_s_per_m", b.cyy_n_s_per_m.is_some()),
+        ("tam", b.tam.is_some()),
+    ];
+    if let Some((name, _)) = typed.iter().find(|(_, given)| *given) {
+        return c.fail(
+            &f(name),
+            "given with fluid_film",
+            "a fluid-film bearing's coefficients come from its film: give either fluid_film or typed coefficients",
+        );
+    }
+    let g = |k: &str| f(&format!("fluid_film.{k}"));
+    if ff.theory == FilmTheory::Finite {
+        return c.fail(
+            &g("theory"),
+            "\"finite\"",
+            "must be \"short\" (Ocvirk's short bearing); the finite-length Reynolds solver is not available yet",
+        );
+    }
+    let diameter = c.positive(&g("diameter_m"), ff.diameter_m, "m")?;
+    let length = c.positive(&g("length_m"), ff.length_m, "m")?;
+    if length > 4.0 * diameter {
+        return c.fail(
+            &g("length_m"),
+            length,
+            &format!("must be at most 4 diameters ({}) for a journal bearing; the short theory is meant for L/D up to about 0.5", 4.0 * diameter),
+        );
+    }
+    let clearance = c.positive(&g("radial_clearance_m"), ff.radial_clearance_m, "m")?;
+    if clearance >= 0.05 * diameter {
+        return c.fail(
+            &g("radial_clearance_m"),
+            clearance,
+            &format!(
+                "must be below 5% of the diameter ({}): a film clearance is of the order of 1e-3 D",
+                0.05 * diameter
+            ),
+        );
+    }
+    let viscosity = c.positive(&g("viscosity_pa_s"), ff.viscosity_pa_s, "Pa s")?;
+    let load = match ff.static_load_n {
+        Some(w) => c.positive(&g("static_load_n"), w, "N")?,
+        None => 0.0,
+    };
+    let contact = c.within(
+        &g("contact_eccentricity"),
+        ff.contact_eccentricity,
+        0.0,
+        1.0,
+        false,
+        false,
+    )?;
+    let reference = match ff.reference_speed_rpm {
+        Some(r) => rpm_to_rad_s(c.positive(&g("reference_speed_rpm"), r, "rpm")?),
+        None => 0.0,
+    };
+    let film = crate::elements::fluid_film::ShortJournalBearing {
+        node,
+        diameter_m: diameter,
+        length_m: length,
+        radial_clearance_m: clearance,
+        viscosity_pa_s: viscosity,
+        static_load_n: load,
+        contact_eccentricity: contact,
+        reference_speed_rad_s: reference,
+        bush_stiffness_n_per_m: c.positive(
+            &g("bush_stiffness_n_per_m"),
+            ff.bush_stiffness_n_per_m,
+            "N/m",
+        )?,
+    };
+    Ok(Bearing {
+        node,
+        law: BearingLaw::FluidFilm(Box::new(film)),
+    })
+}
+
+/// Sets each fluid-film bearing's static load where the file gave none: its reaction under the
+/// rotor's weight (at the case's `gravity_m_s2`, or standard gravity 9.80665 m/s^2 without)
+/// with every fluid-film bearing a rigid support; and its
+/// reference speed where none was given: where its equilibrium eccentricity ratio is 0.5.
+fn resolve_film_loads(
+    c: &Check<'_>,
+    cf: &FeCaseFile,
+    rotor: &mut RotorDescription,
+) -> Result<(), CaseError> {
+    let unloaded: Vec<usize> = rotor
+        .bearings
+        .iter()
+        .enumerate()
+        .filter(|(_, b)| b.film().is_some_and(|f| f.static_load_n == 0.0))
+        .map(|(i, _)| i)
+        .collect();
+    if !unloaded.is_empty() {
+        let mut rigid = rotor.clone();
+        for b in &mut rigid.bearings {
+            if b.film().is_some() {
+                b.law = BearingLaw::Constant(Coefficients {
+                    kxx: 1e12,
+                    kyy: 1e12,
+                    ..Coefficients::default()
+                });
+            }
+        }
+        let field = |i: usize| format!("bearing[{i}].fluid_film.static_load_n");
+        let st = match crate::fe::static_deflection(&crate::fe::FeRotor::new(rigid)) {
+            Ok(st) => st,
+            Err(_) => {
+                return c.fail(
+                    &field(unloaded[0]),
+                    "(not given)",
+                    "must be given: the rotor's static deflection, which would give it, has no solution (the rotor is not supported)",
+                )
+            }
+        };
+        // The reactions are linear in g: at the case's gravity, or standard gravity without.
+        let g = if cf.gravity_m_s2 > 0.0 {
+            cf.gravity_m_s2
+        } else {
+            crate::fe::static_deflection::GRAVITY_M_S2
+        };
+        for i in unloaded {
+            let w = st.reactions[i].fy_n * g / crate::fe::static_deflection::GRAVITY_M_S2;
+            if w.is_nan() || w <= 0.0 {
+                return c.fail(
+                    &field(i),
+                    format!("(not given; the weight's reaction here is {w} N)"),
+                    "must be given: the rotor's weight puts no downward load on this bearing",
+                );
+            }
+            if let BearingLaw::FluidFilm(f) = &mut rotor.bearings[i].law {
+                f.static_load_n = w;
+            }
+        }
+    }
+    for (i, b) in rotor.bearings.iter_mut().enumerate() {
+        if let BearingLaw::FluidFilm(f) = &mut b.law {
+            if cf.bearing[i]
+                .fluid_film
+                .as_ref()
+                .is_some_and(|e| e.reference_speed_rpm.is_none())
+            {
+                f.reference_speed_rad_s = f.static_load_n / f.load_capacity_n(0.5, 1.0);
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Entry `i` of `[[element]]`, built by its kind's builder; its node checked here.
 fn element(
     c: &Check<'_>,
@@ -314,6 +485,9 @@ fn bearing(
 ) -> Result<Bearing, CaseError> {
     let f = |k: &str| format!("bearing[{i}].{k}");
     let n = node(&f("node"), b.node)?;
+    if let Some(ff) = &b.fluid_film {
+        return fluid_film_bearing(c, i, b, ff, n);
+    }
     let fields = [
         ("kxx_n_per_m", &b.kxx_n_per_m, true),
         ("kxy_n_per_m", &b.kxy_n_per_m, false),

@@ -56,6 +56,13 @@ pub trait ForceElement: fmt::Debug + Send + Sync {
     /// critical speeds, static deflection) see the element through these alone.
     fn coefficients(&self, speed_rad_s: f64) -> Coefficients;
 
+    /// The coefficients a start-up's constant matrices (and its modal basis) carry for this
+    /// element; the transient adds the rest of its force on each call. The coefficients at
+    /// rest unless the element has none worth the name (a fluid film carries no load at rest).
+    fn basis_coefficients(&self) -> Coefficients {
+        self.coefficients(0.0)
+    }
+
     /// Whether [`coefficients`](Self::coefficients) change with speed.
     fn depends_on_speed(&self) -> bool;
 

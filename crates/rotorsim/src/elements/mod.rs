@@ -11,6 +11,7 @@
 //! entry in the case schema: a kind registered with [`register_kind`] and written in a case
 //! file as `[[element]] kind = "..."` (docs/case-files.md).
 
+pub mod fluid_film;
 mod force_element;
 mod kinds;
 

@@ -1,5 +1,7 @@
 //! Linear bearings (and dampers) at nodes: force on the shaft -K q - C q' over (x, y), with
-//! K = [[kxx, kxy], [kyx, kyy]] as in ROSS's `BearingElement`.
+//! K = [[kxx, kxy], [kyx, kyy]] as in ROSS's `BearingElement`; or a fluid film's force.
+
+use crate::elements::Station;
 
 /// Eight coefficients at one speed: stiffness (N/m) and damping (N s/m).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -68,6 +70,9 @@ pub enum BearingLaw {
         /// The cross-coupling law.
         coupling: crate::model::CrossCoupling,
     },
+    /// A short plain journal bearing: coefficients about its equilibrium at each speed, and
+    /// its nonlinear film force in the start-up.
+    FluidFilm(Box<crate::elements::fluid_film::ShortJournalBearing>),
 }
 
 /// A linear bearing at a node.
@@ -103,6 +108,7 @@ impl Bearing {
                     (omega_rad_s - s0) / (s1 - s0),
                 )
             }
+            BearingLaw::FluidFilm(film) => film.coefficients_at(omega_rad_s),
             BearingLaw::Tam { direct, coupling } => {
                 let kc = coupling.stiffness_n_per_m(direct.cxx, omega_rad_s);
                 let cc = coupling.damping_n_s_per_m(omega_rad_s);
@@ -123,6 +129,7 @@ impl Bearing {
     }
 }
 
+/// A bearing is a force element: linear coefficients, or a fluid film's force.
 impl crate::elements::ForceElement for Bearing {
     fn node(&self) -> usize {
         self.node
@@ -132,5 +139,38 @@ impl crate::elements::ForceElement for Bearing {
     }
     fn depends_on_speed(&self) -> bool {
         Bearing::depends_on_speed(self)
+    }
+    fn is_linear(&self) -> bool {
+        self.film().is_none_or(|f| f.is_linear())
+    }
+    fn basis_coefficients(&self) -> Coefficients {
+        self.film().map_or_else(
+            || Bearing::coefficients(self, 0.0),
+            |f| f.basis_coefficients(),
+        )
+    }
+    fn force_n(&self, s: &Station, speed_rad_s: f64) -> [f64; 2] {
+        match self.film() {
+            Some(f) => f.force_n(s, speed_rad_s),
+            None => crate::elements::linear_force_n(&Bearing::coefficients(self, speed_rad_s), s),
+        }
+    }
+    fn ledger_terms(&self) -> Vec<crate::elements::ElementTerm> {
+        self.film().map_or_else(Vec::new, |f| f.ledger_terms())
+    }
+    fn term_powers_w(&self, s: &Station, speed_rad_s: f64, out: &mut [f64]) {
+        if let Some(f) = self.film() {
+            f.term_powers_w(s, speed_rad_s, out);
+        }
+    }
+}
+
+impl Bearing {
+    /// Its fluid film, if it is one.
+    pub fn film(&self) -> Option<&crate::elements::fluid_film::ShortJournalBearing> {
+        match &self.law {
+            BearingLaw::FluidFilm(f) => Some(f),
+            _ => None,
+        }
     }
 }

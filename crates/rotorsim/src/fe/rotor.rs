@@ -187,6 +187,18 @@ impl FeRotor {
         c
     }
 
+    /// The stiffness and damping a start-up's constant matrices carry: every force element's
+    /// [`ForceElement::basis_coefficients`] (for a bearing, its coefficients at rest).
+    pub fn basis_stiffness_damping(&self) -> (Mat<f64>, Mat<f64>) {
+        let (mut k, mut c) = (self.stiffness0.clone(), self.damping0.clone());
+        for e in self.speed_dependent_elements() {
+            let b = e.basis_coefficients();
+            add_bearing(&mut k, e.node(), b.stiffness());
+            add_bearing(&mut c, e.node(), b.damping());
+        }
+        (k, c)
+    }
+
     fn speed_dependent_elements(&self) -> impl Iterator<Item = &dyn ForceElement> {
         self.description
             .force_elements()

@@ -45,6 +45,7 @@ pub fn steady_orbits(
         load: None,
         reduction,
         runaway_clearance_multiple: 3.0,
+        gravity_m_s2: 0.0,
     })
     .expect("model");
     let mut model = configure(model);

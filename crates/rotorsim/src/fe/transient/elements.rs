@@ -1,7 +1,8 @@
 //! Force elements the transient evaluates on each call (`crate::elements`): the nonlinear
-//! ones and those with their own ledger terms. Their coefficients at rest are in the constant
-//! matrices with the bearings' (the basis and the reduced operators see them); each call adds
-//! the rest of the force, F(q, q', Omega) + K0 q + C0 q', at the node.
+//! ones and those with their own ledger terms. Their basis coefficients K0, C0 (for most, the
+//! coefficients at rest) are in the constant matrices with the bearings' (the basis and the
+//! reduced operators see them); each call adds the rest of the force,
+//! F(q, q', Omega) + K0 q + C0 q', at the node.
 //!
 //! Audit: the constant operators book the rest coefficients' power as a bearing's (the
 //! symmetric stiffness in the strain energy, the skew part as bearing work, the damping as
@@ -18,7 +19,7 @@ use crate::fe::Coefficients;
 pub(crate) struct CalledElement {
     pub(crate) site: Site,
     pub(crate) element: Element,
-    /// Its coefficients at rest (in the constant matrices).
+    /// Its basis coefficients (in the constant matrices).
     pub(crate) rest: Coefficients,
     /// Its own ledger terms, and the first of their audit slots (relative to the first
     /// element slot).
@@ -30,7 +31,7 @@ impl CalledElement {
     pub(crate) fn new(site: Site, element: Element, first_term: usize) -> Self {
         Self {
             site,
-            rest: element.coefficients(0.0),
+            rest: element.basis_coefficients(),
             terms: element.ledger_terms(),
             element,
             first_term,
@@ -49,7 +50,7 @@ pub(crate) struct ElementPowers {
 
 impl FeTransient {
     /// The motion of `site` at `y`, as a force element reads it.
-    fn station(&self, y: &[f64], site: &Site) -> Station {
+    pub(crate) fn station(&self, y: &[f64], site: &Site) -> Station {
         let nm = self.node_motion(y, site);
         Station {
             x_m: nm.x,

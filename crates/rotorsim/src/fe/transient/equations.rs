@@ -233,6 +233,9 @@ impl FeTransient {
             rq.iter_mut().zip(tmp.iter()).for_each(|(a, b)| *a -= b);
             p_cross -= dot(etad, tmp);
         }
+        if let Some(g) = &self.gravity_r {
+            rq.iter_mut().zip(g).for_each(|(a, b)| *a += b);
+        }
         self.damp_lat_r.mul(etad, tmp);
         rq.iter_mut().zip(tmp.iter()).for_each(|(a, b)| *a -= b);
         let mut p_bearing = dot(etad, tmp);
@@ -465,6 +468,13 @@ impl FeTransient {
             t += u.u_kg_m * (w + nm.psid) * (nm.yd * cs - nm.xd * sn);
         }
         (t, deflection)
+    }
+
+    /// Gravity's potential energy -f_g . q (J), 0 at the undeflected rotor; `None` without
+    /// gravity.
+    pub(crate) fn gravity_potential_j(&self, y: &[f64]) -> Option<f64> {
+        let (_, eta, _, _) = self.split(y);
+        self.gravity_r.as_ref().map(|g| -dot(g, eta))
     }
 
     /// Strain energy 1/2 eta^T K eta plus the closed contacts' springs and the force

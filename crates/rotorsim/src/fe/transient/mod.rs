@@ -15,6 +15,7 @@ mod blocks;
 mod contact;
 mod elements;
 mod equations;
+mod equilibrium;
 mod gyro_residual;
 mod gyroscopic;
 mod mass;
@@ -72,6 +73,8 @@ pub struct TransientSpec {
     pub reduction: Reduction,
     /// Runaway radius as a multiple of the clearance.
     pub runaway_clearance_multiple: f64,
+    /// Gravity along -y on every mass (m/s^2), 0 for none.
+    pub gravity_m_s2: f64,
 }
 
 impl TransientSpec {
@@ -172,6 +175,12 @@ pub struct FeTransient {
     /// The skew stiffness and lateral damping without the feedback's constant terms (for
     /// [`FeTransient::without_residual_feedback`]); `None` without the feedback.
     unfolded: Option<(Operator, Operator)>,
+    /// Phi^T f_g: gravity's generalized force on the reduced coordinates, f_g = -g M e_y
+    /// (consistent mass); `None` without gravity.
+    pub(crate) gravity_r: Option<Vec<f64>>,
+    /// Where the start-up begins in the reduced coordinates: the static equilibrium under
+    /// gravity (`equilibrium.rs`); `None`: at rest, undeflected.
+    pub(crate) initial_eta: Option<Vec<f64>>,
     /// Phi^T C Phi restricted to torsional DOFs.
     pub(crate) damp_tor_r: Operator,
     /// The solve with the mass matrix of the accelerations (theta'' and eta'', or eta''
@@ -296,12 +305,12 @@ impl FeTransient {
             .iter()
             .filter(|e| !called(e) && e.depends_on_speed())
             .collect();
-        let k_rest = rotor.stiffness(0.0);
-        let mut basis = basis::build(&rotor, &k_rest, spec.reduction)?;
         // Constant parts: every bearing at rest, the speed-dependent ones' coefficients at rest
-        // included (their excess at the rotor's speed is evaluated on each call).
+        // included (their excess at the rotor's speed is evaluated on each call), and each
+        // called element's basis coefficients (elements.rs).
+        let (k_rest, c_const) = rotor.basis_stiffness_damping();
+        let mut basis = basis::build(&rotor, &k_rest, spec.reduction)?;
         let k_const = k_rest;
-        let c_const = rotor.damping(0.0);
         let keep = basis.keep.clone();
         let n = keep.len();
         let kq = basis::restrict(&k_const, &keep);
@@ -339,6 +348,22 @@ impl FeTransient {
             .map(|&k| (0..n_fe).map(|j| m[(k, j)] * s[j]).sum())
             .collect();
         let j_total = rigid_inertia_kg_m2(&rotor);
+        let gravity_r = (spec.gravity_m_s2 > 0.0).then(|| {
+            let is_y = |j: usize| {
+                j < dof::DOFS_PER_NODE * rotor.nodes() && j % dof::DOFS_PER_NODE == dof::Y
+            };
+            let f: Vec<f64> = keep
+                .iter()
+                .map(|&k| {
+                    -spec.gravity_m_s2
+                        * (0..n_fe)
+                            .filter(|&j| is_y(j))
+                            .map(|j| m[(k, j)])
+                            .sum::<f64>()
+                })
+                .collect();
+            basis.project_vector(&f)
+        });
         let site = |node: usize| Site {
             node,
             ix: basis.q_index(dof::index(node, dof::X)).unwrap_or(0),
@@ -506,7 +531,7 @@ impl FeTransient {
             },
             element_powers: vec![0.0; first_term],
         });
-        Ok(Self {
+        let mut model = Self {
             mass_r,
             coupling_r,
             stiff_r: Operator::new(clean_off_diagonal(basis.project(&ksym), m), m),
@@ -514,6 +539,8 @@ impl FeTransient {
             damp_lat_r,
             unfolded,
             damp_tor_r: Operator::new(basis.project(&ctor), m),
+            gravity_r,
+            initial_eta: None,
             mass,
             scratch,
             load: spec.load,
@@ -544,7 +571,9 @@ impl FeTransient {
             psi_max_rad: 0.0,
             poincare_section_rad: None,
             probe_velocities: false,
-        })
+        };
+        model.initial_eta = model.static_equilibrium();
+        Ok(model)
     }
 
     /// The model recording each probe's velocities too, after every other column:

@@ -179,6 +179,9 @@ impl Model for FeTransient {
     fn initial_state(&self) -> Vec<f64> {
         let mut y = vec![0.0; self.dimension()];
         y[self.basis.m + 1] = self.drive.initial_speed_rad_s();
+        if let Some(eta) = &self.initial_eta {
+            y[1..=self.basis.m].copy_from_slice(eta);
+        }
         y
     }
     fn audit_start(&self) -> usize {
@@ -283,7 +286,9 @@ impl Model for FeTransient {
     /// of 2e-3 J) is balanced apart, analytically, so that the audit's residual is not its
     /// roundoff.
     fn mechanical_energy_j(&self, y: &[f64]) -> f64 {
-        let rotor = self.kinetic_energy_j(y).0 + self.strain_energy_j(y);
+        let rotor = self.kinetic_energy_j(y).0
+            + self.strain_energy_j(y)
+            + self.gravity_potential_j(y).unwrap_or(0.0);
         match self.ring_energy(y) {
             Some(s) => rotor + s.kinetic_j + s.strain_j,
             None => rotor,
@@ -325,6 +330,10 @@ impl Model for FeTransient {
             kinetic_relative,
         );
         ledger.add("strain_j", TermRole::Held, strain);
+        let potential = self.gravity_potential_j(y);
+        if let Some(v) = potential {
+            ledger.add("external_potential_j", TermRole::Held, v);
+        }
         ledger.add("bearing_dissipated_j", TermRole::Dissipated, bearing);
         ledger.add("torsional_dissipated_j", TermRole::Dissipated, torsional);
         ledger.add("cross_coupling_work_j", TermRole::Work, cross);
@@ -347,6 +356,7 @@ impl Model for FeTransient {
             friction.abs(),
             contact.unwrap_or(0.0),
             residual_work.map_or(0.0, f64::abs),
+            potential.map_or(0.0, f64::abs),
         ]
         .into_iter()
         .fold(0.0, f64::max);

@@ -67,6 +67,9 @@ pub fn estimate(
     speeds_rad_s: &[f64],
     tolerance: f64,
 ) -> Result<ReductionError, String> {
+    if spec.rotor.force_elements().any(|e| !e.is_linear()) {
+        return Err("the rotor has nonlinear force elements (a fluid film), which the linear estimate would see linearised about the centre, not about the run's equilibrium: compare a run with solver.reduction = \"none\"".into());
+    }
     let model = linear_model(spec).map_err(|e| e.to_string())?;
     reduction_error(&model, &spec.rotor, speeds_rad_s, tolerance)
 }
