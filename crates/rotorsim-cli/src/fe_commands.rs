@@ -190,3 +190,106 @@ fn four_dof_static(
     outln!("results   {}", dir.display());
     Ok(ExitCode::SUCCESS)
 }
+
+#[derive(clap::Args)]
+pub(crate) struct BearingArgs {
+    #[command(flatten)]
+    pub(crate) case: crate::args::CaseArgs,
+    /// The node of the fluid-film bearing (its `[[bearing]]` with `[bearing.fluid_film]`).
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) node: i64,
+    /// Speeds (rpm), each > 0: repeat the flag, or give a comma-separated list.
+    #[arg(
+        long = "speed-rpm",
+        required = true,
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    pub(crate) speeds_rpm: Vec<f64>,
+}
+
+/// `bearing`: a fluid-film bearing's equilibrium and coefficients at the speeds asked for.
+pub(crate) fn bearing(args: BearingArgs) -> anyhow::Result<ExitCode> {
+    if let Some(s) = args
+        .speeds_rpm
+        .iter()
+        .find(|s| !(s.is_finite() && **s > 0.0))
+    {
+        return Ok(bad_input(format!(
+            "--speed-rpm = {s}: must be a finite speed > 0 (rpm): a fluid film carries no load at rest"
+        )));
+    }
+    let (file, source) = match crate::load_any_file(&args.case) {
+        Ok(c) => c,
+        Err(e) => return Ok(bad_input(e)),
+    };
+    let case = match &file {
+        case::AnyCaseFile::FiniteElement(f) => match FeCase::from_file(f, &source) {
+            Ok(c) => c,
+            Err(e) => return Ok(bad_input(e)),
+        },
+        case::AnyCaseFile::FourDof(_) => {
+            return Ok(bad_input(format!(
+                "{source}: `bearing` takes a finite-element case with a [bearing.fluid_film]; the 4-DOF rotor's film is Tam's linear cross-coupling"
+            )))
+        }
+    };
+    let films: Vec<usize> = case
+        .rotor
+        .bearings
+        .iter()
+        .filter_map(|b| b.film().map(|f| f.node))
+        .collect();
+    let found = case.rotor.bearings.iter().position(|b| {
+        b.film()
+            .is_some_and(|f| i64::try_from(f.node) == Ok(args.node))
+    });
+    let Some(index) = found else {
+        let allowed = if films.is_empty() {
+            "the case has no fluid-film bearing ([bearing.fluid_film])".to_string()
+        } else {
+            format!("must be the node of a fluid-film bearing: one of {films:?}")
+        };
+        return Ok(bad_input(format!("--node = {}: {allowed}", args.node)));
+    };
+    let Some(study) = rotorsim_report::linear_files::BearingStudy::compute(
+        &case.name,
+        &case.rotor,
+        index,
+        &args.speeds_rpm,
+    ) else {
+        return Ok(bad_input(format!(
+            "--node = {}: not a fluid film",
+            args.node
+        )));
+    };
+    let dir = analysis_dir(args.case.out.as_deref(), &case.name, "bearing")?;
+    study.write(&dir)?;
+    outln!(
+        "case      {} bearing {index} at node {} (load {:.4} N in -y)",
+        case.name,
+        study.node,
+        study.points.first().map_or(0.0, |p| p.load_n)
+    );
+    outln!("      rpm  Sommerfeld  eccentricity  attitude deg  min film um      kxx N/m      kxy N/m      kyx N/m      kyy N/m   cxx N s/m   cxy N s/m   cyy N s/m");
+    for p in &study.points {
+        outln!(
+            "{:9.1}  {:10.4}  {:12.6}  {:12.3}  {:11.3}  {:11.4e}  {:11.4e}  {:11.4e}  {:11.4e}  {:10.4e}  {:10.4e}  {:10.4e}{}",
+            p.speed_rpm,
+            p.sommerfeld_number,
+            p.eccentricity_ratio,
+            p.attitude_angle_rad.to_degrees(),
+            1e6 * p.min_film_m,
+            p.k_n_per_m.xx,
+            p.k_n_per_m.xy,
+            p.k_n_per_m.yx,
+            p.k_n_per_m.yy,
+            p.c_n_s_per_m.xx,
+            p.c_n_s_per_m.xy,
+            p.c_n_s_per_m.yy,
+            if p.lifted { "" } else { "  (below lift-off: at lift-off)" }
+        );
+    }
+    outln!("results   {}", dir.display());
+    Ok(ExitCode::SUCCESS)
+}

@@ -87,6 +87,9 @@ enum Command {
     /// Static deflection under gravity: a finite-element rotor's with its bearing reactions,
     /// the 4-DOF rotor's sag (M + m_u) g / k.
     Static(args::CaseArgs),
+    /// A fluid-film bearing alone: its equilibrium (eccentricity, attitude, minimum film,
+    /// Sommerfeld number) and its eight coefficients at each speed, into bearing.json.
+    Bearing(fe_commands::BearingArgs),
     /// Run a sweep file: every point on all cores (or one shard of a job array), one row
     /// per run in DIR/sweep.csv and DIR/sweep.parquet; re-running resumes.
     Sweep(sweep_commands::SweepArgs),
@@ -136,6 +139,7 @@ fn main() -> ExitCode {
         Command::Demo(DemoCommand::Sommerfeld(a)) => demo_command::sommerfeld(a),
         Command::Modes(a) => fe_commands::modes(a),
         Command::Static(a) => fe_commands::static_deflection(a),
+        Command::Bearing(a) => fe_commands::bearing(a),
         Command::Sweep(a) => sweep_commands::sweep(a),
         Command::Merge(a) => sweep_commands::merge(a),
         Command::Campbell(a) => linear_commands::campbell(a),

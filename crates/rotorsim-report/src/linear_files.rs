@@ -734,3 +734,118 @@ fn plot_campbell(dir: &Path, name: &str, res: &Campbell) -> Result<(), PaperErro
     )?;
     Ok(())
 }
+
+/// A fluid-film bearing's equilibrium and coefficients against speed (`rotorsim bearing`).
+pub struct BearingStudy {
+    /// Case name.
+    pub case: String,
+    /// The bearing's index in the case's `[[bearing]]` list and its node.
+    pub bearing: usize,
+    /// Its node.
+    pub node: usize,
+    /// Radial clearance (m), for the locus's circle.
+    pub clearance_m: f64,
+    /// One per speed asked for, in order.
+    pub points: Vec<rotorsim::elements::fluid_film::BearingPoint>,
+}
+
+impl BearingStudy {
+    /// The study of bearing `bearing` of `rotor` at `speeds_rpm`; `None` when that bearing
+    /// is not a fluid film.
+    pub fn compute(
+        case: &str,
+        rotor: &fe::RotorDescription,
+        bearing: usize,
+        speeds_rpm: &[f64],
+    ) -> Option<Self> {
+        let film = rotor.bearings.get(bearing)?.film()?;
+        Some(Self {
+            case: case.into(),
+            bearing,
+            node: film.node,
+            clearance_m: film.radial_clearance_m,
+            points: speeds_rpm
+                .iter()
+                .map(|&rpm| film.point(rpm_to_rad_s(rpm)))
+                .collect(),
+        })
+    }
+
+    /// bearing.json's content.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "case": self.case,
+            "bearing": self.bearing,
+            "node": self.node,
+            "axes": "x horizontal, y vertical up, the load along -y, the journal spinning from x to y; force -K q - C q'",
+            "points": self.points,
+            "version": rotorsim::VERSION,
+        })
+    }
+
+    /// Writes bearing.json, the journal centre's locus inside the clearance circle and the
+    /// coefficients against speed into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<(), PaperError> {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        write_json(&dir.join("bearing.json"), &self.json())?;
+        let um = |v: f64| 1e6 * v;
+        crate::render_orbit_chart(
+            &crate::OrbitChart {
+                title: format!(
+                    "{}: journal centre at bearing {} (node {}) against speed",
+                    self.case, self.bearing, self.node
+                ),
+                unit: "µm".into(),
+                orbits: vec![Series {
+                    label: "equilibrium locus".into(),
+                    points: self.points.iter().map(|p| (um(p.x_m), um(p.y_m))).collect(),
+                    color: COLORS[0],
+                }],
+                clearance: Some(um(self.clearance_m)),
+                contacts: vec![],
+                size: 600,
+            },
+            &dir.join("bearing_locus"),
+        )?;
+        let line =
+            |label: &str,
+             k: usize,
+             f: &dyn Fn(&rotorsim::elements::fluid_film::BearingPoint) -> f64| Series {
+                label: label.into(),
+                points: self.points.iter().map(|p| (p.speed_rpm, f(p))).collect(),
+                color: COLORS[k % COLORS.len()],
+            };
+        render_line_chart(
+            &LineChart {
+                title: format!("{}: bearing {} stiffness", self.case, self.bearing),
+                x_label: "speed (rpm)".into(),
+                y_label: "stiffness (MN/m)".into(),
+                series: vec![
+                    line("k_xx", 0, &|p| 1e-6 * p.k_n_per_m.xx),
+                    line("k_xy", 1, &|p| 1e-6 * p.k_n_per_m.xy),
+                    line("k_yx", 2, &|p| 1e-6 * p.k_n_per_m.yx),
+                    line("k_yy", 3, &|p| 1e-6 * p.k_n_per_m.yy),
+                ],
+                marks_x: vec![],
+                size: (900, 450),
+            },
+            &dir.join("bearing_stiffness"),
+        )?;
+        render_line_chart(
+            &LineChart {
+                title: format!("{}: bearing {} damping", self.case, self.bearing),
+                x_label: "speed (rpm)".into(),
+                y_label: "damping (kN s/m)".into(),
+                series: vec![
+                    line("c_xx", 0, &|p| 1e-3 * p.c_n_s_per_m.xx),
+                    line("c_xy = c_yx", 1, &|p| 1e-3 * p.c_n_s_per_m.xy),
+                    line("c_yy", 3, &|p| 1e-3 * p.c_n_s_per_m.yy),
+                ],
+                marks_x: vec![],
+                size: (900, 450),
+            },
+            &dir.join("bearing_damping"),
+        )?;
+        Ok(())
+    }
+}

@@ -23,6 +23,47 @@ use crate::energy_ledger::TermRole;
 use crate::fe::Coefficients;
 use std::f64::consts::PI;
 
+/// Four coefficients of one kind, by their subscripts.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Tensor2 {
+    /// xx.
+    pub xx: f64,
+    /// xy: x force per y motion.
+    pub xy: f64,
+    /// yx.
+    pub yx: f64,
+    /// yy.
+    pub yy: f64,
+}
+
+/// The bearing at one speed, as `rotorsim bearing` writes it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct BearingPoint {
+    /// Speed (rpm).
+    pub speed_rpm: f64,
+    /// Sommerfeld number S = mu N L D / W (R / c)^2, N in rev/s.
+    pub sommerfeld_number: f64,
+    /// Eccentricity ratio.
+    pub eccentricity_ratio: f64,
+    /// Attitude angle from the load line (-y) towards +x (rad).
+    pub attitude_angle_rad: f64,
+    /// Minimum film thickness (m).
+    pub min_film_m: f64,
+    /// The static load, in -y (N).
+    pub load_n: f64,
+    /// The journal centre's offset from the bearing's (m).
+    pub x_m: f64,
+    /// The same in y (m).
+    pub y_m: f64,
+    /// Whether the film carries the load at this speed (false below the lift-off speed: the
+    /// values are those at lift-off).
+    pub lifted: bool,
+    /// Stiffness (N/m), force -K q.
+    pub k_n_per_m: Tensor2,
+    /// Damping (N s/m), force -C q'.
+    pub c_n_s_per_m: Tensor2,
+}
+
 /// A short plain journal bearing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShortJournalBearing {
@@ -186,6 +227,35 @@ impl ShortJournalBearing {
         let k = self.bush_stiffness_n_per_m;
         let f = -k * depth / r;
         ([f * s.x_m, f * s.y_m], 0.5 * k * depth * depth)
+    }
+
+    /// Its equilibrium and coefficients at `w` (rad/s).
+    pub fn point(&self, w: f64) -> BearingPoint {
+        let eq = self.equilibrium(w);
+        let c = self.coefficients_at(w);
+        BearingPoint {
+            speed_rpm: crate::units::rad_s_to_rpm(w),
+            sommerfeld_number: eq.sommerfeld_number,
+            eccentricity_ratio: eq.eccentricity_ratio,
+            attitude_angle_rad: eq.attitude_angle_rad,
+            min_film_m: eq.min_film_m,
+            load_n: self.static_load_n,
+            x_m: eq.x_m,
+            y_m: eq.y_m,
+            lifted: w >= self.lift_off_speed_rad_s(),
+            k_n_per_m: Tensor2 {
+                xx: c.kxx,
+                xy: c.kxy,
+                yx: c.kyx,
+                yy: c.kyy,
+            },
+            c_n_s_per_m: Tensor2 {
+                xx: c.cxx,
+                xy: c.cxy,
+                yx: c.cyx,
+                yy: c.cyy,
+            },
+        }
     }
 
     /// The key of its ledger term.
