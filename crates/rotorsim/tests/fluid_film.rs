@@ -116,3 +116,103 @@ fn the_nonlinear_steady_orbit_is_the_linear_response_about_the_film_equilibrium(
     assert!(e.residual_j.abs() < 1e-9 * e.vibration_scale_j);
     assert!(film_work.abs() > 1e6 * e.residual_j.abs());
 }
+
+/// The oil-whirl onset of examples/rotors/fluid-film.toml from a Campbell diagram started at
+/// rest, where the films' coefficients are those at lift-off (their largest eigenvalue 3.7e9
+/// 1/s, against 4e5 at speed): the lateral modes' least damping changes sign there, just
+/// below it every lateral mode decays and just above one grows.
+#[test]
+fn campbell_from_rest_finds_the_oil_whirl_onset() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/rotors/fluid-film.toml"
+    ))
+    .expect("example");
+    let AnyCaseFile::FiniteElement(f) =
+        AnyCaseFile::parse_text(&text, "fluid-film.toml").expect("parses")
+    else {
+        panic!("a finite-element case")
+    };
+    let rotor = FeRotor::new(
+        FeCase::from_file(&f, "fluid-film.toml")
+            .expect("valid")
+            .rotor,
+    );
+    let opts = rotorsim::linear::CampbellOptions::up_to(rpm_to_rad_s(12_000.0), 50);
+    let c = rotorsim::linear::campbell(&rotor, &opts).expect("campbell");
+    let onset = c.onset_of_instability_rad_s.expect("an onset");
+    let least_lateral = |w: f64| {
+        rotorsim::linear::modes_at(&rotor, w)
+            .expect("modes")
+            .iter()
+            .filter(|m| m.kind == rotorsim::fe::ModeKind::Lateral)
+            .map(|m| m.eigenvalue.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let (below, above) = (
+        least_lateral(onset * (1.0 - 1e-6)),
+        least_lateral(onset * (1.0 + 1e-6)),
+    );
+    println!(
+        "onset {} rpm; least lateral real part {below:e} just below, {above:e} just above",
+        c.onset_of_instability_rpm.unwrap_or(0.0)
+    );
+    assert!(below < 0.0 && above > 0.0, "{below:e}, {above:e}");
+}
+
+/// The nonlinear start-up model against the linear stability threshold: at constant speed
+/// 0.5% below the Campbell onset a small whirl (started by a 2% speed step, without
+/// unbalance) decays, 0.5% above it grows. The reduced model at a cutoff of 30 000 rad/s (the
+/// default 10 000 lacks the films' static correction and still decays at +0.5%); the full
+/// order gives growth rates of -0.53 and +0.87 1/s (docs/fluid-film.md), the linear model
+/// -+0.88.
+#[test]
+fn a_small_whirl_decays_below_the_onset_and_grows_above_it() {
+    let onset_rpm = 7776.6303;
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/rotors/fluid-film.toml"
+    ))
+    .expect("example")
+    .replace("unbalance_kg_m = 2.0e-5", "unbalance_kg_m = 0.0");
+    let growth = |factor: f64| {
+        let rpm = onset_rpm * factor;
+        let sets: Vec<String> = [
+            "drive.profile=\"ramp\"".to_string(),
+            format!("drive.initial_speed_rpm={}", 0.98 * rpm),
+            format!("drive.target_speed_rpm={rpm}"),
+            "drive.ramp_time_s=0.02".into(),
+            "solver.end_time_s=3.0".into(),
+            "solver.modal_cutoff_rad_s=30000".into(),
+        ]
+        .into();
+        let file = AnyCaseFile::parse_text(&text, "fluid-film.toml")
+            .expect("parses")
+            .with_overrides(&sets, "fluid-film.toml")
+            .expect("overrides");
+        let case = file.validate("fluid-film.toml").expect("valid");
+        let mut sink = MemorySink::default();
+        run_case(&case, &mut sink, RunControl::default()).expect("runs");
+        let t = sink.column("t_s").expect("t");
+        let (x, y) = (
+            sink.column("x_node0_m").expect("x"),
+            sink.column("y_node0_m").expect("y"),
+        );
+        // The largest distance from the window's mean: the whirl's amplitude.
+        let amplitude = |a: f64, b: f64| {
+            let k: Vec<usize> = (0..t.len()).filter(|&k| t[k] > a && t[k] <= b).collect();
+            let n = k.len() as f64;
+            let (mx, my) = (
+                k.iter().map(|&i| x[i]).sum::<f64>() / n,
+                k.iter().map(|&i| y[i]).sum::<f64>() / n,
+            );
+            k.iter()
+                .map(|&i| (x[i] - mx).hypot(y[i] - my))
+                .fold(0.0, f64::max)
+        };
+        amplitude(2.5, 3.0) / amplitude(1.0, 1.5)
+    };
+    let (below, above) = (growth(0.995), growth(1.005));
+    println!("whirl amplitude over 1.5 s: x{below:.3} at 0.995 onset, x{above:.3} at 1.005");
+    assert!(below < 0.8 && above > 1.25, "{below}, {above}");
+}

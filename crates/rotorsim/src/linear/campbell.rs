@@ -322,16 +322,34 @@ pub fn campbell<R: LinearRotor + ?Sized>(
             false => Ok(solver.solve(s)?.least_stable),
         }
     };
-    // The neutral band scales with the highest |lambda| of the modes judged: every mode's
-    // (one dense solve, made only where some speed is not proved stable) or the spectrum's.
+    // The neutral band scales with the highest |lambda| of the modes judged, at the first or
+    // the last speed, whichever is smaller (`stability::highest_at_ends`): every mode's (one
+    // dense solve, made only where some speed is not proved stable) or the spectrum's.
     let neutral_cell = std::cell::OnceCell::new();
     let neutral = || -> Result<f64, SpeedError> {
         if let Some(&v) = neutral_cell.get() {
             return Ok(v);
         }
+        let last_speed = speeds.last().copied().unwrap_or(first_speed);
         let highest = match own_check {
-            true => solver.every_mode_solved(first_speed)?.highest,
-            false => first.pairs.iter().map(|m| m.0.norm()).fold(0.0, f64::max),
+            true => super::stability::highest_at_ends(
+                &|s| Ok(solver.every_mode_solved(s)?.highest),
+                first_speed,
+                last_speed,
+            )?,
+            false => super::stability::highest_at_ends(
+                &|s| {
+                    let pairs = if s.to_bits() == first_speed.to_bits() {
+                        first.pairs.iter().map(|m| m.0.norm()).fold(0.0, f64::max)
+                    } else {
+                        let at = solver.solve(s)?;
+                        at.pairs.iter().map(|m| m.0.norm()).fold(0.0, f64::max)
+                    };
+                    Ok(pairs)
+                },
+                first_speed,
+                last_speed,
+            )?,
         };
         Ok(*neutral_cell.get_or_init(|| NEUTRAL_RELATIVE * highest))
     };

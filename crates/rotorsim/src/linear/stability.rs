@@ -8,7 +8,8 @@ use super::system::{LinearRotor, SpeedError};
 use crate::units::rad_s_to_rpm;
 use serde::Serialize;
 
-/// A real part within this fraction of the highest |lambda| at the first speed counts as
+/// A real part within this fraction of the highest |lambda| (at the scan's first or last speed,
+/// whichever is smaller) counts as
 /// neutral (an undamped mode's rounding), not unstable: the onset is the root of
 /// max Re lambda - this tolerance.
 pub(crate) const NEUTRAL_RELATIVE: f64 = 1e-10;
@@ -37,7 +38,7 @@ pub struct StabilityScan {
     /// where the rotor is proved stable there without a solve ([`StabilityBasis::Dissipative`]).
     pub least_stable_real_part: Vec<Option<f64>>,
     /// A real part above this (1/s) is unstable: [`NEUTRAL_RELATIVE`] times the highest
-    /// |lambda| at the first speed.
+    /// |lambda| at the first or the last speed, whichever is smaller.
     pub neutral_1_s: f64,
     /// The lowest speed where the least stable real part crosses the neutral level upwards
     /// (rad/s), between two scanned speeds, to the scan's relative tolerance.
@@ -57,6 +58,24 @@ impl StabilityScan {
                 .onset_of_instability_rad_s
                 .is_some_and(|o| speed_rad_s >= o)
     }
+}
+
+/// The scale of the neutral band: the smaller of the highest |lambda| at the first and the
+/// last speed. The rounding of an undamped mode's real part is of the order of 1e-16 of the
+/// highest |lambda| where it is solved, far inside 1e-10 of either end's; the smaller keeps
+/// the band from growing with coefficients that fall with speed (a fluid film's, at lift-off
+/// at the first speed, are thousands of times stiffer than at speed).
+pub(crate) fn highest_at_ends(
+    highest: &dyn Fn(f64) -> Result<f64, SpeedError>,
+    first: f64,
+    last: f64,
+) -> Result<f64, SpeedError> {
+    let a = highest(first)?;
+    Ok(if last.to_bits() == first.to_bits() {
+        a
+    } else {
+        a.min(highest(last)?)
+    })
 }
 
 /// The onset between speeds a and b, where g = least stable - neutral goes from g_a <= 0 to
@@ -94,8 +113,16 @@ pub fn stability_scan<R: LinearRotor + ?Sized>(
         .iter()
         .map(|&s| at(s))
         .collect::<Result<_, _>>()?;
+    let last_speed = speeds_rad_s.last().copied().unwrap_or(first_speed);
     let neutral = match least.iter().any(Option::is_some) {
-        true => NEUTRAL_RELATIVE * solver.every_mode_solved(first_speed)?.highest,
+        true => {
+            NEUTRAL_RELATIVE
+                * highest_at_ends(
+                    &|s| Ok(solver.every_mode_solved(s)?.highest),
+                    first_speed,
+                    last_speed,
+                )?
+        }
         false => 0.0,
     };
     let unstable = |l: Option<f64>| l.is_some_and(|l| l > neutral);
