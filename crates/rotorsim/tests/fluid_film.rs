@@ -11,15 +11,32 @@ use rotorsim::units::rpm_to_rad_s;
 
 const RPM: f64 = 3000.0;
 
+/// examples/rotors/fluid-film.toml's text.
+fn example() -> String {
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/rotors/fluid-film.toml"
+    ))
+    .expect("example")
+}
+
+/// The rotor of case text `text` (its films' loads resolved) and the checked case.
+fn rotor_and_case(text: &str) -> (rotorsim::fe::RotorDescription, AnyCase) {
+    let file = AnyCaseFile::parse_text(text, "fluid-film.toml").expect("parses");
+    let AnyCaseFile::FiniteElement(fe_file) = &file else {
+        panic!("a finite-element case")
+    };
+    let rotor = FeCase::from_file(fe_file, "fluid-film.toml")
+        .expect("valid")
+        .rotor;
+    (rotor, file.validate("fluid-film.toml").expect("valid"))
+}
+
 /// examples/rotors/fluid-film.toml at a small unbalance (the film's nonlinearity over the
 /// orbit, of the order of its amplitude over the clearance, is then 2e-5), in full order, for
 /// 1.4 s at 3000 rpm from the static equilibrium (its slowest mode decays by e^-12 in 1 s).
 fn case_text() -> String {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/rotors/fluid-film.toml"
-    ))
-    .expect("example");
+    let text = example();
     text.replace("unbalance_kg_m = 2.0e-5", "unbalance_kg_m = 2.0e-7")
         .replace(
             "[solver]\nend_time_s = 1.0",
@@ -31,14 +48,7 @@ fn case_text() -> String {
 fn the_nonlinear_steady_orbit_is_the_linear_response_about_the_film_equilibrium() {
     let text = case_text();
     assert!(text.contains("reduction = \"none\"") && text.contains("2.0e-7"));
-    let file = AnyCaseFile::parse_text(&text, "fluid-film.toml").expect("parses");
-    let AnyCaseFile::FiniteElement(fe_file) = &file else {
-        panic!("a finite-element case")
-    };
-    let rotor = FeCase::from_file(fe_file, "fluid-film.toml")
-        .expect("valid")
-        .rotor;
-    let case: AnyCase = file.validate("fluid-film.toml").expect("valid");
+    let (rotor, case) = rotor_and_case(&text);
     let mut sink = MemorySink::default();
     let res = run_case(&case, &mut sink, RunControl::default()).expect("runs");
     assert_eq!(res.summary.outcome, "completed");
@@ -114,7 +124,9 @@ fn the_nonlinear_steady_orbit_is_the_linear_response_about_the_film_equilibrium(
         e.vibration_scale_j
     );
     assert!(e.residual_j.abs() < 1e-9 * e.vibration_scale_j);
-    assert!(film_work.abs() > 1e6 * e.residual_j.abs());
+    // (The films' drag dissipates 137 J over the run, so the residual is the roundoff of that,
+    // 1.4e-14 of it: still 1.5e-5 of the film's work.)
+    assert!(film_work.abs() > 1e4 * e.residual_j.abs());
 }
 
 /// The oil-whirl onset of examples/rotors/fluid-film.toml from a Campbell diagram started at
@@ -123,21 +135,7 @@ fn the_nonlinear_steady_orbit_is_the_linear_response_about_the_film_equilibrium(
 /// below it every lateral mode decays and just above one grows.
 #[test]
 fn campbell_from_rest_finds_the_oil_whirl_onset() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/rotors/fluid-film.toml"
-    ))
-    .expect("example");
-    let AnyCaseFile::FiniteElement(f) =
-        AnyCaseFile::parse_text(&text, "fluid-film.toml").expect("parses")
-    else {
-        panic!("a finite-element case")
-    };
-    let rotor = FeRotor::new(
-        FeCase::from_file(&f, "fluid-film.toml")
-            .expect("valid")
-            .rotor,
-    );
+    let rotor = FeRotor::new(rotor_and_case(&example()).0);
     let opts = rotorsim::linear::CampbellOptions::up_to(rpm_to_rad_s(12_000.0), 50);
     let c = rotorsim::linear::campbell(&rotor, &opts).expect("campbell");
     let onset = c.onset_of_instability_rad_s.expect("an onset");
@@ -160,25 +158,20 @@ fn campbell_from_rest_finds_the_oil_whirl_onset() {
     assert!(below < 0.0 && above > 0.0, "{below:e}, {above:e}");
 }
 
-/// The nonlinear start-up model against the linear stability threshold: at constant speed
-/// 0.5% below the Campbell onset a small whirl (started by a 2% speed step, without
-/// unbalance) decays, 0.5% above it grows. The reduced model at a cutoff of 30 000 rad/s (the
+/// The nonlinear start-up model against the linear stability threshold: at constant
+/// prescribed speed 0.5% below the Campbell onset a small whirl (started by a 2% speed step,
+/// without unbalance) decays, 0.5% above it grows. The reduced model at a cutoff of 30 000 rad/s (the
 /// default 10 000 lacks the films' static correction and still decays at +0.5%); the full
 /// order gives growth rates of -0.53 and +0.87 1/s (docs/fluid-film.md), the linear model
 /// -+0.88.
 #[test]
 fn a_small_whirl_decays_below_the_onset_and_grows_above_it() {
     let onset_rpm = 7776.6303;
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/rotors/fluid-film.toml"
-    ))
-    .expect("example")
-    .replace("unbalance_kg_m = 2.0e-5", "unbalance_kg_m = 0.0");
+    let text = example().replace("unbalance_kg_m = 2.0e-5", "unbalance_kg_m = 0.0");
     let growth = |factor: f64| {
         let rpm = onset_rpm * factor;
         let sets: Vec<String> = [
-            "drive.profile=\"ramp\"".to_string(),
+            "drive.profile=\"prescribed-speed\"".to_string(),
             format!("drive.initial_speed_rpm={}", 0.98 * rpm),
             format!("drive.target_speed_rpm={rpm}"),
             "drive.ramp_time_s=0.02".into(),
@@ -215,4 +208,52 @@ fn a_small_whirl_decays_below_the_onset_and_grows_above_it() {
     let (below, above) = (growth(0.995), growth(1.005));
     println!("whirl amplitude over 1.5 s: x{below:.3} at 0.995 onset, x{above:.3} at 1.005");
     assert!(below < 0.8 && above > 1.25, "{below}, {above}");
+}
+
+/// The films' viscous drag in the start-up: at a constant prescribed speed, started at the
+/// static equilibrium without unbalance, the torque the drive takes is the two journals'
+/// Petroff drag at their equilibrium eccentricity, 2 pi mu R^3 L Omega / (c sqrt(1 - e^2))
+/// each; the ledger books its dissipation and still closes.
+#[test]
+fn the_drive_pays_the_films_drag() {
+    let text = example()
+        .replace("unbalance_kg_m = 2.0e-5", "unbalance_kg_m = 0.0")
+        .replace(
+            "[solver]\nend_time_s = 1.0",
+            "[solver]\nend_time_s = 0.2\nreduction = \"none\"",
+        );
+    let (rotor, case) = rotor_and_case(&text);
+    let mut sink = MemorySink::default();
+    let res = run_case(&case, &mut sink, RunControl::default()).expect("runs");
+    let w = rpm_to_rad_s(RPM);
+    let expected: f64 = rotor
+        .bearings
+        .iter()
+        .map(|b| {
+            let f = b.film().expect("films");
+            let e = f.equilibrium(w).eccentricity_ratio;
+            2.0 * std::f64::consts::PI
+                * f.viscosity_pa_s
+                * (0.5 * f.diameter_m).powi(3)
+                * f.length_m
+                * w
+                / (f.radial_clearance_m * (1.0 - e * e).sqrt())
+        })
+        .sum();
+    let torque = sink.column("motor_torque_nm").expect("torque");
+    let last = *torque.last().expect("rows");
+    let e = &res.summary.energy;
+    let drag =
+        e.term("fluid_film_node0_drag_dissipated_j") + e.term("fluid_film_node8_drag_dissipated_j");
+    println!(
+        "drive torque {last} N m, the films' drag {expected} N m; drag dissipated {drag:e} J, motor work {:e} J, residual {:e} J",
+        e.term("motor_work_j"),
+        e.residual_j
+    );
+    assert!(
+        (last - expected).abs() < 1e-6 * expected,
+        "{last} vs {expected}"
+    );
+    assert!((drag - e.term("motor_work_j")).abs() < 1e-6 * drag);
+    assert!(e.residual_j.abs() < 1e-9 * drag);
 }

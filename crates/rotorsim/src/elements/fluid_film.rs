@@ -258,6 +258,16 @@ impl ShortJournalBearing {
         }
     }
 
+    /// The viscous drag on the journal (N m, against its spin): the Couette shear over the
+    /// full circumference, Petroff's law with the eccentricity correction,
+    /// T = 2 pi mu R^3 L spin / (c sqrt(1 - e^2)) (the pressure's share of the shear, of the
+    /// order of e c / R of it, left out).
+    pub fn drag_torque_at_nm(&self, s: &Station) -> f64 {
+        let e = (s.x_m.hypot(s.y_m) / self.radial_clearance_m).min(self.contact_eccentricity);
+        2.0 * PI * self.viscosity_pa_s * self.radius_m().powi(3) * self.length_m * s.spin_rad_s
+            / (self.radial_clearance_m * (1.0 - e * e).sqrt())
+    }
+
     /// The key of its ledger term.
     fn work_key(&self) -> String {
         format!("fluid_film_node{}_work_j", self.node)
@@ -297,15 +307,25 @@ impl ForceElement for ShortJournalBearing {
     fn potential_energy_j(&self, s: &Station) -> f64 {
         self.bush(s).1
     }
+    fn drag_torque_nm(&self, s: &Station) -> f64 {
+        self.drag_torque_at_nm(s)
+    }
     fn ledger_terms(&self) -> Vec<ElementTerm> {
-        vec![ElementTerm {
-            key: self.work_key(),
-            role: TermRole::Work,
-        }]
+        vec![
+            ElementTerm {
+                key: self.work_key(),
+                role: TermRole::Work,
+            },
+            ElementTerm {
+                key: format!("fluid_film_node{}_drag_dissipated_j", self.node),
+                role: TermRole::Dissipated,
+            },
+        ]
     }
     fn term_powers_w(&self, s: &Station, speed_rad_s: f64, out: &mut [f64]) {
         let f = self.film_force_n(s, speed_rad_s);
         out[0] = f[0] * s.x_dot_m_s + f[1] * s.y_dot_m_s;
+        out[1] = self.drag_torque_at_nm(s) * s.spin_rad_s;
     }
 }
 
@@ -447,6 +467,7 @@ mod tests {
                         y_m: eq.y_m + d[1],
                         x_dot_m_s: d[2],
                         y_dot_m_s: d[3],
+                        spin_rad_s: w,
                     },
                     w,
                 )

@@ -19,6 +19,8 @@ pub struct Station {
     pub x_dot_m_s: f64,
     /// Velocity y' (m/s).
     pub y_dot_m_s: f64,
+    /// Spin of the rotor section there, theta' + psi' (rad/s).
+    pub spin_rad_s: f64,
 }
 
 /// The force -(K q + C q') of linear coefficients on the station's motion (N).
@@ -76,6 +78,12 @@ pub trait ForceElement: fmt::Debug + Send + Sync {
     /// The force on the rotor (N) at motion `s` and rotor speed `speed_rad_s`.
     fn force_n(&self, s: &Station, speed_rad_s: f64) -> [f64; 2] {
         linear_force_n(&self.coefficients(speed_rad_s), s)
+    }
+
+    /// The torque it puts on the node against its spin (N m, positive against a positive
+    /// spin): a film's viscous drag. Its power belongs in the element's ledger terms.
+    fn drag_torque_nm(&self, _s: &Station) -> f64 {
+        0.0
     }
 
     /// Its own terms of the energy ledger, in the order of

@@ -155,6 +155,9 @@ impl crate::elements::ForceElement for Bearing {
             None => crate::elements::linear_force_n(&Bearing::coefficients(self, speed_rad_s), s),
         }
     }
+    fn drag_torque_nm(&self, s: &Station) -> f64 {
+        self.film().map_or(0.0, |f| f.drag_torque_nm(s))
+    }
     fn ledger_terms(&self) -> Vec<crate::elements::ElementTerm> {
         self.film().map_or_else(Vec::new, |f| f.ledger_terms())
     }

@@ -57,6 +57,7 @@ impl FeTransient {
             y_m: nm.y,
             x_dot_m_s: nm.xd,
             y_dot_m_s: nm.yd,
+            spin_rad_s: y[self.basis.m + 1] + nm.psid,
         }
     }
 
@@ -77,6 +78,15 @@ impl FeTransient {
             let excess = [f[0] - f0[0], f[1] - f0[1]];
             self.basis.add_row(el.site.ix, excess[0], &mut r[1..]);
             self.basis.add_row(el.site.iy, excess[1], &mut r[1..]);
+            // A drag torque on the node's absolute angle theta + psi (the theta row and the
+            // node's torsion row).
+            let drag = el.element.drag_torque_nm(&s);
+            if drag != 0.0 {
+                r[0] -= drag;
+                if let Some(ip) = el.site.ipsi {
+                    self.basis.add_row(ip, -drag, &mut r[1..]);
+                }
+            }
             let v = [s.x_dot_m_s, s.y_dot_m_s];
             if el.terms.is_empty() {
                 p.bearing_work_w += excess[0] * v[0] + excess[1] * v[1];

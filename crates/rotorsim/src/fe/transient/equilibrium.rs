@@ -1,7 +1,8 @@
 //! Where a start-up under gravity begins: the rotor's static equilibrium at the initial speed,
 //! the shaft's sag with each force element's force at the journal's position (a fluid film's
-//! journal where its film carries its share of the weight), rather than the undeflected rotor
-//! dropped at t = 0 (whose fall would ring the lightly damped modes for seconds).
+//! journal where its film carries its share of the weight) and the shaft's twist under their
+//! drag torques, rather than the undeflected rotor dropped at t = 0 (whose fall would ring
+//! the lightly damped modes for seconds).
 //!
 //! Solved in the reduced coordinates by Newton's method on the static residual
 //! R(eta) = g_r - (K_sym + K_skew) eta + Phi^T (F(q) + K0 q) at zero velocity, with the
@@ -52,6 +53,7 @@ impl FeTransient {
         }
         let lu = a.partial_piv_lu();
         let mut y = vec![0.0; self.dimension_of_state()];
+        y[m + 1] = w;
         let scale = g.iter().fold(0.0f64, |s, v| s.max(v.abs()));
         let mut r = vec![0.0; m];
         for _ in 0..50 {
@@ -88,6 +90,11 @@ impl FeTransient {
             let f0 = linear_force_n(&el.rest, &s);
             self.basis.add_row(el.site.ix, f[0] - f0[0], r);
             self.basis.add_row(el.site.iy, f[1] - f0[1], r);
+            // A drag torque twists the shaft: the node's torsion row (the theta row, the
+            // drive's, is not among the coordinates).
+            if let Some(ip) = el.site.ipsi {
+                self.basis.add_row(ip, -el.element.drag_torque_nm(&s), r);
+            }
         }
     }
 
