@@ -210,15 +210,6 @@ pub(crate) struct BearingArgs {
 
 /// `bearing`: a fluid-film bearing's equilibrium and coefficients at the speeds asked for.
 pub(crate) fn bearing(args: BearingArgs) -> anyhow::Result<ExitCode> {
-    if let Some(s) = args
-        .speeds_rpm
-        .iter()
-        .find(|s| !(s.is_finite() && **s > 0.0))
-    {
-        return Ok(bad_input(format!(
-            "--speed-rpm = {s}: must be a finite speed > 0 (rpm): a fluid film carries no load at rest"
-        )));
-    }
     let (file, source) = match crate::load_any_file(&args.case) {
         Ok(c) => c,
         Err(e) => return Ok(bad_input(e)),
@@ -234,23 +225,10 @@ pub(crate) fn bearing(args: BearingArgs) -> anyhow::Result<ExitCode> {
             )))
         }
     };
-    let films: Vec<usize> = case
-        .rotor
-        .bearings
-        .iter()
-        .filter_map(|b| b.film().map(|f| f.node))
-        .collect();
-    let found = case.rotor.bearings.iter().position(|b| {
-        b.film()
-            .is_some_and(|f| i64::try_from(f.node) == Ok(args.node))
-    });
-    let Some(index) = found else {
-        let allowed = if films.is_empty() {
-            "the case has no fluid-film bearing ([bearing.fluid_film])".to_string()
-        } else {
-            format!("must be the node of a fluid-film bearing: one of {films:?}")
-        };
-        return Ok(bad_input(format!("--node = {}: {allowed}", args.node)));
+    let index = match rotorsim::linear::fluid_film_request(&case.rotor, args.node, &args.speeds_rpm)
+    {
+        Ok(i) => i,
+        Err(e) => return Ok(bad_input(format!("{source}: {}", e.as_flag()))),
     };
     let Some(study) = rotorsim_report::linear_files::BearingStudy::compute(
         &case.name,

@@ -83,6 +83,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(linear::unbalance_response, m)?)?;
     m.add_function(wrap_pyfunction!(linear::critical_speeds, m)?)?;
     m.add_function(wrap_pyfunction!(linear::static_deflection, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::bearing, m)?)?;
     m.add_class::<linear::CampbellStudyHandle>()?;
     m.add_class::<linear::FileStudyHandle>()?;
     m.add_function(wrap_pyfunction!(linear::waterfall, m)?)?;

@@ -7,7 +7,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rotorsim::linear::{self, AnyLinearRotor, CampbellRequest, UnbalanceRequest};
 use rotorsim_report::linear_files::{
-    CampbellStudy, CriticalSpeedStudy, ModeRow, StaticStudy, UnbalanceStudy,
+    BearingStudy, CampbellStudy, CriticalSpeedStudy, ModeRow, StaticStudy, UnbalanceStudy,
 };
 use std::sync::atomic::AtomicBool;
 
@@ -160,6 +160,31 @@ pub fn static_deflection(case: &Bound<'_, PyAny>) -> PyResult<FileStudyHandle> {
     }
     .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
     let study = StaticStudy { case: name, result };
+    Ok(FileStudyHandle {
+        json: study.json(),
+        write: Box::new(move |dir| study.write(dir)),
+    })
+}
+
+/// A fluid-film bearing of `case` (a finite-element one) alone: its equilibrium and eight
+/// coefficients at each of `speeds_rpm`, as `rotorsim bearing` computes them; a bad node or
+/// speed raises ValueError with the CLI's message.
+#[pyfunction]
+pub fn bearing(
+    case: &Bound<'_, PyAny>,
+    node: i64,
+    speeds_rpm: Vec<f64>,
+) -> PyResult<FileStudyHandle> {
+    let (rotor, name) = linear_rotor(case)?;
+    let AnyLinearRotor::FiniteElement(r) = &rotor else {
+        return Err(PyValueError::new_err(format!(
+            "{name}: bearing takes a finite-element case with a [bearing.fluid_film]; the 4-DOF rotor's film is Tam's linear cross-coupling"
+        )));
+    };
+    let index = linear::fluid_film_request(r.description(), node, &speeds_rpm)
+        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    let study = BearingStudy::compute(&name, r.description(), index, &speeds_rpm)
+        .ok_or_else(|| PyValueError::new_err(format!("{name}: node = {node}: not a fluid film")))?;
     Ok(FileStudyHandle {
         json: study.json(),
         write: Box::new(move |dir| study.write(dir)),

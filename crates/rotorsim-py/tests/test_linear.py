@@ -101,3 +101,24 @@ def test_a_waterfall_equals_the_cli_waterfall_csv(cli, tmp_path):
 def test_static_deflection_of_the_paper_rotor_is_its_weight_over_the_shaft_stiffness():
     s = rotorsim.static_deflection(rotorsim.Case.paper("fig9-torsion-stiff-rub"))
     assert s.data["static"]["y_m"][0] == pytest.approx(-16.4701 * 9.80665 / 5e5, rel=1e-9)
+
+
+def test_bearing_gives_the_film_equilibrium_and_coefficients_of_the_cli(cli, tmp_path):
+    example = ROOT / "examples" / "rotors" / "fluid-film.toml"
+    fe = rotorsim.FeCase.from_toml(str(example))
+    b = rotorsim.bearing(fe, 0, [1500.0, 3000.0])
+    points = b.data["points"]
+    assert [p["speed_rpm"] for p in points] == pytest.approx([1500.0, 3000.0], rel=1e-12)
+    # The eccentricity falls with speed; the minimum film is c (1 - e).
+    assert points[1]["eccentricity_ratio"] < points[0]["eccentricity_ratio"] < 1.0
+    for p in points:
+        assert p["min_film_m"] == pytest.approx(5e-5 * (1.0 - p["eccentricity_ratio"]), rel=1e-12)
+    b.write(tmp_path / "py")
+    run_cli(cli, "bearing", str(example), "--node", "0", "--speed-rpm", "1500,3000", "-o", str(tmp_path / "cli"))
+    a = json.loads((tmp_path / "py" / "bearing.json").read_text())
+    c = json.loads((tmp_path / "cli" / "bearing.json").read_text())
+    assert a["points"] == c["points"]
+    with pytest.raises(ValueError, match="node = 4"):
+        rotorsim.bearing(fe, 4, [3000.0])
+    with pytest.raises(ValueError, match="speed_rpm = 0"):
+        rotorsim.bearing(fe, 0, [0.0])

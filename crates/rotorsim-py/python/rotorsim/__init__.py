@@ -63,6 +63,7 @@ __all__ = [
     "unbalance_response",
     "critical_speeds",
     "static_deflection",
+    "bearing",
     "StudyResult",
     "WaterfallResult",
     "waterfall",
@@ -445,6 +446,16 @@ def static_deflection(case: Union[Case, FeCase]) -> StudyResult:
     ``write(dir)`` writes the CLI's files.
     """
     return StudyResult(_native.static_deflection(case))
+
+
+def bearing(case: FeCase, node: int, speeds_rpm) -> StudyResult:
+    """A fluid-film bearing of ``case`` alone, as ``rotorsim bearing``: at each of
+    ``speeds_rpm`` its equilibrium (eccentricity ratio, attitude angle, minimum film, Sommerfeld
+    number) and its eight coefficients, in ROSS's axes (x horizontal, y up, the load in -y).
+    Returns a :class:`StudyResult` (``data["points"]``); its ``write(dir)`` writes
+    bearing.json and the figures.
+    """
+    return StudyResult(_native.bearing(case, int(node), [float(s) for s in speeds_rpm]))
 
 
 def waterfall(case: Union[Case, FeCase, None] = None, *, probe_node: Optional[int] = None) -> WaterfallResult:

@@ -33,7 +33,8 @@ pub use roots::brent;
 pub use spectrum::{Spectrum, AUTO_DENSE_DOFS};
 pub use stability::{stability_scan, StabilityBasis, StabilityScan};
 pub use study::{
-    modes_at, static_sag, AnyLinearRotor, CampbellRequest, OptionError, UnbalanceRequest,
+    fluid_film_request, modes_at, static_sag, AnyLinearRotor, CampbellRequest, OptionError,
+    UnbalanceRequest,
 };
 pub use system::{describe_mode, mac, LinearMode, LinearRotor, SpeedError};
 pub use unbalance::{

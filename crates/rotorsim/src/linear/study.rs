@@ -346,3 +346,47 @@ pub fn static_sag(
         weight_n: weight,
     })
 }
+
+/// Which fluid-film bearing `rotorsim bearing` (and Python's `bearing`) reads, at which
+/// speeds: its index in `rotor.bearings` and the speeds (rpm), each checked (> 0: a film carries
+/// no load at rest; the node one of a fluid-film bearing's).
+pub fn fluid_film_request(
+    rotor: &crate::fe::RotorDescription,
+    node: i64,
+    speeds_rpm: &[f64],
+) -> Result<usize, OptionError> {
+    if speeds_rpm.is_empty() {
+        return Err(OptionError::new(
+            "speed_rpm",
+            "(none)",
+            "give at least one speed (rpm)",
+        ));
+    }
+    if let Some(s) = speeds_rpm.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
+        return Err(OptionError::new(
+            "speed_rpm",
+            s,
+            "must be a finite speed > 0 (rpm): a fluid film carries no load at rest",
+        ));
+    }
+    let films: Vec<usize> = rotor
+        .bearings
+        .iter()
+        .filter_map(|b| b.film().map(|f| f.node))
+        .collect();
+    rotor
+        .bearings
+        .iter()
+        .position(|b| b.film().is_some_and(|f| i64::try_from(f.node) == Ok(node)))
+        .ok_or_else(|| {
+            OptionError::new(
+                "node",
+                node,
+                if films.is_empty() {
+                    "the case has no fluid-film bearing ([bearing.fluid_film])".to_string()
+                } else {
+                    format!("must be the node of a fluid-film bearing: one of {films:?}")
+                },
+            )
+        })
+}
