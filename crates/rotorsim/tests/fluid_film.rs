@@ -257,3 +257,31 @@ fn the_drive_pays_the_films_drag() {
     assert!((drag - e.term("motor_work_j")).abs() < 1e-6 * drag);
     assert!(e.residual_j.abs() < 1e-9 * drag);
 }
+
+/// A journal whose diameter is not the shaft's at its node is named in a warning; the example's
+/// journals, which are the shaft, give none.
+#[test]
+fn a_journal_unlike_the_shaft_is_warned_of() {
+    let file = AnyCaseFile::parse_text(&example(), "fluid-film.toml").expect("parses");
+    let warned = |f: &AnyCaseFile| {
+        f.validate("fluid-film.toml")
+            .expect("valid")
+            .warnings()
+            .iter()
+            .filter(|w| w.contains("fluid_film.diameter_m"))
+            .cloned()
+            .collect::<Vec<_>>()
+    };
+    assert!(warned(&file).is_empty(), "{:?}", warned(&file));
+    let wide = file
+        .with_overrides(
+            &["bearing[1].fluid_film.diameter_m=0.06".into()],
+            "fluid-film.toml",
+        )
+        .expect("override");
+    let w = warned(&wide);
+    assert!(
+        w.len() == 1 && w[0].contains("bearing[1]") && w[0].contains("node 8"),
+        "{w:?}"
+    );
+}

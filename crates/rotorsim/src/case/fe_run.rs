@@ -327,6 +327,23 @@ fn transient_warnings(case: &FeCase, stators: &[FeStator], probe_nodes: &[usize]
                     "bearing[{i}].fluid_film: L/D = {ld:.3}; the short-bearing theory is meant for L/D up to about 0.5 and overstates the film's load capacity beyond"
                 ));
             }
+            // The journal is the shaft at the node: an element on either side of it.
+            let shaft = &case.rotor.shaft;
+            let beside: Vec<f64> = [f.node.checked_sub(1), Some(f.node)]
+                .into_iter()
+                .flatten()
+                .filter_map(|e| shaft.get(e).map(|el| el.outer_diameter_m))
+                .collect();
+            if !beside.is_empty()
+                && beside
+                    .iter()
+                    .all(|d| (d - f.diameter_m).abs() > 0.01 * f.diameter_m)
+            {
+                warnings.push(format!(
+                    "bearing[{i}].fluid_film.diameter_m = {} differs by more than 1% from the shaft's outer diameter at node {} ({beside:?} m): the journal is usually the shaft there",
+                    f.diameter_m, f.node
+                ));
+            }
         }
     }
     // Without [[probe]] the disks' and stators' nodes are the probes.
